@@ -13,7 +13,11 @@
 #include "hexcomb/strategy/arrangement_claim.hpp"
 #include "hexcomb/strategy/arrangement_complex.hpp"
 #include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/strategy/surface_insertion.hpp"
+#include "hexcomb/surface/chord_analysis.hpp"
 #include "hexcomb/surface/chords.hpp"
+#include "hexcomb/volume/hex_grid.hpp"
+#include "hexcomb/volume/sheet_inflation.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/sheets.hpp"
 
@@ -56,7 +60,7 @@ TEST_CASE("the 2x2x2 cube surface: its 6 simple chords bound disks; inserting 3 
   for (const Surface_insertion& i : r.insertions) CHECK(i.recovery_pillows == 0);
 }
 
-TEST_CASE("Schneiders' pyramid: the 8-chord is a disk, the 24-chord self-intersects, which this strategy does not build") {
+TEST_CASE("Schneiders' pyramid: no order of surface insertions reaches it from the cube") {
   const Quad_surface s = named("schneiders_pyramid");
   const Chords chords(s);
   REQUIRE(chords.size() == 2);
@@ -66,8 +70,30 @@ TEST_CASE("Schneiders' pyramid: the 8-chord is a disk, the 24-chord self-interse
   const Arrangement_result r = arrange_surfaces(s);
   CHECK(r.status == Arrangement_result::Status::not_handled);
   CHECK(r.hexes.empty());
-  // After the 8-chord's disk is taken out, one self-intersecting chord is left on 8 quads.
-  CHECK(r.reason.find("8-quad surface self-intersect") != std::string::npos);
+  // Collapsing the 24-chord leaves no quad.  Collapsing the 8-chord leaves
+  // 8 quads crossed twice each by one 16-chord, whose collapse leaves none.
+  CHECK(r.reason == "no chord of a 8-quad surface collapses to a smaller closed surface (1 chords, 1 of them self-intersecting)");
+}
+
+TEST_CASE("surfaces inserted as cuts: certified, and the smaller of cut and layer is kept") {
+  // q3c F14 #58: a disk inserted as a layer, then one found as a cut of the
+  // 2-hex mesh (one sheet hex); both are 1 hex, the cut is tried first.
+  const auto soups = io::read_surfaces(test::corpus("quadrangulations/q3c_F14.txt"));
+  const Quad_surface s = Quad_surface::from_soup(soups.at(57));
+  const Arrangement_result r = arrange_surfaces(s);
+  REQUIRE(r.ok());
+  CHECK(certified_on(s, r));
+  CHECK(r.hexes.size() == 3);
+  REQUIRE(r.insertions.size() == 2);
+  CHECK(r.insertions[1].kind == Surface_insertion::Kind::cut);
+  CHECK(r.insertions[1].layer_hexes == 1);
+  CHECK(r.insertions[1].orientable);
+  CHECK(r.insertions[1].euler_characteristic == 1);  // a disk
+  // On grids the layers are smaller than cuts (which need a closed sheet
+  // around the inner mesh first), so the grids stay exact.
+  const Arrangement_result g = arrange_surfaces(named("cube_3x3x3"));
+  REQUIRE(g.ok());
+  CHECK(g.hexes.size() == 27);
 }
 
 TEST_CASE("mesh_surface with the arrangement strategy returns only certified meshes") {
@@ -199,4 +225,117 @@ TEST_CASE("convexity on the dual graphs: Table 1 has 8 double dual edges (double
   REQUIRE(r.ok());
   CHECK(convexity(Arrangement_complex::from_hex_mesh(*r.mesh)).convex());
   CHECK(convexity(Arrangement_complex::from_hex_mesh(Hex_mesh::from_hexes(arrange_surfaces(named("cube_3x3x3")).hexes, 64))).convex());
+}
+
+namespace {
+
+// A mesh renumbered so that its boundary vertices come first, and its
+// boundary as a surface on those ids.
+struct Boundary_first {
+  std::optional<Hex_mesh> mesh;
+  std::optional<Quad_surface> boundary;
+};
+
+Boundary_first boundary_first(const Hex_mesh& m) {
+  const Quad_soup b = m.boundary();
+  constexpr Vertex_id none = static_cast<Vertex_id>(-1);
+  std::vector<Vertex_id> id(m.vertex_count(), none);
+  Vertex_id next = 0;
+  for (const Quad& q : b.quads)
+    for (Vertex_id v : q)
+      if (id[v] == none) id[v] = next++;
+  const Vertex_id on_boundary = next;
+  for (Vertex_id& v : id)
+    if (v == none) v = next++;
+  std::vector<Hex> hexes = m.hexes();
+  for (Hex& h : hexes)
+    for (Vertex_id& v : h) v = id[v];
+  std::vector<Quad> quads = b.quads;
+  for (Quad& q : quads)
+    for (Vertex_id& v : q) v = id[v];
+  Quad_soup soup;
+  soup.vertex_count = on_boundary;
+  soup.quads = std::move(quads);
+  return {Hex_mesh::from_hexes(std::move(hexes), next), Quad_surface::from_soup(soup)};
+}
+
+// Builds a target surface by inflating a cut of a grid (a side per hex, as
+// a string of 0/1), then puts the cut's surface back by insert_surface into
+// the grid and checks it against the chord analysis of the target: the
+// paper's surface class of the self-intersecting chord and the
+// orientability of the sheet built for it.
+void check_insertion(std::size_t nx, std::size_t ny, std::size_t nz, const std::string& sides, Surface_class expected) {
+  const Hex_mesh grid = hex_grid(nx, ny, nz);
+  REQUIRE(sides.size() == grid.hex_count());
+  std::vector<std::int8_t> side;
+  for (char c : sides) side.push_back(static_cast<std::int8_t>(c - '0'));
+  const Sheet_cut cut(grid);
+  const Sheet_inflation inflated = inflate_sheet(cut, side);
+  REQUIRE(inflated.sheet);
+  const Boundary_first target = boundary_first(Hex_mesh::from_hexes(inflated.sheet->hexes, inflated.sheet->vertex_count));
+  const Quad_surface& s = *target.boundary;
+  REQUIRE(hexability_problems(s).empty());
+
+  // One chord of the target self-intersects, in two points.
+  const Chord_analysis analysis = analyze_chords(s);
+  std::size_t self_intersecting = 0;
+  for (const Chord_report& r : analysis.reports)
+    if (!r.points.empty()) {
+      ++self_intersecting;
+      CHECK(r.points.size() == 2);
+      CHECK(r.surface_class == expected);
+    }
+  CHECK(self_intersecting == 1);
+
+  // Inserting that chord's surface into the grid: the search finds a cut on
+  // the grid's boundary two-coloured as the collapse leaves it.
+  const Boundary_first inner = boundary_first(grid);
+  std::vector<std::int8_t> quad_side;
+  for (std::size_t q = 0; q < inner.boundary->quad_count(); ++q) {
+    Quad k = inner.boundary->quads()[q];
+    std::sort(k.begin(), k.end());
+    for (std::size_t h = 0; h < inner.mesh->hex_count(); ++h)
+      for (int f = 0; f < 6; ++f) {
+        Quad g = inner.mesh->face(h, f);
+        std::sort(g.begin(), g.end());
+        if (g == k && inner.mesh->map().is_free(Hex_mesh::dart(h, 8 * f), 3)) quad_side.push_back(side[h]);
+      }
+  }
+  REQUIRE(quad_side.size() == inner.boundary->quad_count());
+  Surface_insertion_options options;
+  options.time_limit_seconds = 20;
+  const std::optional<Inserted_surface> ins = insert_surface(*inner.mesh, *inner.boundary, quad_side, s, options);
+  REQUIRE(ins);
+  CHECK(ins->certified);
+  CHECK(ins->column_hexes >= 1);
+  CHECK(ins->hexes.size() <= inflated.sheet->hexes.size());
+  // The paper's claim on what was built: orientable iff identical type.
+  const Hex_mesh built = Hex_mesh::from_hexes(ins->hexes, ins->vertex_count);
+  const Sheet_analysis a = sheets(built);
+  std::size_t bordered_self_intersecting = 0;
+  for (const Sheet& sh : a.sheets)
+    if (!sh.closed && sh.self_intersecting()) {
+      ++bordered_self_intersecting;
+      CHECK(sh.orientable == (expected == Surface_class::orientable_sweep));
+      CHECK(sh.boundary_chords.size() == 1);
+    }
+  CHECK(bordered_self_intersecting == 1);
+  const Sheet_claim_report claim = check_sheet_claim(built);
+  CHECK(claim.counterexamples() == 0);
+  MESSAGE(std::string(to_string(expected)) << " insertion into the " << nx << "x" << ny << "x" << nz << " grid: " << ins->hexes.size()
+                              << " hexes (" << ins->sheet_hexes << " along the surface, " << ins->column_hexes
+                              << " in its columns, " << ins->triple_hexes << " triple points), claim cases "
+                              << claim.cases.size());
+}
+
+}  // namespace
+
+// The two cuts below were found by enumerating the cuts of small grids that
+// pass the local rules and reading their sheets.
+TEST_CASE("case (b): a sweep, self-intersecting and orientable, inserted for a chord of identical type") {
+  check_insertion(3, 3, 2, "011101111110000000", Surface_class::orientable_sweep);
+}
+
+TEST_CASE("case (c): a Möbius band (Euler characteristic 0, one column) inserted for a chord of distinct type") {
+  check_insertion(4, 4, 3, "001110100100110111000100010011110100001101010001", Surface_class::non_orientable);
 }

@@ -1,12 +1,17 @@
 #include "hexcomb/strategy/arrangement.hpp"
 
+#include "hexcomb/repair/pillow.hpp"
+#include "hexcomb/strategy/surface_insertion.hpp"
 #include "hexcomb/surface/chords.hpp"
+#include "hexcomb/volume/reference_hex.hpp"
+#include "hexcomb/volume/sheets.hpp"
 #include "hexcomb/volume/certificate.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <numeric>
 #include <optional>
 
@@ -121,6 +126,99 @@ std::optional<Hex> cube_hex(const Quad_surface& s) {
   return h;
 }
 
+// The surface with chord c collapsed for any chord, simple or not: the rails
+// of its strip glued (every quad it crosses twice becomes a vertex).  `rep`
+// maps every vertex of s to the representative of its class; `kept` are the
+// quads off the strip, in order, and `quads` the same quads on
+// representatives; `side` two-colours them across the loop the strip left.
+struct Chord_collapse {
+  std::vector<Vertex_id> rep;
+  std::vector<std::size_t> kept;
+  std::vector<Quad> quads;
+  std::vector<std::int8_t> side;
+};
+
+std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords& chords, std::size_t c) {
+  const std::size_t n = s.quad_count();
+  std::vector<bool> strip(n, false);
+  std::vector<Vertex_id> parent(s.vertex_count());
+  std::iota(parent.begin(), parent.end(), Vertex_id{0});
+  const auto root = [&](Vertex_id x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (Dart d : chords.darts(c)) {
+    const std::size_t q = Quad_surface::quad_of(d);
+    const auto e = static_cast<std::size_t>(Quad_surface::side_of(d));
+    strip[q] = true;
+    const Quad& quad = s.quads()[q];
+    // The chord crosses the rungs (sides e and e+2): their ends are glued.
+    parent[root(quad[e])] = root(quad[(e + 1) % 4]);
+    parent[root(quad[(e + 3) % 4])] = root(quad[(e + 2) % 4]);
+  }
+  Chord_collapse out;
+  out.rep.resize(s.vertex_count());
+  for (Vertex_id v = 0; v < s.vertex_count(); ++v) out.rep[v] = root(v);
+  std::vector<std::size_t> index(n, n);
+  for (std::size_t q = 0; q < n; ++q) {
+    if (strip[q]) continue;
+    index[q] = out.kept.size();
+    out.kept.push_back(q);
+    Quad m = s.quads()[q];
+    for (Vertex_id& v : m) v = out.rep[v];
+    out.quads.push_back(m);
+  }
+  if (out.kept.empty()) return std::nullopt;
+  // Two kept quads glued by the collapse met a strip quad in s, each on its
+  // own side of the strip; kept quads adjacent in s are on the same side.
+  // The collapsed surface is built (and checked) by the caller; here the
+  // sides are propagated along its edges.
+  std::map<std::pair<Vertex_id, Vertex_id>, std::vector<std::pair<std::size_t, bool>>> at_edge;
+  for (std::size_t k = 0; k < out.kept.size(); ++k)
+    for (int side = 0; side < 4; ++side) {
+      const std::size_t q = out.kept[k];
+      const bool on_loop = strip[Quad_surface::quad_of(s.map().alpha(Quad_surface::dart(q, 2 * side), 2))];
+      Vertex_id a = out.quads[k][static_cast<std::size_t>(side)], b = out.quads[k][static_cast<std::size_t>((side + 1) % 4)];
+      if (a > b) std::swap(a, b);
+      at_edge[{a, b}].push_back({k, on_loop});
+    }
+  out.side.assign(out.kept.size(), -1);
+  std::vector<std::vector<std::pair<std::size_t, bool>>> links(out.kept.size());
+  for (const auto& [edge, uses] : at_edge) {
+    if (uses.size() != 2 || uses[0].second != uses[1].second) return std::nullopt;  // not a closed surface
+    links[uses[0].first].push_back({uses[1].first, uses[0].second});
+    links[uses[1].first].push_back({uses[0].first, uses[0].second});
+  }
+  for (std::size_t start = 0; start < out.kept.size(); ++start) {
+    if (out.side[start] != -1) continue;
+    out.side[start] = 0;
+    std::vector<std::size_t> queue{start};
+    for (std::size_t i = 0; i < queue.size(); ++i)
+      for (auto [other, flip] : links[queue[i]]) {
+        const auto want = static_cast<std::int8_t>(out.side[queue[i]] ^ static_cast<std::int8_t>(flip));
+        if (out.side[other] == -1) {
+          out.side[other] = want;
+          queue.push_back(other);
+        } else if (out.side[other] != want) {
+          return std::nullopt;
+        }
+      }
+  }
+  return out;
+}
+
+// The sheets crossing the hexes the cut insertion added, read along each
+// hex's vertical edge (the new sheet's direction in it), without repeats.
+std::vector<std::uint32_t> inserted_sheets(const Sheet_analysis& a, std::size_t first, std::size_t count) {
+  std::vector<std::uint32_t> out;
+  int vertical = 0;
+  while (reference_hex::edge_of(vertical) != 8) ++vertical;
+  for (std::size_t h = first; h < first + count; ++h) out.push_back(a.sheet_of_dart[Hex_mesh::dart(h, vertical)]);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 class Eliminator {
  public:
   explicit Eliminator(const Arrangement_options& options) : options_(options), start_(std::chrono::steady_clock::now()) {}
@@ -131,25 +229,69 @@ class Eliminator {
     if (auto h = cube_hex(s)) return Level_mesh{{*h}, 8, {}};
 
     const Chords chords(s);
-    std::vector<std::size_t> simple;
-    for (std::size_t c = 0; c < chords.size(); ++c)
-      if (chords.self_intersections(c).empty()) simple.push_back(c);
-    if (simple.empty()) {
-      note(fmt::format("all {} chords of a {}-quad surface self-intersect (sweep and Moebius surfaces are not built)",
-                       chords.size(), s.quad_count()));
-      return std::nullopt;
+    // Simple chords first, long ones first among each kind: fewer surfaces
+    // to insert, and disks before self-intersecting surfaces.
+    std::vector<std::size_t> order(chords.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::vector<std::size_t> crossings(chords.size());
+    for (std::size_t c = 0; c < chords.size(); ++c) crossings[c] = chords.self_intersections(c).size();
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if ((crossings[a] == 0) != (crossings[b] == 0)) return crossings[a] == 0;
+      return chords.length(a) > chords.length(b);
+    });
+    bool any_collapse = false;
+    for (std::size_t c : order) {
+      const std::optional<Chord_collapse> col = collapse_chord(s, chords, c);
+      if (!col) continue;
+      // The smaller surface in its own compact ids.
+      std::vector<Vertex_id> small_id(s.vertex_count(), none);
+      std::vector<Vertex_id> large_id;
+      Quad_soup soup;
+      soup.name = s.name();
+      for (Quad q : col->quads) {
+        for (Vertex_id& v : q) {
+          if (small_id[v] == none) {
+            small_id[v] = static_cast<Vertex_id>(large_id.size());
+            large_id.push_back(v);
+          }
+          v = small_id[v];
+        }
+        soup.quads.push_back(q);
+      }
+      soup.vertex_count = large_id.size();
+      std::optional<Quad_surface> smaller;
+      try {
+        smaller = Quad_surface::from_soup(soup);
+      } catch (const Surface_error&) {
+        continue;  // the collapse is not a closed manifold surface
+      }
+      // An odd surface bounds nothing; a sphere that is not 3-connected bounds
+      // no valid mesh, but an invalid one can still become valid once the
+      // surface is back (the loop's vertices get the new sheet's edges).
+      if (smaller->euler_characteristic() != 2 || smaller->quad_count() % 2 == 1) continue;
+      any_collapse = true;
+      std::optional<Level_mesh> inner = mesh(*smaller);
+      if (!inner) continue;
+      // The cut and, for a simple chord, the layers under either side: the
+      // smallest mesh wins.
+      std::optional<Level_mesh> best = insert_cut(s, chords, c, *col, *smaller, *inner);
+      if (crossings[c] == 0)
+        for (bool keep_left : {true, false}) {
+          const std::optional<Collapse> side = collapse(s, chords, c, keep_left);
+          if (!side) continue;
+          // The inner mesh's boundary ids on this collapse's kept vertices.
+          std::vector<Vertex_id> kept_id(large_id.size());
+          for (std::size_t v = 0; v < large_id.size(); ++v) kept_id[v] = side->merge[large_id[v]];
+          std::optional<Level_mesh> m = insert_layer(s, chords.length(c), *side, kept_id, *inner);
+          if (m && (!best || m->hexes.size() < best->hexes.size())) best = std::move(m);
+        }
+      if (best) return best;
     }
-    // Long chords first: fewer surfaces to insert.
-    std::stable_sort(simple.begin(), simple.end(),
-                     [&](std::size_t a, std::size_t b) { return chords.length(a) > chords.length(b); });
-    for (std::size_t c : simple) {
-      std::vector<Collapse> sides;
-      for (bool keep_left : {true, false})
-        if (auto col = collapse(s, chords, c, keep_left)) sides.push_back(std::move(*col));
-      std::sort(sides.begin(), sides.end(), [](const Collapse& a, const Collapse& b) { return a.layer.size() < b.layer.size(); });
-      for (const Collapse& col : sides)
-        if (auto m = insert_disk(s, chords.length(c), col)) return m;
-    }
+    if (!any_collapse)
+      note(fmt::format("no chord of a {}-quad surface collapses to a smaller closed surface ({} chords, {} of them "
+                       "self-intersecting)",
+                       s.quad_count(), chords.size(),
+                       std::count_if(crossings.begin(), crossings.end(), [](std::size_t x) { return x != 0; })));
     return std::nullopt;
   }
 
@@ -160,53 +302,73 @@ class Eliminator {
     if (reason_.empty()) reason_ = std::move(r);
   }
 
-  // Meshes the collapsed surface, then inserts the chord's disk as a layer
-  // under the collapsed side, then recovers validity by pillowing.
-  std::optional<Level_mesh> insert_disk(const Quad_surface& s, std::size_t chord_length, const Collapse& col) {
-    // The smaller surface in its own compact ids.
-    std::vector<Vertex_id> small_id(s.vertex_count(), none);
-    std::vector<Vertex_id> large_id;
-    Quad_soup soup;
-    soup.name = s.name();
-    for (Quad q : col.quads) {
-      for (Vertex_id& v : q) {
-        if (small_id[v] == none) {
-          small_id[v] = static_cast<Vertex_id>(large_id.size());
-          large_id.push_back(v);
-        }
-        v = small_id[v];
+  // Inserts chord c's surface into the inner mesh as a cut (any surface
+  // bounded by the loop: disk, sweep, Möbius), certified where s is hexable.
+  std::optional<Level_mesh> insert_cut(const Quad_surface& s, const Chords& chords, std::size_t c,
+                                       const Chord_collapse& col, const Quad_surface& smaller, const Level_mesh& inner) {
+    // A hex with boundary quads on both sides of the loop cannot be cut;
+    // a closed sheet around the inner mesh (a pillow of all of it, the
+    // paper's cylinder) gives the surface room to pass.
+    Hex_mesh inner_mesh = Hex_mesh::from_hexes(inner.hexes, inner.vertex_count);
+    std::optional<Inserted_surface> ins;
+    std::size_t pillows = 0;
+    for (;; ++pillows) {
+      ins = insert_surface(inner_mesh, smaller, col.side, s, options_.insertion);
+      if (ins || pillows == options_.cut_pillows) break;
+      std::vector<std::size_t> all(inner_mesh.hex_count());
+      std::iota(all.begin(), all.end(), std::size_t{0});
+      inner_mesh = pillow(inner_mesh, all);
+    }
+    if (!ins) return std::nullopt;
+    if (ins->hexes.size() > options_.max_hexes) throw Out_of_budget{fmt::format("more than {} hexes", options_.max_hexes)};
+    Surface_insertion rec;
+    rec.kind = Surface_insertion::Kind::cut;
+    rec.quads = s.quad_count();
+    rec.inner_pillows = pillows;
+    rec.chord_length = chords.length(c);
+    rec.chord_self_intersections = chords.self_intersections(c).size();
+    rec.layer_hexes = ins->sheet_hexes;
+    rec.column_hexes = ins->column_hexes;
+    rec.triple_hexes = ins->triple_hexes;
+    const Hex_mesh grown = Hex_mesh::from_hexes(ins->hexes, ins->vertex_count);
+    // The chord's own surface is the new sheet with a border; a cut may
+    // also close off sheets around parts of the inner mesh.
+    const Sheet_analysis analysis = sheets(grown);
+    for (std::uint32_t id : inserted_sheets(analysis, inner_mesh.hex_count(), ins->sheet_hexes)) {
+      const Sheet& sheet = analysis.sheets[id];
+      if (sheet.closed) {
+        ++rec.closed_sheets;
+        continue;
       }
-      soup.quads.push_back(q);
+      rec.orientable = sheet.orientable;
+      rec.euler_characteristic = sheet.euler_characteristic;
+      rec.self_intersection_columns = sheet.self_intersection_chords.size();
     }
-    soup.vertex_count = large_id.size();
-    std::optional<Quad_surface> smaller;
-    try {
-      smaller = Quad_surface::from_soup(soup);
-    } catch (const Surface_error&) {
-      return std::nullopt;  // the collapse is not a closed manifold surface
-    }
-    // An odd surface bounds nothing; a sphere that is not 3-connected bounds
-    // no valid mesh, but an invalid one can still become valid once the disk
-    // is back (the loop's vertices get the layer's extra edges).
-    if (smaller->euler_characteristic() != 2 || smaller->quad_count() % 2 == 1) return std::nullopt;
-    std::optional<Level_mesh> inner = mesh(*smaller);
-    if (!inner) return std::nullopt;
+    Level_mesh out{ins->hexes, ins->vertex_count, inner.insertions};
+    out.insertions.push_back(rec);
+    return out;
+  }
 
+  // Inserts the disk of simple chord c as a layer under the collapsed side,
+  // then recovers validity by pillowing.  kept_id: the inner mesh's boundary
+  // vertices in the ids of s.
+  std::optional<Level_mesh> insert_layer(const Quad_surface& s, std::size_t chord_length, const Collapse& col,
+                                         const std::vector<Vertex_id>& kept_id, const Level_mesh& inner) {
     // Ids in this level: the surface's vertices, then the inner mesh's
     // interior vertices, then the inner copies of the collapsed side's
     // interior vertices (the chambers the new surface cuts off).
     std::size_t next = s.vertex_count();
-    std::vector<Vertex_id> id(inner->vertex_count);
-    for (std::size_t v = 0; v < inner->vertex_count; ++v)
-      id[v] = v < large_id.size() ? large_id[v] : static_cast<Vertex_id>(next++);
+    std::vector<Vertex_id> id(inner.vertex_count);
+    for (std::size_t v = 0; v < inner.vertex_count; ++v)
+      id[v] = v < kept_id.size() ? kept_id[v] : static_cast<Vertex_id>(next++);
     std::vector<Vertex_id> inner_copy(s.vertex_count(), none);
     for (std::size_t q : col.layer)
       for (Vertex_id v : s.quads()[q])
         if (col.merge[v] == v && inner_copy[v] == none) inner_copy[v] = static_cast<Vertex_id>(next++);
     Level_mesh out;
     out.vertex_count = next;
-    out.hexes.reserve(inner->hexes.size() + col.layer.size());
-    for (const Hex& h : inner->hexes) {
+    out.hexes.reserve(inner.hexes.size() + col.layer.size());
+    for (const Hex& h : inner.hexes) {
       Hex g{};
       for (std::size_t k = 0; k < 8; ++k) {
         const Vertex_id v = id[h[k]];
@@ -227,7 +389,10 @@ class Eliminator {
     if (out.hexes.size() > options_.max_hexes)
       throw Out_of_budget{fmt::format("more than {} hexes", options_.max_hexes)};
 
-    Surface_insertion ins{s.quad_count(), chord_length, col.layer.size(), 0, 0};
+    Surface_insertion ins;
+    ins.quads = s.quad_count();
+    ins.chord_length = chord_length;
+    ins.layer_hexes = col.layer.size();
     Quad_soup boundary;
     boundary.vertex_count = out.vertex_count;
     boundary.quads = s.quads();
@@ -244,7 +409,7 @@ class Eliminator {
       out.hexes = r.mesh->hexes();
       out.vertex_count = r.mesh->vertex_count();
     }
-    out.insertions = std::move(inner->insertions);
+    out.insertions = inner.insertions;
     out.insertions.push_back(ins);
     return out;
   }

@@ -1,13 +1,13 @@
 # hexcomb mesh --strategy arrangement: certified meshes for what it handles
-# (exit 0), exit 5 with the reason for what it does not (self-intersecting
-# chords), nothing written then.
+# (exit 0), exit 5 with the reason for what it does not (a surface no order
+# of chord collapses reduces to the cube), nothing written then.
 include(${CMAKE_CURRENT_LIST_DIR}/expect.inc)
 set(N ${CORPUS}/named)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 expect(0 "8 hexes" mesh ${N}/cube_2x2x2.txt --strategy arrangement --no-geometry -o ${WORK}/grid.vtk)
 expect(0 "by arrangement, certified" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry -o ${WORK}/grid3.vtk)
-expect(5 "8-quad surface self-intersect" mesh ${N}/schneiders_pyramid.txt --strategy arrangement -o ${WORK}/pyramid.vtk)
+expect(5 "no chord of a 8-quad surface collapses" mesh ${N}/schneiders_pyramid.txt --strategy arrangement -o ${WORK}/pyramid.vtk)
 if(EXISTS ${WORK}/pyramid.vtk)
   message(FATAL_ERROR "a failed arrangement wrote its output")
 endif()

@@ -1,27 +1,38 @@
-// The arrangement strategy (Suzuki, Takahashi & Shepherd 2005, sections 4-6,
-// restricted to the surfaces built here): interior surfaces inserted one
-// after another into the ball, then convexity recovery by closed cylinders.
+// The arrangement strategy (Suzuki, Takahashi & Shepherd 2005, sections 4-6):
+// interior surfaces inserted one after another into the ball, then
+// convexity recovery by closed cylinders.
 //
-// What is built.  Each chord without self-intersection (the paper's case (a))
-// bounds a disk.  Removing that disk from the arrangement is collapsing the
-// chord's strip of quads on the boundary: the quads on its two sides meet
-// along one closed edge loop.  The strategy collapses simple chords until the
-// cube is left (the arrangement of three disks, one triple point), then
-// re-inserts the disks in reverse order.  Inserting the disk of a chord is a
-// layer of hexes under the quads on one side of its loop: in the dual it is
-// the interior surface spanning the chord, parallel to that side, cutting the
-// chambers under it and meeting every surface already there along a curve.
-// After each insertion the mesh is certified; when it is not valid (the
-// paper's "convexity lost"), closed cylinders are inserted by pillowing
-// (repair.hpp) before the next surface.
+// Order.  Taking a chord's surface out of an arrangement collapses the
+// chord's strip on the boundary (its rails glued; a quad it crosses twice
+// becomes a vertex).  The strategy collapses chords, simple ones first, until
+// the cube is left (three disks meeting in one triple point), backtracking
+// over the chord at each level, then puts the surfaces back in reverse order.
 //
-// What is not built.  Chords that self-intersect (cases (b) sweep surfaces and
-// (c) Möbius surfaces, and composed surfaces of triple-circuits) are never
-// eliminated: a surface all of whose chords self-intersect and that is not
-// reduced to a cube by collapsing simple chords is reported as not handled.
+// Insertion.  A surface is put back in one of two ways, and the smaller
+// certified result is kept:
+//   - as a cut of the inner mesh (surface_insertion.hpp): any surface bounded
+//     by the loop the collapse left, found by search and inflated.  It is a
+//     disk for a simple chord (case (a)), and for a self-intersecting chord
+//     it self-intersects along columns, orientable or not (cases (b), (c));
+//     sheets() reports which, right after the insertion.  When no cut fits,
+//     one closed sheet is put around the inner mesh first (a pillow);
+//   - for a simple chord, as a layer of hexes under the quads on one side of
+//     its loop, parallel to that side; when the mesh is then not valid (the
+//     paper's "convexity lost"), closed cylinders are inserted by pillowing
+//     (repair.hpp).
+//
+// Limit.  Every intermediate state is a hex mesh of the collapsed surface,
+// so a surface is reached only if some order of collapses leaves closed
+// surfaces all the way down to the cube.  Few small surfaces have one: a
+// surface with a single chord (most of the 14-quad ones) collapses to
+// nothing, and so does Schneiders' pyramid after its 8-chord.  The paper's
+// direct construction of a swept surface in a ball with no other surface in
+// it has no hex mesh to be inserted into; it needs the arrangement as a
+// complex of general chambers, which is not built.
 #pragma once
 
 #include "hexcomb/repair/repair.hpp"
+#include "hexcomb/strategy/surface_insertion.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
 
@@ -34,15 +45,31 @@ namespace hexcomb {
 struct Arrangement_options {
   double time_limit_seconds = 10.0;
   std::size_t max_hexes = 20000;
-  Repair_options recovery;  // for the cylinders inserted after a surface
+  Repair_options recovery;  // for the cylinders inserted after a layer
+  Surface_insertion_options insertion;  // the search for a cut
+  std::size_t cut_pillows = 1;          // closed sheets put around the inner mesh when no cut fits
 };
 
-// One disk surface inserted: the chord it spans (on the surface where it was
-// inserted), the hexes of its layer and the recovery pillows that followed.
+// One interior surface inserted, on the surface where it was inserted.  A
+// cut insertion (surface_insertion.hpp) is any surface bounded by the chord;
+// a layer insertion is the disk of a simple chord laid under one side of its
+// loop, followed by recovery pillows when the mesh is not valid.
 struct Surface_insertion {
-  std::size_t quads = 0;          // quads of the surface it was inserted into
-  std::size_t chord_length = 0;   // quads of the chord's strip
-  std::size_t layer_hexes = 0;    // hexes of the new layer
+  enum class Kind { cut, layer };
+  Kind kind = Kind::layer;
+  std::size_t quads = 0;                     // quads of the surface it was inserted into
+  std::size_t inner_pillows = 0;             // cut: closed sheets put around the inner mesh first
+  std::size_t chord_length = 0;              // quads of the chord's strip, with multiplicity
+  std::size_t chord_self_intersections = 0;  // quads the chord crosses twice
+  std::size_t layer_hexes = 0;               // hexes along the surface (one per quad it cuts)
+  std::size_t column_hexes = 0;              // cut: hexes along its self-intersection curves
+  std::size_t triple_hexes = 0;              // cut: its triple points
+  // cut: the chord's new sheet as sheets() sees it right after insertion,
+  // and the closed sheets the same cut added.
+  bool orientable = true;
+  long euler_characteristic = 1;
+  std::size_t self_intersection_columns = 0;
+  std::size_t closed_sheets = 0;
   std::size_t recovery_pillows = 0;
   std::size_t recovery_hexes = 0;
 };

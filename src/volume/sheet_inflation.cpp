@@ -1,0 +1,356 @@
+#include "hexcomb/volume/sheet_inflation.hpp"
+
+#include "hexcomb/volume/reference_hex.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <numeric>
+
+namespace hexcomb {
+
+namespace ref = reference_hex;
+
+namespace {
+
+constexpr std::uint32_t no_hex = static_cast<std::uint32_t>(-1);
+
+int corner_of_vertex(const Hex& h, Vertex_id v) {
+  for (int k = 0; k < 8; ++k)
+    if (h[static_cast<std::size_t>(k)] == v) return k;
+  return -1;
+}
+
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// True when b lists the corners of a in the same cyclic order (a shared face
+// of two consistently oriented hexes is listed in opposite orders).
+bool same_cyclic_order(const Quad& a, const Quad& b) {
+  for (std::size_t i = 0; i < 4; ++i)
+    if (b[i] == a[0]) return b[(i + 1) % 4] == a[1];
+  return false;
+}
+
+std::array<Vertex_id, 4> sorted_key(Quad q) {
+  std::sort(q.begin(), q.end());
+  return q;
+}
+
+}  // namespace
+
+Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
+  const std::size_t n = mesh.hex_count();
+  neighbour_.assign(6 * n, no_hex);
+  for (std::size_t h = 0; h < n; ++h)
+    for (int f = 0; f < 6; ++f) {
+      const Dart d = Hex_mesh::dart(h, 8 * f);
+      const Dart e = mesh.map().alpha(d, 3);
+      if (e != d) neighbour_[6 * h + static_cast<std::size_t>(f)] = static_cast<std::uint32_t>(Hex_mesh::hex_of(e));
+    }
+  stars_.resize(mesh.vertex_count());
+  vertex_edges_.resize(mesh.vertex_count());
+  for (std::size_t h = 0; h < n; ++h)
+    for (Vertex_id v : mesh.hexes()[h])
+      if (stars_[v].empty() || stars_[v].back() != h) stars_[v].push_back(static_cast<std::uint32_t>(h));
+
+  // Edges: the ring around (a, b) walks from hex to hex through the faces
+  // holding the edge; it is closed when it comes back, else it is walked
+  // from both boundary ends.
+  std::map<std::pair<Vertex_id, Vertex_id>, std::uint32_t> edge_id;
+  hex_edges_.assign(12 * n, 0);
+  for (std::size_t h = 0; h < n; ++h) {
+    const Hex& hex = mesh.hexes()[h];
+    for (int le = 0; le < 12; ++le) {
+      Vertex_id a = hex[static_cast<std::size_t>(ref::edges[le][0])];
+      Vertex_id b = hex[static_cast<std::size_t>(ref::edges[le][1])];
+      if (a > b) std::swap(a, b);
+      auto [it, fresh] = edge_id.try_emplace({a, b}, static_cast<std::uint32_t>(edges_.size()));
+      hex_edges_[12 * h + static_cast<std::size_t>(le)] = it->second;
+      if (!fresh) continue;
+      Edge e;
+      e.a = a;
+      e.b = b;
+      // Walk out of hex h through one face of the edge until back at h or
+      // off the boundary; returns the hexes met after h.
+      const auto walk = [&](int exit_face) {
+        std::vector<std::uint32_t> path;
+        std::size_t cur = h;
+        int face = exit_face;
+        for (std::size_t guard = 0; guard <= n; ++guard) {
+          const std::uint32_t next = neighbour_[6 * cur + static_cast<std::size_t>(face)];
+          if (next == no_hex) return std::pair{path, false};
+          if (next == h) return std::pair{path, true};
+          const Hex& nh = mesh.hexes()[next];
+          const int ca = corner_of_vertex(nh, a), cb = corner_of_vertex(nh, b);
+          const int nle = ca < 0 || cb < 0 ? -1 : ref::edge_between(ca, cb);
+          if (nle < 0) return std::pair{path, false};
+          // Leave next through its other face at the edge (not the one shared with cur).
+          const auto faces = ref::faces_of_edge(nle);
+          const int entry = neighbour_[6 * next + static_cast<std::size_t>(faces[0])] == cur ? 0 : 1;
+          path.push_back(next);
+          cur = next;
+          face = faces[static_cast<std::size_t>(1 - entry)];
+        }
+        return std::pair{path, false};
+      };
+      const auto faces = ref::faces_of_edge(le);
+      auto [forward, closed] = walk(faces[1]);
+      if (closed) {
+        e.ring.push_back(static_cast<std::uint32_t>(h));
+        e.ring.insert(e.ring.end(), forward.begin(), forward.end());
+        e.closed = true;
+      } else {
+        auto [backward, unused] = walk(faces[0]);
+        e.ring.assign(backward.rbegin(), backward.rend());
+        e.ring.push_back(static_cast<std::uint32_t>(h));
+        e.ring.insert(e.ring.end(), forward.begin(), forward.end());
+      }
+      vertex_edges_[a].push_back(it->second);
+      vertex_edges_[b].push_back(it->second);
+      edges_.push_back(std::move(e));
+    }
+  }
+}
+
+int Sheet_cut::changes(std::size_t e, std::span<const std::int8_t> side) const {
+  const auto& r = edges_[e].ring;
+  int c = 0;
+  for (std::size_t i = 0; i + 1 < r.size(); ++i) c += side[r[i]] != side[r[i + 1]];
+  if (edges_[e].closed && r.size() > 1) c += side[r.back()] != side[r.front()];
+  return c;
+}
+
+std::optional<std::string> Sheet_cut::edge_problem(std::size_t e, std::span<const std::int8_t> side) const {
+  const int c = changes(e, side);
+  const Edge& edge = edges_[e];
+  if (!edge.closed) {
+    if (c > 1) return fmt::format("the surface touches the boundary along edge ({},{})", edge.a, edge.b);
+    return std::nullopt;
+  }
+  if (c == 0 || c == 2 || (c == 4 && edge.ring.size() == 4)) return std::nullopt;
+  return fmt::format("{} parts of the surface meet at edge ({},{}) of degree {}", c, edge.a, edge.b, edge.ring.size());
+}
+
+std::vector<std::uint32_t> Sheet_cut::regions(Vertex_id v, std::span<const std::int8_t> side, std::size_t* count) const {
+  const auto& s = stars_[v];
+  std::vector<std::uint32_t> parent(s.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const int k = corner_of_vertex(mesh_->hexes()[s[i]], v);
+    for (int f = 0; f < 6; ++f) {
+      const auto& fc = ref::faces[static_cast<std::size_t>(f)];
+      if (std::find(fc.begin(), fc.end(), k) == fc.end()) continue;
+      const std::uint32_t nb = neighbour_[6 * s[i] + static_cast<std::size_t>(f)];
+      if (nb == no_hex || side[nb] != side[s[i]]) continue;
+      const auto j = std::lower_bound(s.begin(), s.end(), nb) - s.begin();
+      parent[find_root(parent, static_cast<std::uint32_t>(i))] = find_root(parent, static_cast<std::uint32_t>(j));
+    }
+  }
+  std::vector<std::uint32_t> label(s.size(), no_hex), out(s.size());
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::uint32_t r = find_root(parent, static_cast<std::uint32_t>(i));
+    if (label[r] == no_hex) label[r] = static_cast<std::uint32_t>(next++);
+    out[i] = label[r];
+  }
+  *count = next;
+  return out;
+}
+
+std::size_t Sheet_cut::crossing_edges_at(Vertex_id v, std::span<const std::int8_t> side) const {
+  std::size_t x = 0;
+  for (std::uint32_t e : vertex_edges_[v]) x += edges_[e].closed && changes(e, side) == 4;
+  return x;
+}
+
+bool Sheet_cut::on_boundary(Vertex_id v) const {
+  return std::any_of(vertex_edges_[v].begin(), vertex_edges_[v].end(), [&](std::uint32_t e) { return !edges_[e].closed; });
+}
+
+std::optional<std::string> Sheet_cut::vertex_problem(Vertex_id v, std::span<const std::int8_t> side) const {
+  std::size_t r = 0;
+  regions(v, side, &r);
+  const std::size_t x = crossing_edges_at(v, side);
+  const bool ok = on_boundary(v) ? (x == 0 && r <= 2) || (x == 1 && r == 4)
+                                 : (x == 0 && r <= 2) || (x == 2 && r == 4) || (x == 6 && r == 8);
+  if (ok) return std::nullopt;
+  return fmt::format("the surface is not an immersion at vertex {}: {} crossing edges, {} regions", v, x, r);
+}
+
+// The construction of inflate_sheet, with the copy of every (hex, corner).
+struct Sheet_inflator {
+  const Sheet_cut& cut;
+  std::span<const std::int8_t> side;
+  Inflated_sheet out;
+  std::vector<std::vector<std::uint32_t>> region_of;   // per vertex, per star hex
+  std::vector<std::vector<Vertex_id>> copy_of_region;  // per vertex, per region
+  std::map<std::array<Vertex_id, 4>, Quad> faces;      // faces of new hexes, outward
+
+  Vertex_id copy(std::uint32_t hex, Vertex_id v) const {
+    const auto& s = cut.stars_[v];
+    const auto i = std::lower_bound(s.begin(), s.end(), hex) - s.begin();
+    return copy_of_region[v][region_of[v][static_cast<std::size_t>(i)]];
+  }
+
+  void add_faces(const Hex& g) {
+    for (const auto& f : ref::faces) {
+      const Quad q{g[f[0]], g[f[1]], g[f[2]], g[f[3]]};
+      faces[sorted_key(q)] = q;
+    }
+  }
+
+  // Turns g inside out if it disagrees with a new hex it shares a face with;
+  // false when it shares none.
+  bool orient(Hex& g) {
+    for (const auto& f : ref::faces) {
+      const Quad q{g[f[0]], g[f[1]], g[f[2]], g[f[3]]};
+      const auto it = faces.find(sorted_key(q));
+      if (it == faces.end()) continue;
+      if (same_cyclic_order(q, it->second)) g = inverted(g);
+      return true;
+    }
+    return false;
+  }
+
+  std::optional<std::string> run() {
+    const Hex_mesh& mesh = cut.mesh();
+    const std::size_t nv = mesh.vertex_count();
+    for (std::size_t e = 0; e < cut.edge_count(); ++e)
+      if (auto p = cut.edge_problem(e, side)) return p;
+    region_of.resize(nv);
+    copy_of_region.resize(nv);
+    out.original.resize(nv);
+    std::iota(out.original.begin(), out.original.end(), Vertex_id{0});
+    for (Vertex_id v = 0; v < nv; ++v) {
+      if (cut.stars_[v].empty()) continue;
+      if (auto p = cut.vertex_problem(v, side)) return p;
+      std::size_t r = 0;
+      region_of[v] = cut.regions(v, side, &r);
+      copy_of_region[v].resize(r);
+      copy_of_region[v][0] = v;
+      for (std::size_t k = 1; k < r; ++k) {
+        copy_of_region[v][k] = static_cast<Vertex_id>(out.original.size());
+        out.original.push_back(v);
+      }
+    }
+    out.vertex_count = out.original.size();
+    for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
+      Hex g{};
+      for (std::size_t k = 0; k < 8; ++k) g[k] = copy(static_cast<std::uint32_t>(h), mesh.hexes()[h][k]);
+      out.hexes.push_back(g);
+    }
+    // One hex per quad of Σ, from the side-0 hex's copies (bottom, listed
+    // outward from it, so pointing into the new hex) to the side-1 hex's.
+    for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
+      if (side[h] != 0) continue;
+      for (int f = 0; f < 6; ++f) {
+        const std::uint32_t nb = cut.neighbour(h, f);
+        if (nb == no_hex || side[nb] != 1) continue;
+        const Quad q = mesh.face(h, f);
+        Hex g{};
+        for (std::size_t k = 0; k < 4; ++k) {
+          g[k] = copy(static_cast<std::uint32_t>(h), q[k]);
+          g[k + 4] = copy(nb, q[k]);
+        }
+        out.hexes.push_back(g);
+        add_faces(g);
+        ++out.sheet_hexes;
+      }
+    }
+    // One hex per self-crossing edge: the four copies at each end.
+    std::map<Vertex_id, std::vector<std::size_t>> crossings_at;
+    for (std::size_t e = 0; e < cut.edge_count(); ++e) {
+      const auto& edge = cut.edges_[e];
+      if (!edge.closed || cut.changes(e, side) != 4) continue;
+      Hex g{};
+      for (std::size_t k = 0; k < 4; ++k) {
+        g[k] = copy(edge.ring[k], edge.a);
+        g[k + 4] = copy(edge.ring[k], edge.b);
+      }
+      Hex sorted = g;
+      std::sort(sorted.begin(), sorted.end());
+      if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        return fmt::format("the surface's self-intersection along edge ({},{}) does not split its ends in four", edge.a,
+                           edge.b);
+      if (!orient(g)) return fmt::format("no sheet hex next to the self-intersection along ({},{})", edge.a, edge.b);
+      out.hexes.push_back(g);
+      ++out.column_hexes;
+      crossings_at[edge.a].push_back(out.hexes.size() - 1);
+      crossings_at[edge.b].push_back(out.hexes.size() - 1);
+    }
+    for (const auto& [v, columns] : crossings_at) {
+      if (columns.size() == 6)
+        for (std::size_t c : columns) add_faces(out.hexes[c]);
+    }
+    // One hex per triple point: its eight regions are the corners of a cube
+    // whose edges join regions separated by one quad of Σ at the vertex.
+    for (const auto& [v, columns] : crossings_at) {
+      if (columns.size() != 6) continue;
+      if (auto p = add_triple_hex(v)) return p;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<std::string> add_triple_hex(Vertex_id v) {
+    const Hex_mesh& mesh = cut.mesh();
+    const auto& s = cut.stars_[v];
+    std::array<std::array<bool, 8>, 8> adj{};
+    for (std::size_t i = 0; i < s.size(); ++i)
+      for (int f = 0; f < 6; ++f) {
+        const auto& fc = ref::faces[static_cast<std::size_t>(f)];
+        const int k = corner_of_vertex(mesh.hexes()[s[i]], v);
+        if (std::find(fc.begin(), fc.end(), k) == fc.end()) continue;
+        const std::uint32_t nb = cut.neighbour(s[i], f);
+        if (nb == no_hex || side[nb] == side[s[i]]) continue;
+        const auto j = static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), nb) - s.begin());
+        adj[region_of[v][i]][region_of[v][j]] = adj[region_of[v][j]][region_of[v][i]] = true;
+      }
+    const auto neighbours = [&](std::size_t r) {
+      std::vector<std::size_t> n;
+      for (std::size_t t = 0; t < 8; ++t)
+        if (adj[r][t]) n.push_back(t);
+      return n;
+    };
+    const auto common = [&](std::size_t a, std::size_t b, std::size_t except) -> int {
+      for (std::size_t t = 0; t < 8; ++t)
+        if (t != except && adj[a][t] && adj[b][t]) return static_cast<int>(t);
+      return -1;
+    };
+    const auto problem = [&] { return fmt::format("the eight regions at the triple point {} are not a cube", v); };
+    for (std::size_t r = 0; r < 8; ++r)
+      if (neighbours(r).size() != 3) return problem();
+    const auto n0 = neighbours(0);
+    const int c2 = common(n0[0], n0[1], 0), c5 = common(n0[0], n0[2], 0), c7 = common(n0[1], n0[2], 0);
+    if (c2 < 0 || c5 < 0 || c7 < 0) return problem();
+    int c6 = -1;
+    for (std::size_t t = 0; t < 8; ++t)
+      if (adj[static_cast<std::size_t>(c2)][t] && adj[static_cast<std::size_t>(c5)][t] &&
+          adj[static_cast<std::size_t>(c7)][t])
+        c6 = static_cast<int>(t);
+    if (c6 < 0) return problem();
+    const std::array<std::size_t, 8> corner{0, n0[0], static_cast<std::size_t>(c2), n0[1], n0[2],
+                                            static_cast<std::size_t>(c5), static_cast<std::size_t>(c6),
+                                            static_cast<std::size_t>(c7)};
+    Hex g{};
+    for (std::size_t k = 0; k < 8; ++k) g[k] = copy_of_region[v][corner[k]];
+    if (!orient(g)) return problem();
+    out.hexes.push_back(g);
+    ++out.triple_hexes;
+    return std::nullopt;
+  }
+};
+
+Sheet_inflation inflate_sheet(const Sheet_cut& cut, std::span<const std::int8_t> side) {
+  Sheet_inflator inflator{cut, side, {}, {}, {}, {}};
+  Sheet_inflation result;
+  if (auto p = inflator.run()) result.problem = std::move(*p);
+  else result.sheet = std::move(inflator.out);
+  return result;
+}
+
+}  // namespace hexcomb

@@ -1,0 +1,126 @@
+// Sheet inflation: a two-sided cut of the hexes inflated into a new sheet,
+// with its self-intersection columns and triple points.  Grids give exact
+// answers: inflating the planes x = 1, y = 1, z = 1 of a grid adds a layer of
+// hexes in each, so the 2x2x2 grid cut by its three mid-planes (the parity of
+// the three coordinates, a surface with one triple point) becomes the 3x3x3
+// grid.
+#include <doctest/doctest.h>
+
+#include "hexcomb/strategy/cavity_canonical.hpp"
+#include "hexcomb/volume/certificate.hpp"
+#include "hexcomb/volume/hex_grid.hpp"
+#include "hexcomb/volume/sheet_inflation.hpp"
+#include "hexcomb/volume/sheets.hpp"
+
+#include <functional>
+
+using namespace hexcomb;
+
+namespace {
+
+// The side of each hex of an n x n x n grid as a function of its cell (i, j, k);
+// hex_grid numbers cells with i fastest.
+std::vector<std::int8_t> sides(std::size_t n, const std::function<int(std::size_t, std::size_t, std::size_t)>& f) {
+  std::vector<std::int8_t> s;
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t i = 0; i < n; ++i) s.push_back(static_cast<std::int8_t>(f(i, j, k)));
+  return s;
+}
+
+bool same_boundary(const Hex_mesh& a, const Hex_mesh& b) {
+  return canonical_form(a.boundary().quads, false).code == canonical_form(b.boundary().quads, false).code;
+}
+
+}  // namespace
+
+TEST_CASE("one mid-plane of the 2x2x2 grid inflates to the 2x2x3 grid: one sheet hex per quad of the plane") {
+  const Hex_mesh g = hex_grid(2, 2, 2);
+  const Sheet_cut cut(g);
+  const Sheet_inflation r = inflate_sheet(cut, sides(2, [](auto i, auto, auto) { return int(i); }));
+  REQUIRE(r.sheet);
+  CHECK(r.sheet->sheet_hexes == 4);
+  CHECK(r.sheet->column_hexes == 0);
+  CHECK(r.sheet->triple_hexes == 0);
+  CHECK(r.sheet->hexes.size() == 12);
+  const Hex_mesh m = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
+  CHECK(certify(m).valid());
+  CHECK(same_boundary(m, hex_grid(3, 2, 2)));
+  // The old hexes come first, on copies of their vertices.
+  for (std::size_t h = 0; h < g.hex_count(); ++h)
+    for (std::size_t k = 0; k < 8; ++k) CHECK(r.sheet->original[r.sheet->hexes[h][k]] == g.hexes()[h][k]);
+}
+
+TEST_CASE("two crossing mid-planes: the surface crosses itself along a column of two hexes, giving the 3x3x2 grid") {
+  const Hex_mesh g = hex_grid(2, 2, 2);
+  const Sheet_cut cut(g);
+  const Sheet_inflation r = inflate_sheet(cut, sides(2, [](auto i, auto j, auto) { return int(i ^ j); }));
+  REQUIRE(r.sheet);
+  CHECK(r.sheet->sheet_hexes == 8);
+  CHECK(r.sheet->column_hexes == 2);  // the two edges of the vertical line through the centre
+  CHECK(r.sheet->triple_hexes == 0);
+  const Hex_mesh m = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
+  CHECK(certify(m).valid());
+  CHECK(same_boundary(m, hex_grid(3, 3, 2)));
+  // Read back as sheets, the cut's surface is two disks (the middle layers
+  // in x and in y of the 3x3x2 grid) crossing along the column: a cut says where
+  // the surface runs, sheets() says how it splits into sheets.
+  const Sheet_analysis a = sheets(m);
+  CHECK(a.sheets.size() == 8);  // 3 + 3 + 2 layers of the 3x3x2 grid
+  for (const Sheet& s : a.sheets) {
+    CHECK(s.is_disk());
+    CHECK_FALSE(s.self_intersecting());
+  }
+}
+
+TEST_CASE("the three mid-planes of the 2x2x2 grid: 12 sheet hexes, 6 column hexes, 1 triple point, the 3x3x3 grid") {
+  const Hex_mesh g = hex_grid(2, 2, 2);
+  const Sheet_cut cut(g);
+  const Sheet_inflation r = inflate_sheet(cut, sides(2, [](auto i, auto j, auto k) { return int(i ^ j ^ k); }));
+  REQUIRE(r.sheet);
+  CHECK(r.sheet->sheet_hexes == 12);
+  CHECK(r.sheet->column_hexes == 6);
+  CHECK(r.sheet->triple_hexes == 1);
+  CHECK(r.sheet->hexes.size() == 27);
+  const Hex_mesh m = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
+  CHECK(certify(m).valid());
+  CHECK(same_boundary(m, hex_grid(3, 3, 3)));
+  // The centre vertex of the 2x2x2 grid is split into the 8 corners of the triple-point hex.
+  std::size_t centre_copies = 0;
+  for (Vertex_id v : r.sheet->original) centre_copies += v == 13;  // (1,1,1) in a 3x3x3 vertex lattice
+  CHECK(centre_copies == 8);
+}
+
+TEST_CASE("a self-intersection that ends inside the ball breaks the local rules and does not inflate") {
+  // The two mid-planes only in the bottom layer: the crossing line stops at
+  // the centre vertex, where one crossing edge arrives.
+  const Hex_mesh g = hex_grid(2, 2, 2);
+  const Sheet_cut cut(g);
+  const auto s = sides(2, [](auto i, auto j, auto k) { return k == 0 ? int(i ^ j) : 0; });
+  const Sheet_inflation r = inflate_sheet(cut, s);
+  CHECK_FALSE(r.sheet);
+  CHECK(r.problem.find("not an immersion at vertex 13") != std::string::npos);
+  CHECK(cut.vertex_problem(13, s));
+  // All hexes on one side: no surface, nothing added.
+  const Sheet_inflation none = inflate_sheet(cut, std::vector<std::int8_t>(8, 1));
+  REQUIRE(none.sheet);
+  CHECK(none.sheet->hexes.size() == 8);
+  CHECK(none.sheet->vertex_count == g.vertex_count());
+}
+
+TEST_CASE("rings around edges: cyclic inside, from boundary quad to boundary quad on the boundary") {
+  const Hex_mesh g = hex_grid(2, 2, 2);
+  const Sheet_cut cut(g);
+  std::size_t interior = 0, boundary = 0;
+  for (std::size_t e = 0; e < cut.edge_count(); ++e) {
+    if (cut.is_boundary_edge(e)) {
+      ++boundary;
+      CHECK(cut.ring(e).size() <= 2);
+    } else {
+      ++interior;
+      CHECK(cut.ring(e).size() == 4);
+    }
+  }
+  CHECK(interior == 6);
+  CHECK(boundary == 48);  // the 2x2x2 surface: 24 quads, 48 edges
+}
