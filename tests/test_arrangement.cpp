@@ -339,3 +339,32 @@ TEST_CASE("case (b): a sweep, self-intersecting and orientable, inserted for a c
 TEST_CASE("case (c): a Möbius band (Euler characteristic 0, one column) inserted for a chord of distinct type") {
   check_insertion(4, 4, 3, "001110100100110111000100010011110100001101010001", Surface_class::non_orientable);
 }
+
+TEST_CASE("a counterexample to orientable iff identical: a non-orientable sheet (Klein bottle less a disk) of identical type") {
+  // Found by sampling cuts of the 4x4x3 grid that pass the local rules:
+  // inflated, the cut is a certified mesh whose new sheet is bounded by one
+  // chord with two self-intersecting points of identical type, joined by one
+  // column, yet is non-orientable with Euler characteristic -1.  The paper's
+  // claim holds for the surfaces it builds (a disk with one curve, a Möbius
+  // band); what the type decides in general is the parity of the Euler
+  // characteristic plus the triple points.
+  const Hex_mesh grid = hex_grid(4, 4, 3);
+  std::vector<std::int8_t> side;
+  for (char c : std::string("101100010010100010111000001110001110111001101110")) side.push_back(static_cast<std::int8_t>(c - '0'));
+  const Sheet_cut cut(grid);
+  const Sheet_inflation inflated = inflate_sheet(cut, side);
+  REQUIRE(inflated.sheet);
+  const Hex_mesh m = Hex_mesh::from_hexes(inflated.sheet->hexes, inflated.sheet->vertex_count);
+  CHECK(m.hex_count() == 93);
+  CHECK(certify(m).valid());
+  const Sheet_claim_report report = check_sheet_claim(m);
+  REQUIRE(report.cases.size() == 1);
+  const Sheet_claim_case& c = report.cases.front();
+  CHECK(c.type == Point_type::identical);
+  CHECK_FALSE(c.orientable);
+  CHECK(c.euler_characteristic == -1);
+  CHECK(c.triple_points == 0);
+  CHECK_FALSE(c.agrees());
+  CHECK(c.parity_agrees());
+  CHECK(report.counterexamples() == 1);
+}

@@ -93,6 +93,10 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh) {
     c.boundary_quads[1] = at[1];
     c.type = point_type(points[0], points[1]);
     c.orientable = sheet.orientable;
+    c.euler_characteristic = sheet.euler_characteristic;
+    // Crossings with multiplicity minus hexes counts a hex crossed twice
+    // once and one crossed three times twice.
+    c.triple_points = sheet.quads - sheet.hexes.size() - sheet.self_intersection_hexes.size();
     report.cases.push_back(c);
   }
   return report;

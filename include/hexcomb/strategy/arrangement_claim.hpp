@@ -23,7 +23,18 @@ struct Sheet_claim_case {
   std::size_t boundary_quads[2] = {0, 0};  // the two self-intersecting points, as boundary quad indices
   Point_type type = Point_type::identical;
   bool orientable = true;
+  long euler_characteristic = 1;
+  std::size_t triple_points = 0;      // hexes the sheet crosses in three directions
   bool agrees() const { return orientable == (type == Point_type::identical); }
+  // The relation found to hold where the claim fails (notes/issue-7.md): the
+  // type decides the parity of the Euler characteristic plus the triple
+  // points, identical for odd.  For a disk with one self-intersection curve
+  // (odd) and a Möbius band (even), both without triple points, it is the
+  // paper's claim; a surface with more topology, such as a Klein bottle less
+  // a disk (Euler characteristic -1, non-orientable), can have identical type.
+  bool parity_agrees() const {
+    return (type == Point_type::identical) == ((euler_characteristic + static_cast<long>(triple_points)) % 2 != 0);
+  }
 };
 
 // A sheet bounded by one chord whose self-intersecting points (four or more)
