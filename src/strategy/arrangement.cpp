@@ -1,7 +1,7 @@
 #include "hexcomb/strategy/arrangement.hpp"
 
-#include "hexcomb/repair/pillow.hpp"
 #include "hexcomb/strategy/surface_insertion.hpp"
+#include "hexcomb/surface/chord_collapse.hpp"
 #include "hexcomb/surface/chords.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 #include "hexcomb/volume/sheets.hpp"
@@ -126,87 +126,6 @@ std::optional<Hex> cube_hex(const Quad_surface& s) {
   return h;
 }
 
-// The surface with chord c collapsed for any chord, simple or not: the rails
-// of its strip glued (every quad it crosses twice becomes a vertex).  `rep`
-// maps every vertex of s to the representative of its class; `kept` are the
-// quads off the strip, in order, and `quads` the same quads on
-// representatives; `side` two-colours them across the loop the strip left.
-struct Chord_collapse {
-  std::vector<Vertex_id> rep;
-  std::vector<std::size_t> kept;
-  std::vector<Quad> quads;
-  std::vector<std::int8_t> side;
-};
-
-std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords& chords, std::size_t c) {
-  const std::size_t n = s.quad_count();
-  std::vector<bool> strip(n, false);
-  std::vector<Vertex_id> parent(s.vertex_count());
-  std::iota(parent.begin(), parent.end(), Vertex_id{0});
-  const auto root = [&](Vertex_id x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (Dart d : chords.darts(c)) {
-    const std::size_t q = Quad_surface::quad_of(d);
-    const auto e = static_cast<std::size_t>(Quad_surface::side_of(d));
-    strip[q] = true;
-    const Quad& quad = s.quads()[q];
-    // The chord crosses the rungs (sides e and e+2): their ends are glued.
-    parent[root(quad[e])] = root(quad[(e + 1) % 4]);
-    parent[root(quad[(e + 3) % 4])] = root(quad[(e + 2) % 4]);
-  }
-  Chord_collapse out;
-  out.rep.resize(s.vertex_count());
-  for (Vertex_id v = 0; v < s.vertex_count(); ++v) out.rep[v] = root(v);
-  std::vector<std::size_t> index(n, n);
-  for (std::size_t q = 0; q < n; ++q) {
-    if (strip[q]) continue;
-    index[q] = out.kept.size();
-    out.kept.push_back(q);
-    Quad m = s.quads()[q];
-    for (Vertex_id& v : m) v = out.rep[v];
-    out.quads.push_back(m);
-  }
-  if (out.kept.empty()) return std::nullopt;
-  // Two kept quads glued by the collapse met a strip quad in s, each on its
-  // own side of the strip; kept quads adjacent in s are on the same side.
-  // The collapsed surface is built (and checked) by the caller; here the
-  // sides are propagated along its edges.
-  std::map<std::pair<Vertex_id, Vertex_id>, std::vector<std::pair<std::size_t, bool>>> at_edge;
-  for (std::size_t k = 0; k < out.kept.size(); ++k)
-    for (int side = 0; side < 4; ++side) {
-      const std::size_t q = out.kept[k];
-      const bool on_loop = strip[Quad_surface::quad_of(s.map().alpha(Quad_surface::dart(q, 2 * side), 2))];
-      Vertex_id a = out.quads[k][static_cast<std::size_t>(side)], b = out.quads[k][static_cast<std::size_t>((side + 1) % 4)];
-      if (a > b) std::swap(a, b);
-      at_edge[{a, b}].push_back({k, on_loop});
-    }
-  out.side.assign(out.kept.size(), -1);
-  std::vector<std::vector<std::pair<std::size_t, bool>>> links(out.kept.size());
-  for (const auto& [edge, uses] : at_edge) {
-    if (uses.size() != 2 || uses[0].second != uses[1].second) return std::nullopt;  // not a closed surface
-    links[uses[0].first].push_back({uses[1].first, uses[0].second});
-    links[uses[1].first].push_back({uses[0].first, uses[0].second});
-  }
-  for (std::size_t start = 0; start < out.kept.size(); ++start) {
-    if (out.side[start] != -1) continue;
-    out.side[start] = 0;
-    std::vector<std::size_t> queue{start};
-    for (std::size_t i = 0; i < queue.size(); ++i)
-      for (auto [other, flip] : links[queue[i]]) {
-        const auto want = static_cast<std::int8_t>(out.side[queue[i]] ^ static_cast<std::int8_t>(flip));
-        if (out.side[other] == -1) {
-          out.side[other] = want;
-          queue.push_back(other);
-        } else if (out.side[other] != want) {
-          return std::nullopt;
-        }
-      }
-  }
-  return out;
-}
-
 // The sheets crossing the hexes the cut insertion added, read along each
 // hex's vertical edge (the new sheet's direction in it), without repeats.
 std::vector<std::uint32_t> inserted_sheets(const Sheet_analysis& a, std::size_t first, std::size_t count) {
@@ -306,25 +225,13 @@ class Eliminator {
   // bounded by the loop: disk, sweep, Möbius), certified where s is hexable.
   std::optional<Level_mesh> insert_cut(const Quad_surface& s, const Chords& chords, std::size_t c,
                                        const Chord_collapse& col, const Quad_surface& smaller, const Level_mesh& inner) {
-    // A hex with boundary quads on both sides of the loop cannot be cut;
-    // a closed sheet around the inner mesh (a pillow of all of it, the
-    // paper's cylinder) gives the surface room to pass.
-    Hex_mesh inner_mesh = Hex_mesh::from_hexes(inner.hexes, inner.vertex_count);
-    std::optional<Inserted_surface> ins;
-    std::size_t pillows = 0;
-    for (;; ++pillows) {
-      ins = insert_surface(inner_mesh, smaller, col.side, s, options_.insertion);
-      if (ins || pillows == options_.cut_pillows) break;
-      std::vector<std::size_t> all(inner_mesh.hex_count());
-      std::iota(all.begin(), all.end(), std::size_t{0});
-      inner_mesh = pillow(inner_mesh, all);
-    }
+    const Hex_mesh inner_mesh = Hex_mesh::from_hexes(inner.hexes, inner.vertex_count);
+    const std::optional<Inserted_surface> ins = insert_surface(inner_mesh, smaller, col.side, s, options_.insertion);
     if (!ins) return std::nullopt;
     if (ins->hexes.size() > options_.max_hexes) throw Out_of_budget{fmt::format("more than {} hexes", options_.max_hexes)};
     Surface_insertion rec;
     rec.kind = Surface_insertion::Kind::cut;
     rec.quads = s.quad_count();
-    rec.inner_pillows = pillows;
     rec.chord_length = chords.length(c);
     rec.chord_self_intersections = chords.self_intersections(c).size();
     rec.layer_hexes = ins->sheet_hexes;

@@ -19,11 +19,15 @@ class Cut_search {
  public:
   Cut_search(const Hex_mesh& inner, const Quad_surface& target, const Surface_insertion_options& options)
       : cut_(inner), target_(target), options_(options), start_(std::chrono::steady_clock::now()),
-        target_form_(canonical_form(target.quads(), false)), hexable_(hexability_problems(target).empty()) {}
+        target_form_(canonical_form(target.quads(), false)), hexable_(hexability_problems(target).empty()) {
+    for (std::size_t b = 0; b < cut_.boundary_face_count(); ++b) boundary_.push_back(cut_.boundary_face(b));
+  }
 
-  // Fixes the side of every hex with a boundary quad; false on a conflict
-  // (a hex touching both sides of the loop cannot be cut).
-  bool fix_boundary(const Quad_surface& collapsed, std::span<const std::int8_t> quad_side) {
+  // Gives every boundary quad its side of the loop; false when a boundary
+  // quad of the mesh is not one of collapsed's.  Hexes stay free: where a
+  // hex's side differs from its boundary quad's, the surface runs along that
+  // quad.
+  bool set_boundary(const Quad_surface& collapsed, std::span<const std::int8_t> quad_side) {
     std::map<std::array<Vertex_id, 4>, std::int8_t> side_of_quad;
     for (std::size_t q = 0; q < collapsed.quad_count(); ++q) {
       Quad k = collapsed.quads()[q];
@@ -31,24 +35,21 @@ class Cut_search {
       side_of_quad[k] = quad_side[q];
     }
     const std::size_t n = cut_.mesh().hex_count();
-    fixed_.assign(n, -1);
-    for (std::size_t h = 0; h < n; ++h)
-      for (int f = 0; f < 6; ++f) {
-        if (cut_.neighbour(h, f) != no_hex) continue;
-        Quad k = cut_.mesh().face(h, f);
-        std::sort(k.begin(), k.end());
-        const auto it = side_of_quad.find(k);
-        if (it == side_of_quad.end()) return false;
-        if (fixed_[h] != -1 && fixed_[h] != it->second) return false;
-        fixed_[h] = it->second;
-      }
-    // Breadth first from the fixed hexes, so that the rules bite early.
+    side_.assign(n + cut_.boundary_face_count(), -1);
     std::vector<bool> queued(n, false);
-    for (std::size_t h = 0; h < n; ++h)
-      if (fixed_[h] != -1) {
-        order_.push_back(static_cast<std::uint32_t>(h));
+    for (std::size_t b = 0; b < cut_.boundary_face_count(); ++b) {
+      const auto [h, f] = cut_.boundary_face(b);
+      Quad k = cut_.mesh().face(h, f);
+      std::sort(k.begin(), k.end());
+      const auto it = side_of_quad.find(k);
+      if (it == side_of_quad.end()) return false;
+      side_[n + b] = it->second;
+      if (!queued[h]) {
         queued[h] = true;
+        order_.push_back(h);
       }
+    }
+    // Breadth first from the boundary, so that the rules bite early.
     for (std::size_t i = 0; order_.size() < n; ++i) {
       if (i == order_.size()) {
         const auto h = static_cast<std::uint32_t>(std::find(queued.begin(), queued.end(), false) - queued.begin());
@@ -68,7 +69,6 @@ class Cut_search {
 
   std::optional<Inserted_surface> run() {
     const Hex_mesh& m = cut_.mesh();
-    side_.assign(m.hex_count(), -1);
     edge_left_.resize(cut_.edge_count());
     vertex_left_.resize(m.vertex_count());
     for (std::size_t bound = 0; bound != unbounded && !exhausted();) {
@@ -97,22 +97,24 @@ class Cut_search {
     if ((++nodes_ & 255) == 0 && exhausted()) return false;
     if (nodes_ >= options_.max_nodes) return false;
     const std::uint32_t h = order_[i];
-    // Prefer the side most face neighbours already have: fewer quads cut.
-    int votes = 0;
-    for (int f = 0; f < 6; ++f) {
+    // Prefer the side most face neighbours (and boundary quads) already
+    // have: fewer quads cut.
+    const std::size_t n = cut_.mesh().hex_count();
+    const auto side_across = [&](int f) -> int {
       const std::uint32_t nb = cut_.neighbour(h, f);
-      if (nb != no_hex && side_[nb] != -1) votes += side_[nb] == 1 ? 1 : -1;
-    }
-    std::array<std::int8_t, 2> values{votes > 0 ? std::int8_t{1} : std::int8_t{0}, votes > 0 ? std::int8_t{0} : std::int8_t{1}};
-    const int choices = fixed_[h] == -1 ? 2 : 1;
-    if (fixed_[h] != -1) values[0] = fixed_[h];
-    for (int c = 0; c < choices; ++c) {
+      if (nb != no_hex) return side_[nb];
+      const auto b = std::lower_bound(boundary_.begin(), boundary_.end(), std::pair{h, f}) - boundary_.begin();
+      return side_[n + static_cast<std::size_t>(b)];
+    };
+    int votes = 0;
+    for (int f = 0; f < 6; ++f)
+      if (const int x = side_across(f); x != -1) votes += x == 1 ? 1 : -1;
+    const std::array<std::int8_t, 2> values{votes > 0 ? std::int8_t{1} : std::int8_t{0}, votes > 0 ? std::int8_t{0} : std::int8_t{1}};
+    for (int c = 0; c < 2; ++c) {
       side_[h] = values[static_cast<std::size_t>(c)];
       std::size_t added = 0;
-      for (int f = 0; f < 6; ++f) {
-        const std::uint32_t nb = cut_.neighbour(h, f);
-        if (nb != no_hex && side_[nb] != -1 && side_[nb] != side_[h]) ++added;
-      }
+      for (int f = 0; f < 6; ++f)
+        if (const int x = side_across(f); x != -1 && x != side_[h]) ++added;
       bool ok = true;
       for (std::uint32_t e : cut_.edges_of(h))
         if (--edge_left_[e] == 0 && ok) {
@@ -170,8 +172,8 @@ class Cut_search {
       Quad_soup expected;
       expected.vertex_count = out.vertex_count;
       expected.quads = target_.quads();
-      if (!certify(Hex_mesh::from_hexes(out.hexes, out.vertex_count), &expected, 1).valid()) return false;
-      out.certified = true;
+      out.certified = certify(Hex_mesh::from_hexes(out.hexes, out.vertex_count), &expected, 1).valid();
+      if (!out.certified && !options_.accept_invalid) return false;
     }
     found_ = std::move(out);
     return true;
@@ -183,7 +185,8 @@ class Cut_search {
   std::chrono::steady_clock::time_point start_;
   Canonical_form target_form_;
   bool hexable_;
-  std::vector<std::int8_t> fixed_, side_;
+  std::vector<std::int8_t> side_;  // hexes, then boundary quads
+  std::vector<std::pair<std::uint32_t, int>> boundary_;  // (hex, face) of each boundary quad, increasing
   std::vector<std::uint32_t> order_, edge_left_, vertex_left_;
   std::size_t bound_ = 0, next_bound_ = 0, nodes_ = 0, candidates_ = 0;
   std::optional<Inserted_surface> found_;
@@ -195,7 +198,7 @@ std::optional<Inserted_surface> insert_surface(const Hex_mesh& inner, const Quad
                                                std::span<const std::int8_t> side, const Quad_surface& target,
                                                const Surface_insertion_options& options) {
   Cut_search search(inner, target, options);
-  if (!search.fix_boundary(collapsed, side)) return std::nullopt;
+  if (!search.set_boundary(collapsed, side)) return std::nullopt;
   return search.run();
 }
 

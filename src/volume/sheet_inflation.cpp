@@ -1,6 +1,7 @@
 #include "hexcomb/volume/sheet_inflation.hpp"
 
 #include "hexcomb/volume/reference_hex.hpp"
+#include "hexcomb/volume/sheets.hpp"
 
 #include <fmt/format.h>
 
@@ -46,14 +47,23 @@ std::array<Vertex_id, 4> sorted_key(Quad q) {
 Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
   const std::size_t n = mesh.hex_count();
   neighbour_.assign(6 * n, no_hex);
+  face_index_.assign(6 * n, no_hex);
+  stars_.resize(mesh.vertex_count());
+  vertex_edges_.resize(mesh.vertex_count());
+  vertex_faces_.resize(mesh.vertex_count());
   for (std::size_t h = 0; h < n; ++h)
     for (int f = 0; f < 6; ++f) {
       const Dart d = Hex_mesh::dart(h, 8 * f);
       const Dart e = mesh.map().alpha(d, 3);
-      if (e != d) neighbour_[6 * h + static_cast<std::size_t>(f)] = static_cast<std::uint32_t>(Hex_mesh::hex_of(e));
+      if (e != d) {
+        neighbour_[6 * h + static_cast<std::size_t>(f)] = static_cast<std::uint32_t>(Hex_mesh::hex_of(e));
+        continue;
+      }
+      const auto b = static_cast<std::uint32_t>(boundary_faces_.size());
+      face_index_[6 * h + static_cast<std::size_t>(f)] = b;
+      boundary_faces_.push_back({static_cast<std::uint32_t>(h), f});
+      for (Vertex_id v : mesh.face(h, f)) vertex_faces_[v].push_back(b);
     }
-  stars_.resize(mesh.vertex_count());
-  vertex_edges_.resize(mesh.vertex_count());
   for (std::size_t h = 0; h < n; ++h)
     for (Vertex_id v : mesh.hexes()[h])
       if (stars_[v].empty() || stars_[v].back() != h) stars_[v].push_back(static_cast<std::uint32_t>(h));
@@ -76,39 +86,52 @@ Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
       e.a = a;
       e.b = b;
       // Walk out of hex h through one face of the edge until back at h or
-      // off the boundary; returns the hexes met after h.
-      const auto walk = [&](int exit_face) {
+      // off the boundary; returns the hexes met after h, and the boundary
+      // quad the walk stops at.
+      struct Walk {
         std::vector<std::uint32_t> path;
+        bool closed = false;
+        std::uint32_t end = no_hex;
+      };
+      const auto walk = [&](int exit_face) {
+        Walk w;
         std::size_t cur = h;
         int face = exit_face;
         for (std::size_t guard = 0; guard <= n; ++guard) {
           const std::uint32_t next = neighbour_[6 * cur + static_cast<std::size_t>(face)];
-          if (next == no_hex) return std::pair{path, false};
-          if (next == h) return std::pair{path, true};
+          if (next == no_hex) {
+            w.end = face_index_[6 * cur + static_cast<std::size_t>(face)];
+            return w;
+          }
+          if (next == h) {
+            w.closed = true;
+            return w;
+          }
           const Hex& nh = mesh.hexes()[next];
           const int ca = corner_of_vertex(nh, a), cb = corner_of_vertex(nh, b);
           const int nle = ca < 0 || cb < 0 ? -1 : ref::edge_between(ca, cb);
-          if (nle < 0) return std::pair{path, false};
+          if (nle < 0) return w;
           // Leave next through its other face at the edge (not the one shared with cur).
           const auto faces = ref::faces_of_edge(nle);
           const int entry = neighbour_[6 * next + static_cast<std::size_t>(faces[0])] == cur ? 0 : 1;
-          path.push_back(next);
+          w.path.push_back(next);
           cur = next;
           face = faces[static_cast<std::size_t>(1 - entry)];
         }
-        return std::pair{path, false};
+        return w;
       };
       const auto faces = ref::faces_of_edge(le);
-      auto [forward, closed] = walk(faces[1]);
-      if (closed) {
+      const Walk forward = walk(faces[1]);
+      if (forward.closed) {
         e.ring.push_back(static_cast<std::uint32_t>(h));
-        e.ring.insert(e.ring.end(), forward.begin(), forward.end());
+        e.ring.insert(e.ring.end(), forward.path.begin(), forward.path.end());
         e.closed = true;
       } else {
-        auto [backward, unused] = walk(faces[0]);
-        e.ring.assign(backward.rbegin(), backward.rend());
+        const Walk backward = walk(faces[0]);
+        e.ring.assign(backward.path.rbegin(), backward.path.rend());
         e.ring.push_back(static_cast<std::uint32_t>(h));
-        e.ring.insert(e.ring.end(), forward.begin(), forward.end());
+        e.ring.insert(e.ring.end(), forward.path.begin(), forward.path.end());
+        e.ends = {backward.end, forward.end};
       }
       vertex_edges_[a].push_back(it->second);
       vertex_edges_[b].push_back(it->second);
@@ -117,7 +140,12 @@ Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
   }
 }
 
-int Sheet_cut::changes(std::size_t e, std::span<const std::int8_t> side) const {
+std::int8_t Sheet_cut::face_side(std::size_t b, std::span<const std::int8_t> side) const {
+  const std::size_t n = mesh_->hex_count();
+  return side.size() > n ? side[n + b] : side[boundary_faces_[b].first];
+}
+
+int Sheet_cut::inner_changes(std::size_t e, std::span<const std::int8_t> side) const {
   const auto& r = edges_[e].ring;
   int c = 0;
   for (std::size_t i = 0; i + 1 < r.size(); ++i) c += side[r[i]] != side[r[i + 1]];
@@ -125,35 +153,66 @@ int Sheet_cut::changes(std::size_t e, std::span<const std::int8_t> side) const {
   return c;
 }
 
+int Sheet_cut::changes(std::size_t e, std::span<const std::int8_t> side) const {
+  const Edge& edge = edges_[e];
+  int c = inner_changes(e, side);
+  if (!edge.closed && edge.ends[0] != no_hex && edge.ends[1] != no_hex) {
+    c += face_side(edge.ends[0], side) != side[edge.ring.front()];
+    c += face_side(edge.ends[1], side) != side[edge.ring.back()];
+  }
+  return c;
+}
+
 std::optional<std::string> Sheet_cut::edge_problem(std::size_t e, std::span<const std::int8_t> side) const {
-  const int c = changes(e, side);
   const Edge& edge = edges_[e];
   if (!edge.closed) {
-    if (c > 1) return fmt::format("the surface touches the boundary along edge ({},{})", edge.a, edge.b);
+    if (edge.ends[0] == no_hex || edge.ends[1] == no_hex)
+      return fmt::format("the hexes around boundary edge ({},{}) do not close up", edge.a, edge.b);
+    if (inner_changes(e, side) > 1 || changes(e, side) > 2)
+      return fmt::format("the surface folds onto the boundary along edge ({},{})", edge.a, edge.b);
     return std::nullopt;
   }
+  const int c = changes(e, side);
   if (c == 0 || c == 2 || (c == 4 && edge.ring.size() == 4)) return std::nullopt;
   return fmt::format("{} parts of the surface meet at edge ({},{}) of degree {}", c, edge.a, edge.b, edge.ring.size());
 }
 
 std::vector<std::uint32_t> Sheet_cut::regions(Vertex_id v, std::span<const std::int8_t> side, std::size_t* count) const {
   const auto& s = stars_[v];
-  std::vector<std::uint32_t> parent(s.size());
+  const auto& bf = vertex_faces_[v];
+  std::vector<std::uint32_t> parent(s.size() + bf.size());
   std::iota(parent.begin(), parent.end(), 0u);
+  const auto join = [&](std::size_t i, std::size_t j) {
+    parent[find_root(parent, static_cast<std::uint32_t>(i))] = find_root(parent, static_cast<std::uint32_t>(j));
+  };
+  const auto face_node = [&](std::uint32_t b) {
+    return s.size() + static_cast<std::size_t>(std::lower_bound(bf.begin(), bf.end(), b) - bf.begin());
+  };
   for (std::size_t i = 0; i < s.size(); ++i) {
     const int k = corner_of_vertex(mesh_->hexes()[s[i]], v);
     for (int f = 0; f < 6; ++f) {
       const auto& fc = ref::faces[static_cast<std::size_t>(f)];
       if (std::find(fc.begin(), fc.end(), k) == fc.end()) continue;
       const std::uint32_t nb = neighbour_[6 * s[i] + static_cast<std::size_t>(f)];
-      if (nb == no_hex || side[nb] != side[s[i]]) continue;
-      const auto j = std::lower_bound(s.begin(), s.end(), nb) - s.begin();
-      parent[find_root(parent, static_cast<std::uint32_t>(i))] = find_root(parent, static_cast<std::uint32_t>(j));
+      if (nb == no_hex) {
+        // Through its boundary quad to the outside there.
+        const std::uint32_t b = face_index_[6 * s[i] + static_cast<std::size_t>(f)];
+        if (face_side(b, side) == side[s[i]]) join(i, face_node(b));
+        continue;
+      }
+      if (side[nb] != side[s[i]]) continue;
+      join(i, static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), nb) - s.begin()));
     }
   }
-  std::vector<std::uint32_t> label(s.size(), no_hex), out(s.size());
+  // Outside, boundary quads meet across the boundary edges at v.
+  for (std::uint32_t e : vertex_edges_[v]) {
+    const Edge& edge = edges_[e];
+    if (edge.closed || edge.ends[0] == no_hex || edge.ends[1] == no_hex) continue;
+    if (face_side(edge.ends[0], side) == face_side(edge.ends[1], side)) join(face_node(edge.ends[0]), face_node(edge.ends[1]));
+  }
+  std::vector<std::uint32_t> label(parent.size(), no_hex), out(parent.size());
   std::size_t next = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
+  for (std::size_t i = 0; i < parent.size(); ++i) {
     const std::uint32_t r = find_root(parent, static_cast<std::uint32_t>(i));
     if (label[r] == no_hex) label[r] = static_cast<std::uint32_t>(next++);
     out[i] = label[r];
@@ -195,6 +254,13 @@ struct Sheet_inflator {
     const auto& s = cut.stars_[v];
     const auto i = std::lower_bound(s.begin(), s.end(), hex) - s.begin();
     return copy_of_region[v][region_of[v][static_cast<std::size_t>(i)]];
+  }
+
+  // The copy of v outside boundary quad b.
+  Vertex_id outside_copy(std::uint32_t b, Vertex_id v) const {
+    const auto& bf = cut.vertex_faces_[v];
+    const auto i = cut.stars_[v].size() + static_cast<std::size_t>(std::lower_bound(bf.begin(), bf.end(), b) - bf.begin());
+    return copy_of_region[v][region_of[v][i]];
   }
 
   void add_faces(const Hex& g) {
@@ -261,6 +327,21 @@ struct Sheet_inflator {
         add_faces(g);
         ++out.sheet_hexes;
       }
+    }
+    // One hex over each boundary quad of Σ, from its hex's copies to the
+    // copies outside it.
+    for (std::uint32_t b = 0; b < cut.boundary_face_count(); ++b) {
+      const auto [h, f] = cut.boundary_face(b);
+      if (cut.face_side(b, side) == side[h]) continue;
+      const Quad q = mesh.face(h, f);
+      Hex g{};
+      for (std::size_t k = 0; k < 4; ++k) {
+        g[k] = copy(h, q[k]);
+        g[k + 4] = outside_copy(b, q[k]);
+      }
+      out.hexes.push_back(g);
+      add_faces(g);
+      ++out.sheet_hexes;
     }
     // One hex per self-crossing edge: the four copies at each end.
     std::map<Vertex_id, std::vector<std::size_t>> crossings_at;
@@ -351,6 +432,34 @@ Sheet_inflation inflate_sheet(const Sheet_cut& cut, std::span<const std::int8_t>
   if (auto p = inflator.run()) result.problem = std::move(*p);
   else result.sheet = std::move(inflator.out);
   return result;
+}
+
+std::optional<Collapsed_sheet> collapse_sheet(const Hex_mesh& mesh, std::size_t sheet) {
+  const Sheet_analysis analysis = sheets(mesh);
+  if (sheet >= analysis.sheets.size()) return std::nullopt;
+  std::vector<std::uint32_t> parent(mesh.vertex_count());
+  std::iota(parent.begin(), parent.end(), 0u);
+  const Gmap<3>& g = mesh.map();
+  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+    if (analysis.sheet_of_dart[d] != sheet) continue;
+    const std::uint32_t a = find_root(parent, mesh.vertex(d)), b = find_root(parent, mesh.vertex(g.alpha(d, 0)));
+    parent[std::max(a, b)] = std::min(a, b);  // the smallest id represents its class
+  }
+  Collapsed_sheet out;
+  out.vertex_count = mesh.vertex_count();
+  out.representative.resize(mesh.vertex_count());
+  for (Vertex_id v = 0; v < mesh.vertex_count(); ++v) out.representative[v] = find_root(parent, v);
+  const auto& gone = analysis.sheets[sheet].hexes;
+  for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
+    if (std::binary_search(gone.begin(), gone.end(), h)) continue;
+    Hex t = mesh.hexes()[h];
+    for (Vertex_id& v : t) v = out.representative[v];
+    Hex sorted = t;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return std::nullopt;
+    out.hexes.push_back(t);
+  }
+  return out;
 }
 
 }  // namespace hexcomb

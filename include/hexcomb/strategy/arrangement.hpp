@@ -14,12 +14,13 @@
 //     by the loop the collapse left, found by search and inflated.  It is a
 //     disk for a simple chord (case (a)), and for a self-intersecting chord
 //     it self-intersects along columns, orientable or not (cases (b), (c));
-//     sheets() reports which, right after the insertion.  When no cut fits,
-//     one closed sheet is put around the inner mesh first (a pillow);
-//   - for a simple chord, as a layer of hexes under the quads on one side of
-//     its loop, parallel to that side; when the mesh is then not valid (the
-//     paper's "convexity lost"), closed cylinders are inserted by pillowing
-//     (repair.hpp).
+//     sheets() reports which, right after the insertion.  The surface may
+//     run along boundary quads too, so a disk laid under one side of the
+//     loop is one of the cuts;
+//   - for a simple chord, as that layer of hexes under the quads on one side
+//     of its loop when no cut certifies: when the mesh is then not valid
+//     (the paper's "convexity lost"), closed cylinders are inserted by
+//     pillowing (repair.hpp).
 //
 // Limit.  Every intermediate state is a hex mesh of the collapsed surface,
 // so a surface is reached only if some order of collapses leaves closed
@@ -45,9 +46,8 @@ namespace hexcomb {
 struct Arrangement_options {
   double time_limit_seconds = 10.0;
   std::size_t max_hexes = 20000;
-  Repair_options recovery;  // for the cylinders inserted after a layer
+  Repair_options recovery;              // for the cylinders inserted after a layer
   Surface_insertion_options insertion;  // the search for a cut
-  std::size_t cut_pillows = 1;          // closed sheets put around the inner mesh when no cut fits
 };
 
 // One interior surface inserted, on the surface where it was inserted.  A
@@ -58,7 +58,6 @@ struct Surface_insertion {
   enum class Kind { cut, layer };
   Kind kind = Kind::layer;
   std::size_t quads = 0;                     // quads of the surface it was inserted into
-  std::size_t inner_pillows = 0;             // cut: closed sheets put around the inner mesh first
   std::size_t chord_length = 0;              // quads of the chord's strip, with multiplicity
   std::size_t chord_self_intersections = 0;  // quads the chord crosses twice
   std::size_t layer_hexes = 0;               // hexes along the surface (one per quad it cuts)

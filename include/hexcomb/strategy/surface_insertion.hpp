@@ -5,9 +5,10 @@
 // The setting is a chord collapse.  Collapsing chord c of surface S glues the
 // two rails of its strip (a quad the chord crosses twice becomes a vertex)
 // and leaves a smaller surface S' with a loop γ of edges, crossing itself at
-// those vertices.  Given a mesh M' of S', every surface in M' bounded by γ
-// is a two-sided cut of M''s hexes whose boundary hexes take the side of
-// their boundary quad (the quads of S' are two-coloured by γ).  Inflating
+// those vertices.  The quads of S' are two-coloured by γ.  Given a mesh M' of
+// S', every surface in M' bounded by γ is a two-sided cut of M''s hexes, the
+// boundary quads taking their colour as sides (where a hex's side differs
+// from its boundary quad's, the surface runs along that quad).  Inflating
 // such a cut gives a mesh bounded by S.  The surface may be a disk (the
 // paper's case (a)), self-intersect along columns (a sweep when orientable,
 // else it contains a Möbius band, cases (b) and (c)) and have triple
@@ -31,9 +32,12 @@
 namespace hexcomb {
 
 struct Surface_insertion_options {
-  std::size_t max_nodes = 200000;     // side choices tried, over all deepening rounds
-  std::size_t max_candidates = 500;   // complete cuts inflated and certified
+  std::size_t max_nodes = 5000000;    // side choices tried, over all deepening rounds
+  std::size_t max_candidates = 5000;  // complete cuts inflated and certified
   double time_limit_seconds = 2.0;
+  // Accept the first cut whose inflation is bounded by the target even when
+  // it is not valid (the paper's arrangement before convexity recovery).
+  bool accept_invalid = false;
 };
 
 struct Inserted_surface {
@@ -42,7 +46,7 @@ struct Inserted_surface {
   std::size_t sheet_hexes = 0;   // one per quad of the surface
   std::size_t column_hexes = 0;  // one per mesh edge along its self-intersection curves
   std::size_t triple_hexes = 0;  // one per triple point of the surface
-  bool certified = false;        // false only when the target bounds no valid mesh
+  bool certified = false;        // false only when the target bounds no valid mesh, or with accept_invalid
 };
 
 // inner: a mesh bounded by `collapsed`, in its vertex ids.  side: per quad of

@@ -22,17 +22,26 @@
 // strip, and each boundary vertex where Σ's border crosses itself becomes a
 // quad the chord crosses twice.
 //
+// The surface may also run along the boundary: a side for every boundary
+// quad (the outside of the mesh there) puts in Σ each boundary quad whose
+// side differs from its hex's, and inflation lays a hex over it, the old
+// quad's vertices going inside.  That is how a disk parallel to a region of
+// the boundary (a layer under it) is a cut too.  Without boundary sides every
+// boundary quad takes its hex's side.
+//
 // Local rules (checked by `Sheet_cut::edge_problem` and `vertex_problem`,
 // which a search can call on partial cuts): around an interior edge the
 // sides change 0 or 2 times, or 4 times at an edge of degree 4; around a
-// boundary edge at most once; a vertex has 0 or 2 or 6 crossing edges with
-// 1-2, 4 or 8 regions (at most 1 crossing edge, ending the border's
-// self-crossing, on the boundary).  A cut that passes them inflates to a
-// mesh whose validity the certificate still decides.
+// boundary edge at most once between its hexes and at most twice counting
+// the two boundary quads; a vertex has 0 or 2 or 6 crossing edges with 1-2,
+// 4 or 8 regions (on the boundary, at most 1 crossing edge, ending the
+// border's self-crossing, with 1-2 or 4 regions).  A cut that passes them
+// inflates to a mesh whose validity the certificate still decides.
 #pragma once
 
 #include "hexcomb/volume/hex_mesh.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -41,6 +50,8 @@
 
 namespace hexcomb {
 
+// Sides are given as one span: hex h at index h, then, optionally, boundary
+// quad b (in the order of boundary_face()) at index hex_count() + b.
 class Sheet_cut {
  public:
   // Never throws for a broken mesh; hexes without 8 distinct vertices make
@@ -59,8 +70,12 @@ class Sheet_cut {
   std::span<const std::uint32_t> star(Vertex_id v) const { return stars_[v]; }
   // The face neighbour of hex h across its face f, or -1 (max) on the boundary.
   std::uint32_t neighbour(std::size_t h, int f) const { return neighbour_[6 * h + static_cast<std::size_t>(f)]; }
+  // Boundary quads, as (hex, face of the hex), in increasing order.
+  std::size_t boundary_face_count() const { return boundary_faces_.size(); }
+  std::pair<std::uint32_t, int> boundary_face(std::size_t b) const { return boundary_faces_[b]; }
 
-  // Side changes around edge e (every hex of its ring must have a side).
+  // Side changes around edge e, the boundary quads at its ends included
+  // (every hex of its ring must have a side).
   int changes(std::size_t e, std::span<const std::int8_t> side) const;
   // Why the sides around edge e or vertex v break the local rules, or nothing.
   std::optional<std::string> edge_problem(std::size_t e, std::span<const std::int8_t> side) const;
@@ -71,8 +86,12 @@ class Sheet_cut {
     Vertex_id a = 0, b = 0;
     std::vector<std::uint32_t> ring;
     bool closed = false;
+    std::array<std::uint32_t, 2> ends{};  // boundary quads before ring.front() and after ring.back()
   };
-  // Regions of v's star: the region index of each star hex (same order as star(v)).
+  std::int8_t face_side(std::size_t b, std::span<const std::int8_t> side) const;
+  int inner_changes(std::size_t e, std::span<const std::int8_t> side) const;
+  // Regions around v: the region of each star hex (same order as star(v)),
+  // then of each boundary quad at v (same order as vertex_faces_[v]).
   std::vector<std::uint32_t> regions(Vertex_id v, std::span<const std::int8_t> side, std::size_t* count) const;
   std::size_t crossing_edges_at(Vertex_id v, std::span<const std::int8_t> side) const;
   bool on_boundary(Vertex_id v) const;
@@ -80,17 +99,20 @@ class Sheet_cut {
   friend struct Sheet_inflator;
   const Hex_mesh* mesh_;
   std::vector<std::uint32_t> neighbour_;
+  std::vector<std::pair<std::uint32_t, int>> boundary_faces_;
+  std::vector<std::uint32_t> face_index_;  // per (hex, face): its boundary quad, or -1
   std::vector<Edge> edges_;
   std::vector<std::uint32_t> hex_edges_;
   std::vector<std::vector<std::uint32_t>> stars_;
   std::vector<std::vector<std::uint32_t>> vertex_edges_;
+  std::vector<std::vector<std::uint32_t>> vertex_faces_;
 };
 
 struct Inflated_sheet {
   std::vector<Hex> hexes;            // the mesh's hexes on their copies (same order), then the new ones
   std::size_t vertex_count = 0;
   std::vector<Vertex_id> original;   // per vertex, the vertex of the mesh it is a copy of
-  std::size_t sheet_hexes = 0;       // one per quad of Σ
+  std::size_t sheet_hexes = 0;       // one per quad of Σ, interior quads first, then boundary quads
   std::size_t column_hexes = 0;      // one per edge where Σ crosses itself
   std::size_t triple_hexes = 0;      // one per triple point of Σ
 };
@@ -100,7 +122,20 @@ struct Sheet_inflation {
   std::string problem;  // why the cut does not inflate, when there is no sheet
 };
 
-// side: 0 or 1 per hex of cut.mesh().
+// side: 0 or 1 per hex of cut.mesh(), then optionally per boundary quad.
 Sheet_inflation inflate_sheet(const Sheet_cut& cut, std::span<const std::int8_t> side);
+
+// The inverse: sheet `sheet` of sheets(mesh) collapsed, every edge crossing
+// it contracted.  Its hexes go (a hex crossed once becomes a quad, twice an
+// edge, three times a vertex); the others stay, on the smallest id of each
+// contracted class (the other ids are left unused).  Nothing when a hex that
+// stays would lose one of its 8 distinct vertices.  On the boundary the
+// sheet's chords collapse as in the arrangement strategy.
+struct Collapsed_sheet {
+  std::vector<Hex> hexes;
+  std::size_t vertex_count = 0;
+  std::vector<Vertex_id> representative;  // per vertex of the mesh
+};
+std::optional<Collapsed_sheet> collapse_sheet(const Hex_mesh& mesh, std::size_t sheet);
 
 }  // namespace hexcomb

@@ -1,0 +1,29 @@
+// Collapsing a chord of a quad surface: the two rails of its strip glued, so
+// that the quads on its two sides meet along one loop of edges (a quad the
+// chord crosses twice becomes a vertex, where the loop crosses itself).  It
+// is what taking the chord's interior surface out of a mesh does to the
+// boundary (collapse_sheet in sheet_inflation.hpp, which contracts the same
+// classes of vertices on the boundary and represents them by the same ids).
+#pragma once
+
+#include "hexcomb/surface/chords.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace hexcomb {
+
+struct Chord_collapse {
+  std::vector<Vertex_id> rep;       // per vertex: the smallest id of its glued class
+  std::vector<std::size_t> kept;    // the quads off the strip, in order
+  std::vector<Quad> quads;          // the same quads on representatives
+  std::vector<std::int8_t> side;    // per kept quad: its side of the loop (a two-colouring)
+};
+
+// Nothing when no quad is left, or when the glued quads do not close up
+// into a surface whose sides alternate across the loop.  The result may still
+// fail the rules of a closed surface (Quad_surface::from_soup decides).
+std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords& chords, std::size_t c);
+
+}  // namespace hexcomb
