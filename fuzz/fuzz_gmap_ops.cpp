@@ -4,13 +4,19 @@
 // counts, orientability and the dual consistent.  Then pillowing of a random
 // shrink set in a small hex grid: when pillow_problem() finds none, the
 // result has one more hex per dS quad, the same boundary, a valid 3-G-map and
-// passes the certificate.
+// passes the certificate.  Then sheet inflation of a random cut of a hex
+// grid (the parity of membership in a few random boxes, which may reach past
+// the grid so that the surface runs along boundary quads): when the cut
+// passes the local rules and inflates, the result has the old hexes on copies
+// of their vertices plus one hex per quad of the surface, per crossing edge
+// and per triple point, and passes the certificate.
 #include "fuzz_support.hpp"
 
 #include "hexcomb/kernel/gmap.hpp"
 #include "hexcomb/repair/pillow.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
+#include "hexcomb/volume/sheet_inflation.hpp"
 
 #include <fuzzer/FuzzedDataProvider.h>
 
@@ -136,14 +142,66 @@ void run_pillow(FuzzedDataProvider& in) {
   }
 }
 
+void run_inflation(FuzzedDataProvider& in) {
+  const std::array<long, 3> n{in.ConsumeIntegralInRange<long>(1, 4), in.ConsumeIntegralInRange<long>(1, 4),
+                              in.ConsumeIntegralInRange<long>(1, 3)};
+  const Hex_mesh mesh = hex_grid(static_cast<std::size_t>(n[0]), static_cast<std::size_t>(n[1]), static_cast<std::size_t>(n[2]));
+  // Boxes [lo, hi) in cell coordinates, from -1 (outside) to n + 1.
+  std::vector<std::array<long, 6>> boxes(in.ConsumeIntegralInRange<std::size_t>(1, 4));
+  for (auto& b : boxes)
+    for (std::size_t a = 0; a < 3; ++a) {
+      long lo = in.ConsumeIntegralInRange<long>(-1, n[a]), hi = in.ConsumeIntegralInRange<long>(-1, n[a] + 1);
+      if (hi < lo) std::swap(lo, hi);
+      b[2 * a] = lo;
+      b[2 * a + 1] = hi;
+    }
+  const auto parity = [&](std::array<long, 3> c) {
+    int p = 0;
+    for (const auto& b : boxes)
+      p ^= b[0] <= c[0] && c[0] < b[1] && b[2] <= c[1] && c[1] < b[3] && b[4] <= c[2] && c[2] < b[5];
+    return static_cast<std::int8_t>(p);
+  };
+  // hex_grid numbers cells with x fastest; a hex's cell is its corner 0.
+  const auto cell = [&](std::size_t h) {
+    return std::array<long, 3>{static_cast<long>(h) % n[0], static_cast<long>(h) / n[0] % n[1], static_cast<long>(h) / (n[0] * n[1])};
+  };
+  const Sheet_cut cut(mesh);
+  std::vector<std::int8_t> side;
+  for (std::size_t h = 0; h < mesh.hex_count(); ++h) side.push_back(parity(cell(h)));
+  if (in.ConsumeBool()) {
+    // The outside of each boundary quad: the cell across it.
+    for (std::size_t b = 0; b < cut.boundary_face_count(); ++b) {
+      const auto [h, f] = cut.boundary_face(b);
+      std::array<long, 3> c = cell(h);
+      static constexpr std::array<std::array<long, 3>, 6> step{{{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}}};
+      for (std::size_t a = 0; a < 3; ++a) c[a] += step[static_cast<std::size_t>(f)][a];
+      side.push_back(parity(c));
+    }
+  }
+  const Sheet_inflation r = inflate_sheet(cut, side);
+  if (!r.sheet) {
+    fuzz::require(!r.problem.empty(), "a cut that does not inflate gives no reason");
+    return;
+  }
+  const Inflated_sheet& s = *r.sheet;
+  fuzz::require(s.hexes.size() == mesh.hex_count() + s.sheet_hexes + s.column_hexes + s.triple_hexes,
+                "inflation added hexes it does not count");
+  for (std::size_t h = 0; h < mesh.hex_count(); ++h)
+    for (std::size_t k = 0; k < 8; ++k)
+      fuzz::require(s.original[s.hexes[h][k]] == mesh.hexes()[h][k], "an old hex is not on copies of its vertices");
+  const Certificate c = certify(Hex_mesh::from_hexes(s.hexes, s.vertex_count));
+  if (!c.valid()) fuzz::fail("inflating a locally valid cut of a grid gave an invalid mesh: " + c.violations.front().detail);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  switch (in.ConsumeIntegralInRange<int>(0, 2)) {
+  switch (in.ConsumeIntegralInRange<int>(0, 3)) {
     case 0: run_gmap<2>(in); break;
     case 1: run_gmap<3>(in); break;
-    default: run_pillow(in); break;
+    case 2: run_pillow(in); break;
+    default: run_inflation(in); break;
   }
   return 0;
 }
