@@ -69,6 +69,25 @@ int run(Mesh_cli_options o) {
     } else if (o.options.place_vertices) {
       j["placement"] = {{"skipped", fmt::format("more than {} hexes (--max-placement-hexes)", o.options.max_placement_hexes)}};
     }
+    if (r.strategy == "arrangement") {
+      // The interior surfaces as inserted, innermost first (arrangement.hpp).
+      nlohmann::json surfaces = nlohmann::json::array();
+      for (const Surface_insertion& i : r.insertions)
+        surfaces.push_back({{"kind", i.kind == Surface_insertion::Kind::cut ? "cut" : "layer"},
+                            {"into_quads", i.quads},
+                            {"chord_length", i.chord_length},
+                            {"chord_self_intersections", i.chord_self_intersections},
+                            {"sheet_hexes", i.layer_hexes},
+                            {"column_hexes", i.column_hexes},
+                            {"triple_hexes", i.triple_hexes},
+                            {"orientable", i.orientable},
+                            {"euler_characteristic", i.euler_characteristic},
+                            {"self_intersection_columns", i.self_intersection_columns},
+                            {"closed_sheets", i.closed_sheets},
+                            {"recovery_pillows", i.recovery_pillows},
+                            {"recovery_hexes", i.recovery_hexes}});
+      j["surfaces"] = std::move(surfaces);
+    }
     j["quality"] = quality_json(r.mesh, sheet_analysis);
     std::cout << j.dump(2) << '\n';
   } else {

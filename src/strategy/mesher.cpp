@@ -39,6 +39,7 @@ struct Hexes {
   std::vector<Hex> hexes;
   std::size_t vertex_count = 0;
   std::uint64_t nodes_explored = 0;
+  std::vector<Surface_insertion> insertions;
 };
 
 // Certifies hexes against the input surface; never lets an invalid mesh out.
@@ -60,7 +61,8 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
                                       surface.name(), strategy, cert.violation_count,
                                       cert.violations.empty() ? "" : to_string(cert.violations.front().rule), first));
   }
-  Mesh_result r{std::move(mesh), std::move(cert), strategy, h.vertex_count - surface.vertex_count(), h.nodes_explored, 0, {}};
+  Mesh_result r{std::move(mesh), std::move(cert), strategy, h.vertex_count - surface.vertex_count(), h.nodes_explored, 0, {},
+                std::move(h.insertions)};
   if (options.place_vertices) {
     if (surface.has_points()) {
       // Interior vertices start at the centroid of the boundary; they stay
@@ -84,7 +86,7 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
 // The search, or Mesh_failure(5) with how far it got.
 Hexes run_search(const Quad_surface& surface, const Search_options& options) {
   Search_result s = search_hexes(surface, options);
-  if (s.status == Search_result::Status::solved) return {std::move(s.hexes), s.vertex_count, s.nodes_explored};
+  if (s.status == Search_result::Status::solved) return {std::move(s.hexes), s.vertex_count, s.nodes_explored, {}};
   throw Mesh_failure(5, fmt::format("{}: search stopped by the {}: every budget up to {} {} exhausted, {} nodes in {:.1f} s",
                                     surface.name(), s.limit_reason, s.best_depth_reached,
                                     options.fewest_hexes ? "hexes" : "hexes placed before a database match",
@@ -94,13 +96,13 @@ Hexes run_search(const Quad_surface& surface, const Search_options& options) {
 // The arrangement strategy, or Mesh_failure(5) with why it did not mesh.
 Hexes run_arrangement(const Quad_surface& surface, const Arrangement_options& options) {
   Arrangement_result a = arrange_surfaces(surface, options);
-  if (a.ok()) return {std::move(a.hexes), a.vertex_count, 0};
+  if (a.ok()) return {std::move(a.hexes), a.vertex_count, 0, std::move(a.insertions)};
   throw Mesh_failure(5, fmt::format("{}: the arrangement strategy did not mesh it: {}", surface.name(), a.reason));
 }
 
 Hexes run_construct(const Quad_surface& surface, construct::Templates templates) {
   construct::Construction c = construct::construct_hexes(surface, templates);
-  return {std::move(c.hexes), c.vertex_count, 0};
+  return {std::move(c.hexes), c.vertex_count, 0, {}};
 }
 
 // The linear construction, which meshes every even 3-connected sphere with

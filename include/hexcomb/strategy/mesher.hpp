@@ -57,6 +57,7 @@ struct Mesh_result {
   std::uint64_t nodes_explored = 0;  // search only
   double seconds = 0;
   std::optional<geometry::Placement_report> placement;  // when vertices were placed
+  std::vector<Surface_insertion> insertions;  // arrangement only: the surfaces inserted, innermost first
 };
 
 // Why no certified mesh was produced.  status follows the CLI exit codes:
