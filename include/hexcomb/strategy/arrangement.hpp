@@ -8,8 +8,8 @@
 // the cube is left (three disks meeting in one triple point), backtracking
 // over the chord at each level, then puts the surfaces back in reverse order.
 //
-// Insertion.  A surface is put back in one of two ways, and the smaller
-// certified result is kept:
+// Insertion.  A surface is put back in one of two ways, and the one with
+// fewer hexes is kept (certified wherever the surface bounds a valid mesh):
 //   - as a cut of the inner mesh (surface_insertion.hpp): any surface bounded
 //     by the loop the collapse left, found by search and inflated.  It is a
 //     disk for a simple chord (case (a)), and for a self-intersecting chord
@@ -17,10 +17,11 @@
 //     sheets() reports which, right after the insertion.  The surface may
 //     run along boundary quads too, so a disk laid under one side of the
 //     loop is one of the cuts;
-//   - for a simple chord, as that layer of hexes under the quads on one side
-//     of its loop when no cut certifies: when the mesh is then not valid
-//     (the paper's "convexity lost"), closed cylinders are inserted by
-//     pillowing (repair.hpp).
+//   - for a simple chord, also as that layer of hexes under the quads on
+//     either side of its loop, built directly: when the mesh is then not
+//     valid (the paper's "convexity lost"), closed cylinders are inserted by
+//     pillowing (repair.hpp).  This still meshes where the cut search runs
+//     out of budget.
 //
 // Limit.  Every intermediate state is a hex mesh of the collapsed surface,
 // so a surface is reached only if some order of collapses leaves closed
