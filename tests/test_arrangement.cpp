@@ -75,27 +75,6 @@ TEST_CASE("Schneiders' pyramid: no order of surface insertions reaches it from t
   CHECK(r.reason == "no chord of a 8-quad surface collapses to a smaller closed surface (1 chords, 1 of them self-intersecting)");
 }
 
-TEST_CASE("surfaces inserted as cuts: certified, and the smaller of cut and layer is kept") {
-  // q3c F14 #58: a disk inserted as a layer, then one found as a cut of the
-  // 2-hex mesh (one sheet hex); both are 1 hex, the cut is tried first.
-  const auto soups = io::read_surfaces(test::corpus("quadrangulations/q3c_F14.txt"));
-  const Quad_surface s = Quad_surface::from_soup(soups.at(57));
-  const Arrangement_result r = arrange_surfaces(s);
-  REQUIRE(r.ok());
-  CHECK(certified_on(s, r));
-  CHECK(r.hexes.size() == 3);
-  REQUIRE(r.insertions.size() == 2);
-  CHECK(r.insertions[1].kind == Surface_insertion::Kind::cut);
-  CHECK(r.insertions[1].layer_hexes == 1);
-  CHECK(r.insertions[1].orientable);
-  CHECK(r.insertions[1].euler_characteristic == 1);  // a disk
-  // On grids the layers are smaller than cuts (which need a closed sheet
-  // around the inner mesh first), so the grids stay exact.
-  const Arrangement_result g = arrange_surfaces(named("cube_3x3x3"));
-  REQUIRE(g.ok());
-  CHECK(g.hexes.size() == 27);
-}
-
 TEST_CASE("mesh_surface with the arrangement strategy returns only certified meshes") {
   Mesh_options o;
   o.strategy = Strategy::arrangement;
@@ -330,8 +309,8 @@ void check_insertion(std::size_t nx, std::size_t ny, std::size_t nz, const std::
 
 }  // namespace
 
-// The two cuts below were found by enumerating the cuts of small grids that
-// pass the local rules and reading their sheets.
+// The cuts below were found by enumerating or sampling the cuts of small
+// grids that pass the local rules and reading their sheets.
 TEST_CASE("case (b): a sweep, self-intersecting and orientable, inserted for a chord of identical type") {
   check_insertion(3, 3, 2, "011101111110000000", Surface_class::orientable_sweep);
 }
@@ -367,4 +346,38 @@ TEST_CASE("a counterexample to orientable iff identical: a non-orientable sheet 
   CHECK_FALSE(c.agrees());
   CHECK(c.parity_agrees());
   CHECK(report.counterexamples() == 1);
+}
+
+TEST_CASE("the arrangement strategy inserts a self-intersecting chord's surface as a cut (a sweep)") {
+  // The 36-hex target of case (b): after 3 disks (layers) the strategy
+  // collapses the self-intersecting 24-chord, meshes what is left, and puts
+  // its surface back as a cut with a self-intersection column.
+  const Hex_mesh grid = hex_grid(3, 3, 2);
+  std::vector<std::int8_t> side;
+  for (char c : std::string("011101111110000000")) side.push_back(static_cast<std::int8_t>(c - '0'));
+  const Sheet_cut cut(grid);
+  const Sheet_inflation inflated = inflate_sheet(cut, side);
+  REQUIRE(inflated.sheet);
+  const Boundary_first target = boundary_first(Hex_mesh::from_hexes(inflated.sheet->hexes, inflated.sheet->vertex_count));
+  const Quad_surface& s = *target.boundary;
+  const Arrangement_result r = arrange_surfaces(s);
+  REQUIRE(r.ok());
+  CHECK(certified_on(s, r));
+  CHECK(r.hexes.size() == 36);
+  std::size_t swept = 0;
+  for (const Surface_insertion& i : r.insertions) {
+    if (i.chord_self_intersections == 0) continue;
+    ++swept;
+    CHECK(i.kind == Surface_insertion::Kind::cut);
+    CHECK(i.chord_self_intersections == 2);
+    CHECK(i.column_hexes >= 1);
+    CHECK(i.orientable);
+    CHECK(i.self_intersection_columns == 1);
+  }
+  CHECK(swept == 1);
+  // Grids stay exact: each slice is a layer under the thin side of its chord.
+  const Arrangement_result g = arrange_surfaces(named("cube_3x3x3"));
+  REQUIRE(g.ok());
+  CHECK(g.hexes.size() == 27);
+  for (const Surface_insertion& i : g.insertions) CHECK(i.kind == Surface_insertion::Kind::layer);
 }

@@ -148,14 +148,28 @@ class Eliminator {
     if (auto h = cube_hex(s)) return Level_mesh{{*h}, 8, {}};
 
     const Chords chords(s);
-    // Simple chords first, long ones first among each kind: fewer surfaces
-    // to insert, and disks before self-intersecting surfaces.
     std::vector<std::size_t> order(chords.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::vector<std::size_t> crossings(chords.size());
-    for (std::size_t c = 0; c < chords.size(); ++c) crossings[c] = chords.self_intersections(c).size();
+    // The layers of a simple chord's disk, and the fewest quads on either
+    // side: a chord with a thin side bounds a disk parallel to the boundary
+    // there (a grid's outer slices), whose layer is valid as laid.
+    std::vector<std::vector<Collapse>> layers(chords.size());
+    std::vector<std::size_t> thinnest(chords.size(), s.quad_count());
+    for (std::size_t c = 0; c < chords.size(); ++c) {
+      crossings[c] = chords.self_intersections(c).size();
+      if (crossings[c] != 0) continue;
+      for (bool keep_left : {true, false})
+        if (std::optional<Collapse> side = collapse(s, chords, c, keep_left)) {
+          thinnest[c] = std::min(thinnest[c], side->layer.size());
+          layers[c].push_back(std::move(*side));
+        }
+    }
+    // Simple chords first, thin sides first among them, then long ones:
+    // fewer surfaces to insert, and disks before self-intersecting surfaces.
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       if ((crossings[a] == 0) != (crossings[b] == 0)) return crossings[a] == 0;
+      if (thinnest[a] != thinnest[b]) return thinnest[a] < thinnest[b];
       return chords.length(a) > chords.length(b);
     });
     bool any_collapse = false;
@@ -191,19 +205,21 @@ class Eliminator {
       any_collapse = true;
       std::optional<Level_mesh> inner = mesh(*smaller);
       if (!inner) continue;
-      // The cut and, for a simple chord, the layers under either side: the
-      // smallest mesh wins.
-      std::optional<Level_mesh> best = insert_cut(s, chords, c, *col, *smaller, *inner);
-      if (crossings[c] == 0)
-        for (bool keep_left : {true, false}) {
-          const std::optional<Collapse> side = collapse(s, chords, c, keep_left);
-          if (!side) continue;
-          // The inner mesh's boundary ids on this collapse's kept vertices.
-          std::vector<Vertex_id> kept_id(large_id.size());
-          for (std::size_t v = 0; v < large_id.size(); ++v) kept_id[v] = side->merge[large_id[v]];
-          std::optional<Level_mesh> m = insert_layer(s, chords.length(c), *side, kept_id, *inner);
-          if (m && (!best || m->hexes.size() < best->hexes.size())) best = std::move(m);
-        }
+      // A simple chord's disk is first laid under either side of its loop,
+      // which is fast; a layer valid as laid (no recovery) is kept.  The cut
+      // search runs for self-intersecting chords and where the layers needed
+      // recovery or failed; the smaller mesh wins.
+      std::optional<Level_mesh> best;
+      for (const Collapse& side : layers[c]) {
+        // The inner mesh's boundary ids on this collapse's kept vertices.
+        std::vector<Vertex_id> kept_id(large_id.size());
+        for (std::size_t v = 0; v < large_id.size(); ++v) kept_id[v] = side.merge[large_id[v]];
+        std::optional<Level_mesh> m = insert_layer(s, chords.length(c), side, kept_id, *inner);
+        if (m && (!best || m->hexes.size() < best->hexes.size())) best = std::move(m);
+      }
+      if (!best || best->insertions.back().recovery_pillows > 0)
+        if (std::optional<Level_mesh> m = insert_cut(s, chords, c, *col, *smaller, *inner))
+          if (!best || m->hexes.size() < best->hexes.size()) best = std::move(m);
       if (best) return best;
     }
     if (!any_collapse)

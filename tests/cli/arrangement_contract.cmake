@@ -7,8 +7,10 @@ file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 expect(0 "8 hexes" mesh ${N}/cube_2x2x2.txt --strategy arrangement --no-geometry -o ${WORK}/grid.vtk)
 expect(0 "by arrangement, certified" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry -o ${WORK}/grid3.vtk)
-# --json lists the surfaces as inserted: the grid's six layers, each a cut.
-expect(0 "\"kind\": \"cut\"" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry --json -o ${WORK}/grid3j.vtk)
+# --json lists the surfaces as inserted: the grid's six slices are layers; the
+# sweep input has one surface inserted as a cut through its self-crossing chord.
+expect(0 "\"kind\": \"layer\"" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry --json -o ${WORK}/grid3j.vtk)
+expect(0 "\"chord_self_intersections\": 2" mesh ${CORPUS}/arrangement/sweep_3x3x2.txt --strategy arrangement --no-geometry --json -o ${WORK}/sweep.vtk)
 expect(5 "no chord of a 8-quad surface collapses" mesh ${N}/schneiders_pyramid.txt --strategy arrangement -o ${WORK}/pyramid.vtk)
 if(EXISTS ${WORK}/pyramid.vtk)
   message(FATAL_ERROR "a failed arrangement wrote its output")
