@@ -1,5 +1,6 @@
 #include "hexcomb/strategy/arrangement.hpp"
 
+#include "hexcomb/strategy/cavity_canonical.hpp"
 #include "hexcomb/strategy/surface_insertion.hpp"
 #include "hexcomb/surface/chord_collapse.hpp"
 #include "hexcomb/surface/chords.hpp"
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <unordered_set>
 #include <numeric>
 #include <optional>
 
@@ -146,7 +148,19 @@ class Eliminator {
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > options_.time_limit_seconds)
       throw Out_of_budget{fmt::format("time limit of {} s reached", options_.time_limit_seconds)};
     if (auto h = cube_hex(s)) return Level_mesh{{*h}, 8, {}};
+    // Collapse orders commute, so the same smaller surface is reached many
+    // times; one that failed once fails again.
+    const std::u16string code = canonical_form(s.quads(), false).code;
+    if (failed_.contains(code)) return std::nullopt;
+    std::optional<Level_mesh> m = mesh_uncached(s);
+    if (!m) failed_.insert(code);
+    return m;
+  }
 
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::optional<Level_mesh> mesh_uncached(const Quad_surface& s) {
     const Chords chords(s);
     std::vector<std::size_t> order(chords.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -230,9 +244,6 @@ class Eliminator {
     return std::nullopt;
   }
 
-  const std::string& reason() const { return reason_; }
-
- private:
   void note(std::string r) {
     if (reason_.empty()) reason_ = std::move(r);
   }
@@ -340,6 +351,7 @@ class Eliminator {
   const Arrangement_options& options_;
   std::chrono::steady_clock::time_point start_;
   std::string reason_;
+  std::unordered_set<std::u16string> failed_;  // canonical codes of surfaces that did not mesh
 };
 
 }  // namespace

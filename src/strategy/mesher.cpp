@@ -143,7 +143,9 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
       }
       if (surface.quad_count() <= options.automatic_arrangement_max_quads) {
         try {
-          return certified(surface, run_arrangement(surface, options.arrangement), "arrangement", options, start);
+          Arrangement_options a = options.arrangement;
+          a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
+          return certified(surface, run_arrangement(surface, a), "arrangement", options, start);
         } catch (const Mesh_failure& f) {
           if (f.status() != 5) throw;
         }

@@ -34,6 +34,10 @@ struct Mesh_options {
   // is left by the linear construction, which always succeeds.
   std::size_t automatic_search_max_quads = 20;
   std::size_t automatic_arrangement_max_quads = 1000;
+  // automatic: the arrangement's time there (its backtracking over collapse
+  // orders branches on every chord, and on large inputs it rarely succeeds,
+  // so auto does not wait arrangement.time_limit_seconds for it).
+  double automatic_arrangement_seconds = 2.0;
   // The construction first tries its bare templates (64 hexes per quad) on
   // inputs of at most this many quads and keeps that mesh if it certifies;
   // otherwise, and on larger inputs, it uses the pillowed ones (80 per quad).
