@@ -9,9 +9,11 @@
 #include "hexcomb/strategy/cavity_canonical.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
+#include "hexcomb/volume/reference_hex.hpp"
 #include "hexcomb/volume/sheet_inflation.hpp"
 #include "hexcomb/volume/sheets.hpp"
 
+#include <algorithm>
 #include <functional>
 
 using namespace hexcomb;
@@ -123,4 +125,35 @@ TEST_CASE("rings around edges: cyclic inside, from boundary quad to boundary qua
   }
   CHECK(interior == 6);
   CHECK(boundary == 48);  // the 2x2x2 surface: 24 quads, 48 edges
+}
+
+TEST_CASE("collapsing the inflated sheet gives the mesh back, hex for hex") {
+  // Each copy of a vertex is joined back to the smallest id of its class,
+  // which is the original vertex: the old hexes come back exactly.
+  const Hex_mesh g = hex_grid(2, 2, 2);
+  const Sheet_cut cut(g);
+  for (const auto& f : std::vector<std::function<int(std::size_t, std::size_t, std::size_t)>>{
+           [](auto i, auto, auto) { return int(i); }, [](auto i, auto j, auto) { return int(i ^ j); }}) {
+    const Sheet_inflation r = inflate_sheet(cut, sides(2, f));
+    REQUIRE(r.sheet);
+    const Hex_mesh m = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
+    // The old hexes stay first through every collapse, so the sheet through
+    // the first hex after them is always one of the added ones.
+    int vertical = 0;
+    while (reference_hex::edge_of(vertical) != 8) ++vertical;
+    Hex_mesh current = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
+    std::size_t collapses = 0;
+    while (current.hex_count() > g.hex_count()) {
+      const Sheet_analysis a = sheets(current);
+      const std::optional<Collapsed_sheet> c =
+          collapse_sheet(current, a.sheet_of_dart[Hex_mesh::dart(g.hex_count(), vertical)]);
+      REQUIRE(c);
+      current = Hex_mesh::from_hexes(c->hexes, c->vertex_count);
+      ++collapses;
+    }
+    CHECK(collapses == r.sheet->sheet_hexes / 4);  // one per plane of 4 quads
+    CHECK(current.hexes() == g.hexes());
+  }
+  // A sheet index out of range collapses nothing.
+  CHECK_FALSE(collapse_sheet(g, 99));
 }
