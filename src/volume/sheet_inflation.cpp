@@ -305,6 +305,7 @@ struct Sheet_inflator {
       }
     }
     out.vertex_count = out.original.size();
+    if (mesh.has_points()) place_copies();
     for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
       Hex g{};
       for (std::size_t k = 0; k < 8; ++k) g[k] = copy(static_cast<std::uint32_t>(h), mesh.hexes()[h][k]);
@@ -375,6 +376,41 @@ struct Sheet_inflator {
       if (auto p = add_triple_hex(v)) return p;
     }
     return std::nullopt;
+  }
+
+  void place_copies() {
+    const Hex_mesh& mesh = cut.mesh();
+    const auto& p = mesh.points();
+    out.points.resize(out.vertex_count);
+    for (Vertex_id c = 0; c < out.vertex_count; ++c) out.points[c] = p[out.original[c]];
+    const auto centre = [&](const auto& vertices) {
+      Point m{0, 0, 0};
+      for (Vertex_id w : vertices)
+        for (std::size_t k = 0; k < 3; ++k) m[k] += p[w][k] / static_cast<double>(vertices.size());
+      return m;
+    };
+    for (Vertex_id v = 0; v < mesh.vertex_count(); ++v) {
+      if (copy_of_region[v].size() < 2) continue;
+      const auto& s = cut.stars_[v];
+      const auto& bf = cut.vertex_faces_[v];
+      std::vector<Point> sum(copy_of_region[v].size(), Point{0, 0, 0});
+      std::vector<double> weight(copy_of_region[v].size(), 0);
+      const auto add = [&](std::uint32_t region, const Point& c, double w) {
+        for (std::size_t k = 0; k < 3; ++k) sum[region][k] += w * c[k];
+        weight[region] += w;
+      };
+      for (std::size_t i = 0; i < s.size(); ++i) add(region_of[v][i], centre(mesh.hexes()[s[i]]), 1.0);
+      // A region outside the mesh only (under a boundary quad of Σ) has no hex.
+      for (std::size_t i = 0; i < bf.size(); ++i) {
+        const auto [h, f] = cut.boundary_face(bf[i]);
+        add(region_of[v][s.size() + i], centre(mesh.face(h, f)), 1e-3);
+      }
+      for (std::size_t r = 0; r < sum.size(); ++r) {
+        if (weight[r] == 0) continue;
+        Point& q = out.points[copy_of_region[v][r]];
+        for (std::size_t k = 0; k < 3; ++k) q[k] += (sum[r][k] / weight[r] - q[k]) / 3;
+      }
+    }
   }
 
   std::optional<std::string> add_triple_hex(Vertex_id v) {

@@ -112,6 +112,10 @@ struct Inflated_sheet {
   std::vector<Hex> hexes;            // the mesh's hexes on their copies (same order), then the new ones
   std::size_t vertex_count = 0;
   std::vector<Vertex_id> original;   // per vertex, the vertex of the mesh it is a copy of
+  // When the mesh has points: a vertex split in k > 1 copies puts each a
+  // third of the way towards the centre of its region (the hexes, or the
+  // boundary quads, of that region around it), so the new hexes have volume.
+  std::vector<Point> points;
   std::size_t sheet_hexes = 0;       // one per quad of Σ, interior quads first, then boundary quads
   std::size_t column_hexes = 0;      // one per edge where Σ crosses itself
   std::size_t triple_hexes = 0;      // one per triple point of Σ

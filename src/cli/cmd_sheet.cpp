@@ -1,0 +1,217 @@
+// hexcomb sheet collapse MESH --sheet K -o OUT [--json]
+// hexcomb sheet insert MESH --hexes FILE [--along-boundary] -o OUT [--json]
+//
+// Sheet editing (volume/sheet_inflation.hpp): remove a sheet (contract every
+// edge crossing it), or insert one along the interface of a set of hexes
+// (inflate the cut that puts them on one side).  Sheets are numbered as
+// `hexcomb check --json` lists them.  The result is written only when it
+// certifies (no boundary is imposed: both operations change the boundary,
+// collapsing or opening chords); exit 1 with the reason otherwise.
+#include "command.hpp"
+
+#include "hexcomb/io/hex_io.hpp"
+#include "hexcomb/io/input_error.hpp"
+#include "hexcomb/io/line_reader.hpp"
+#include "hexcomb/volume/certificate.hpp"
+#include "hexcomb/volume/sheet_inflation.hpp"
+#include "hexcomb/volume/reference_hex.hpp"
+#include "hexcomb/volume/sheets.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <iostream>
+
+namespace hexcomb::cli {
+namespace {
+
+struct Sheet_cli_options {
+  std::string mesh_path;
+  std::string output;
+  std::size_t sheet = 0;
+  std::string hexes_path;
+  bool along_boundary = false;
+};
+
+void require_hex_output(const std::string& output) {
+  if (io::hex_format_of(output).empty())
+    throw Failure{exit_usage, fmt::format("{}: not a hex mesh format (use .vtk, .msh, .nas or .mesh)", output)};
+}
+
+// The hexes on the used vertices only, renumbered in increasing order, with
+// their points: a collapse leaves the ids of the contracted vertices unused.
+Hex_mesh compacted(std::vector<Hex> hexes, std::size_t vertex_count, const std::vector<Point>& points) {
+  constexpr Vertex_id none = static_cast<Vertex_id>(-1);
+  std::vector<Vertex_id> id(vertex_count, none);
+  for (const Hex& h : hexes)
+    for (Vertex_id v : h) id[v] = 0;
+  Vertex_id next = 0;
+  std::vector<Point> kept;
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    if (id[v] == none) continue;
+    id[v] = next++;
+    if (!points.empty()) kept.push_back(points[v]);
+  }
+  for (Hex& h : hexes)
+    for (Vertex_id& v : h) v = id[v];
+  return Hex_mesh::from_hexes(std::move(hexes), next, std::move(kept));
+}
+
+// Certifies and writes, or fails with exit 1 and the first violation.
+Certificate certified_write(const Hex_mesh& m, const std::string& output, const std::string& what) {
+  Certificate c = certify(m, nullptr, 1);
+  if (!c.valid())
+    throw Failure{exit_check_failed,
+                  fmt::format("{}: the result is not a valid hex mesh ({} violations; first: {}), nothing written", what,
+                              c.violation_count, c.violations.front().detail)};
+  io::write_hex_mesh(output, m);
+  return c;
+}
+
+nlohmann::json sheet_json(const Sheet& s) {
+  return {{"hexes", s.hexes.size()},
+          {"closed", s.closed},
+          {"boundary_chords", s.boundary_chords.size()},
+          {"orientable", s.orientable},
+          {"euler_characteristic", s.euler_characteristic},
+          {"self_intersection_columns", s.self_intersection_chords.size()}};
+}
+
+int run_collapse(const Sheet_cli_options& o) {
+  require_hex_output(o.output);
+  const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
+  const Sheet_analysis a = sheets(file.mesh);
+  if (o.sheet >= a.sheets.size())
+    throw Failure{exit_usage, fmt::format("--sheet {}: {} has {} sheets (numbered from 0 as `hexcomb check --json` lists them)",
+                                          o.sheet, o.mesh_path, a.sheets.size())};
+  const std::optional<Collapsed_sheet> c = collapse_sheet(file.mesh, o.sheet);
+  if (!c)
+    throw Failure{exit_check_failed,
+                  fmt::format("{}: collapsing sheet {} would give a hex two equal vertices, nothing written", o.mesh_path, o.sheet)};
+  if (c->hexes.empty())
+    throw Failure{exit_check_failed, fmt::format("{}: sheet {} crosses every hex, nothing is left", o.mesh_path, o.sheet)};
+  const Hex_mesh m = compacted(c->hexes, c->vertex_count, file.mesh.points());
+  certified_write(m, o.output, o.mesh_path);
+  if (common().json) {
+    std::cout << nlohmann::json{{"input", o.mesh_path},
+                                {"sheet", o.sheet},
+                                {"collapsed", sheet_json(a.sheets[o.sheet])},
+                                {"hexes_before", file.mesh.hex_count()},
+                                {"hexes", m.hex_count()},
+                                {"boundary_quads", m.boundary().quads.size()},
+                                {"certified", true},
+                                {"output", o.output}}
+                     .dump(2)
+              << '\n';
+  } else {
+    fmt::print("{}: sheet {} collapsed, {} hexes -> {}, certified; written to {}\n", o.mesh_path, o.sheet,
+               file.mesh.hex_count(), m.hex_count(), o.output);
+  }
+  return exit_ok;
+}
+
+// Hex indices (0-based), separated by blanks, '#' to the end of a line.
+std::vector<std::size_t> read_hex_set(const std::string& path, std::size_t hex_count) {
+  io::Line_reader in(path);
+  std::vector<std::size_t> out;
+  std::string line;
+  while (in.next(line)) {
+    const std::string text = line.substr(0, line.find('#'));
+    const char* p = text.data();
+    const char* end = p + text.size();
+    while (p < end) {
+      while (p < end && (*p == ' ' || *p == '\t' || *p == ',' || *p == '\r')) ++p;
+      if (p == end) break;
+      std::size_t h = 0;
+      const auto [next, ec] = std::from_chars(p, end, h);
+      if (ec != std::errc() || (next < end && *next != ' ' && *next != '\t' && *next != ',' && *next != '\r'))
+        in.fail("hex index", fmt::format("not a hex index: '{}'", std::string(p, static_cast<std::size_t>(std::min<std::ptrdiff_t>(end - p, 20)))));
+      if (h >= hex_count) in.fail("hex index", fmt::format("hex {} is not in the mesh ({} hexes)", h, hex_count));
+      out.push_back(h);
+      p = next;
+    }
+  }
+  return out;
+}
+
+int run_insert(const Sheet_cli_options& o) {
+  require_hex_output(o.output);
+  const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
+  const std::vector<std::size_t> set = read_hex_set(o.hexes_path, file.mesh.hex_count());
+  const Sheet_cut cut(file.mesh);
+  std::vector<std::int8_t> side(file.mesh.hex_count(), 0);
+  for (std::size_t h : set) side[h] = 1;
+  // Along the boundary the outside is on side 0, so the new sheet also runs
+  // under the boundary quads of the set; else it ends on the boundary.
+  if (o.along_boundary) side.resize(file.mesh.hex_count() + cut.boundary_face_count(), 0);
+  const Sheet_inflation r = inflate_sheet(cut, side);
+  if (!r.sheet)
+    throw Failure{exit_check_failed, fmt::format("{}: the interface of the {} hexes is not an immersed surface: {}; nothing written",
+                                                 o.hexes_path, set.size(), r.problem)};
+  if (r.sheet->sheet_hexes == 0)
+    throw Failure{exit_check_failed, fmt::format("{}: the {} hexes have no interface to inflate", o.hexes_path, set.size())};
+  const Hex_mesh m = compacted(r.sheet->hexes, r.sheet->vertex_count, r.sheet->points);
+  certified_write(m, o.output, o.mesh_path);
+  if (common().json) {
+    // The new sheets: those crossing the added hexes along their vertical edge.
+    const Sheet_analysis a = sheets(m);
+    int vertical = 0;
+    while (reference_hex::edge_of(vertical) != 8) ++vertical;
+    std::vector<std::uint32_t> ids;
+    for (std::size_t h = file.mesh.hex_count(); h < file.mesh.hex_count() + r.sheet->sheet_hexes; ++h)
+      ids.push_back(a.sheet_of_dart[Hex_mesh::dart(h, vertical)]);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    nlohmann::json added = nlohmann::json::array();
+    for (std::uint32_t id : ids) added.push_back(sheet_json(a.sheets[id]));
+    std::cout << nlohmann::json{{"input", o.mesh_path},
+                                {"hexes_before", file.mesh.hex_count()},
+                                {"sheet_hexes", r.sheet->sheet_hexes},
+                                {"column_hexes", r.sheet->column_hexes},
+                                {"triple_hexes", r.sheet->triple_hexes},
+                                {"hexes", m.hex_count()},
+                                {"boundary_quads", m.boundary().quads.size()},
+                                {"new_sheets", added},
+                                {"certified", true},
+                                {"output", o.output}}
+                     .dump(2)
+              << '\n';
+  } else {
+    fmt::print("{}: sheet inserted, {} hexes -> {} (+{} along it, +{} in self-intersection columns, +{} at triple "
+               "points), certified; written to {}\n",
+               o.mesh_path, file.mesh.hex_count(), m.hex_count(), r.sheet->sheet_hexes, r.sheet->column_hexes,
+               r.sheet->triple_hexes, o.output);
+  }
+  return exit_ok;
+}
+
+const bool registered = register_command([](CLI::App& app, Action& action) {
+  auto* group = app.add_subcommand("sheet", "Edit sheets: collapse one, or insert one along the interface of a set of hexes");
+  group->require_subcommand(1);
+  {
+    auto o = std::make_shared<Sheet_cli_options>();
+    auto* sub = group->add_subcommand("collapse", "Remove a sheet (contract every edge crossing it); written only if it certifies");
+    sub->add_option("MESH", o->mesh_path, "Hex mesh (.vtk .msh .nas/.bdf/.dat .mesh, optionally .gz)")->required();
+    sub->add_option("--sheet", o->sheet, "Sheet index, as `hexcomb check --json` lists them")->required()->check(non_negative());
+    sub->add_option("-o,--output", o->output, "Output hex mesh")->required();
+    sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+    sub->callback([o, &action] { action = [o] { return run_collapse(*o); }; });
+  }
+  {
+    auto o = std::make_shared<Sheet_cli_options>();
+    auto* sub = group->add_subcommand(
+        "insert", "Insert a sheet along the interface of a set of hexes (self-intersecting where it crosses itself)");
+    sub->add_option("MESH", o->mesh_path, "Hex mesh (.vtk .msh .nas/.bdf/.dat .mesh, optionally .gz)")->required();
+    sub->add_option("--hexes", o->hexes_path, "File of hex indices (0-based) on one side of the new sheet")->required();
+    sub->add_flag("--along-boundary", o->along_boundary,
+                  "Let the sheet run under the set's boundary quads too (a pillow there) instead of ending on the boundary");
+    sub->add_option("-o,--output", o->output, "Output hex mesh")->required();
+    sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+    sub->callback([o, &action] { action = [o] { return run_insert(*o); }; });
+  }
+});
+
+}  // namespace
+}  // namespace hexcomb::cli

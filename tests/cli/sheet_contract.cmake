@@ -1,0 +1,34 @@
+# hexcomb sheet insert / collapse: a sheet inserted along the interface of a
+# set of hexes (the three mid-planes of the 2x2x2 grid: its parity classes
+# give the 3x3x3 grid) and one collapsed again (exit 0, written); a set whose
+# interface is no immersed surface (exit 1), an unknown sheet or a non-hex
+# output (exit 2), a malformed hex list (exit 3), nothing written then.
+include(${CMAKE_CURRENT_LIST_DIR}/expect.inc)
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+
+expect(0 "8 hexes" generate grid 2 -o ${WORK}/g2.vtk)
+file(WRITE ${WORK}/parity.txt "# hexes whose cell (i, j, k) has an odd i + j + k\n1 2 4 7\n")
+expect(0 "8 hexes -> 27 (+12 along it, +6 in self-intersection columns, +1 at triple points), certified"
+       sheet insert ${WORK}/g2.vtk --hexes ${WORK}/parity.txt -o ${WORK}/g3.vtk)
+expect(0 "valid: yes" check ${WORK}/g3.vtk)
+expect(0 "\"triple_hexes\": 1" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/parity.txt -o ${WORK}/g3.msh --json)
+expect(0 "sheet 0 collapsed, 27 hexes -> 18, certified" sheet collapse ${WORK}/g3.vtk --sheet 0 -o ${WORK}/g32.vtk)
+# Along the boundary: one hex's faces all become a sheet, a pillow around it.
+file(WRITE ${WORK}/one.txt "0\n")
+expect(0 "8 hexes -> 14 (+6 along it" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/one.txt --along-boundary -o ${WORK}/p.vtk)
+
+# Two diagonal hexes of the bottom layer: their crossing stops inside.
+file(WRITE ${WORK}/half.txt "0 3\n")
+expect(1 "not an immersion at vertex 13" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/half.txt -o ${WORK}/bad.vtk)
+expect(2 "has 9 sheets" sheet collapse ${WORK}/g3.vtk --sheet 9 -o ${WORK}/bad2.vtk)
+expect(2 "not a hex mesh format" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/parity.txt -o ${WORK}/bad3.obj)
+file(WRITE ${WORK}/junk.txt "1 2\nx\n")
+expect(3 "junk.txt:2" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/junk.txt -o ${WORK}/bad4.vtk)
+file(WRITE ${WORK}/far.txt "8\n")
+expect(3 "hex 8 is not in the mesh (8 hexes)" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/far.txt -o ${WORK}/bad5.vtk)
+foreach(f bad.vtk bad2.vtk bad3.obj bad4.vtk bad5.vtk)
+  if(EXISTS ${WORK}/${f})
+    message(FATAL_ERROR "a failed sheet edit wrote ${f}")
+  endif()
+endforeach()
