@@ -12,10 +12,13 @@
 #include "hexcomb/volume/defects.hpp"
 #include "hexcomb/volume/hex_chords.hpp"
 #include "hexcomb/volume/sheets.hpp"
+#include "hexcomb/strategy/arrangement_claim.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
+
+#include <optional>
 
 #include <iostream>
 #include <map>
@@ -72,7 +75,13 @@ int run(const Check_options& o) {
   const Certificate cert = certify(mesh, surface ? &*surface : nullptr, o.max_violations);
   const Defects def = defects(mesh);
   const Sheet_analysis sa = sheets(mesh);
+
   const Hex_chord_analysis ca = hex_chords(mesh);
+  // The paper's claim on the sheets bounded by one chord with two
+  // self-intersecting points joined by a column; it needs a valid mesh (a
+  // quad sphere boundary for the chord analysis).
+  std::optional<Sheet_claim_report> claim;
+  if (cert.valid()) claim = check_sheet_claim(mesh, sa, ca);
   const std::size_t boundary_quads = mesh.boundary().quads.size();
 
   std::size_t disks = 0, self_intersecting = 0, closed = 0, non_orientable = 0;
@@ -141,6 +150,18 @@ int run(const Check_options& o) {
                           {"self_intersecting", self_intersecting},
                           {"non_orientable", non_orientable},
                           {"boundary_chords", sa.boundary_chord_count}};
+    if (claim) {
+      nlohmann::json cases = nlohmann::json::array();
+      for (const Sheet_claim_case& c : claim->cases)
+        cases.push_back({{"sheet", c.sheet},
+                         {"type", to_string(c.type)},
+                         {"orientable", c.orientable},
+                         {"euler_characteristic", c.euler_characteristic},
+                         {"triple_points", c.triple_points},
+                         {"orientable_iff_identical", c.agrees()},
+                         {"identical_iff_odd_euler_plus_triple_points", c.parity_agrees()}});
+      j["sheet_claim"] = {{"in_scope", cases}, {"counterexamples", claim->counterexamples()}};
+    }
     nlohmann::json chords_json{{"count", ca.chords.size()},
                                {"closed", closed_chords},
                                {"self_intersecting", self_intersecting_chords},
@@ -196,6 +217,10 @@ int run(const Check_options& o) {
                sa.sheets.size(), disks, closed, self_intersecting, non_orientable, sa.boundary_chord_count);
     fmt::print("  hex chords: {} ({} closed, {} self-intersecting)\n", ca.chords.size(), closed_chords,
                self_intersecting_chords);
+    if (claim && !claim->cases.empty())
+      fmt::print("  paper's claim (one chord, two self-intersecting points joined by a column: orientable iff "
+                 "identical type): {} sheets in scope, {} counterexamples\n",
+                 claim->cases.size(), claim->counterexamples());
     std::vector<std::string> pairs;
     for (const Hex_pair_defect& p : def.hexes_sharing_faces)
       pairs.push_back(fmt::format("({},{})", file.element_ids[p.first], file.element_ids[p.second]));

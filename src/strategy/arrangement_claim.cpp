@@ -13,7 +13,9 @@ std::size_t Sheet_claim_report::counterexamples() const {
   return static_cast<std::size_t>(std::count_if(cases.begin(), cases.end(), [](const Sheet_claim_case& c) { return !c.agrees(); }));
 }
 
-Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh) {
+Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh) { return check_sheet_claim(mesh, sheets(mesh), hex_chords(mesh)); }
+
+Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis& sa, const Hex_chord_analysis& columns) {
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   // Boundary quad of each free hex face, numbered as Hex_mesh::boundary() lists them.
   std::vector<std::size_t> boundary_quad(6 * mesh.hex_count(), none);
@@ -33,8 +35,6 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh) {
   const Quad_surface surface = Quad_surface::from_soup(soup);
   const Chords chords(surface);
   const Window_orders window(surface, chords, default_window_quad(chords));
-  const Sheet_analysis sa = sheets(mesh);
-  const Hex_chord_analysis columns = hex_chords(mesh);
 
   // The surface chord of each sheet's boundary, read off one boundary dart
   // on an edge of the sheet (the chord crosses the sheet's edges).

@@ -32,3 +32,9 @@ foreach(f bad.vtk bad2.vtk bad3.obj bad4.vtk bad5.vtk)
     message(FATAL_ERROR "a failed sheet edit wrote ${f}")
   endif()
 endforeach()
+
+# The corpus's counterexample to the paper's claim, rebuilt from the 4x4x4 grid.
+expect(0 "64 hexes" generate grid 4 -o ${WORK}/g4.vtk)
+expect(0 "64 hexes -> 130" sheet insert ${WORK}/g4.vtk --hexes ${CORPUS}/arrangement/klein_cut_grid4.txt -o ${WORK}/klein.vtk)
+expect(0 "1 sheets in scope, 1 counterexamples" check ${WORK}/klein.vtk)
+expect(0 "\"identical_iff_odd_euler_plus_triple_points\": true" check ${WORK}/klein.vtk --json)

@@ -11,7 +11,9 @@
 #pragma once
 
 #include "hexcomb/surface/point_type.hpp"
+#include "hexcomb/volume/hex_chords.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
+#include "hexcomb/volume/sheets.hpp"
 
 #include <cstddef>
 #include <vector>
@@ -61,5 +63,7 @@ struct Sheet_claim_report {
 // Surface_error otherwise).  Boundary quads are numbered as in
 // Hex_mesh::boundary().
 Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh);
+// The same with the mesh's sheets and hex chords already analysed.
+Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis& sheets, const Hex_chord_analysis& columns);
 
 }  // namespace hexcomb
