@@ -8,7 +8,8 @@
 // those vertices.  The quads of S' are two-coloured by γ.  Given a mesh M' of
 // S', every surface in M' bounded by γ is a two-sided cut of M''s hexes, the
 // boundary quads taking their colour as sides (where a hex's side differs
-// from its boundary quad's, the surface runs along that quad).  Inflating
+// from its boundary quad's, the surface runs along that quad; it may not run
+// along quads on both sides of γ at once, which the local rules refuse).  Inflating
 // such a cut gives a mesh bounded by S.  The surface may be a disk (the
 // paper's case (a)), self-intersect along columns (a sweep when orientable,
 // else it contains a Möbius band, cases (b) and (c)) and have triple
