@@ -238,20 +238,35 @@ Boundary_first boundary_first(const Hex_mesh& m) {
   return {Hex_mesh::from_hexes(std::move(hexes), next), Quad_surface::from_soup(soup)};
 }
 
+// A cut of a grid (sides as a string of 0/1, hexes in hex_grid order) and
+// the mesh it inflates to.
+struct Grid_cut {
+  Hex_mesh grid;
+  std::vector<std::int8_t> side;
+  Inflated_sheet inflated;
+  Hex_mesh mesh() const { return Hex_mesh::from_hexes(inflated.hexes, inflated.vertex_count); }
+};
+
+Grid_cut inflated_grid_cut(std::size_t nx, std::size_t ny, std::size_t nz, const std::string& sides) {
+  Hex_mesh grid = hex_grid(nx, ny, nz);
+  REQUIRE(sides.size() == grid.hex_count());
+  std::vector<std::int8_t> side;
+  for (char c : sides) side.push_back(static_cast<std::int8_t>(c - '0'));
+  const Sheet_inflation r = inflate_sheet(Sheet_cut(grid), side);
+  REQUIRE(r.sheet);
+  return {std::move(grid), std::move(side), *r.sheet};
+}
+
 // Builds a target surface by inflating a cut of a grid (a side per hex, as
 // a string of 0/1), then puts the cut's surface back by insert_surface into
 // the grid and checks it against the chord analysis of the target: the
 // paper's surface class of the self-intersecting chord and the
 // orientability of the sheet built for it.
 void check_insertion(std::size_t nx, std::size_t ny, std::size_t nz, const std::string& sides, Surface_class expected) {
-  const Hex_mesh grid = hex_grid(nx, ny, nz);
-  REQUIRE(sides.size() == grid.hex_count());
-  std::vector<std::int8_t> side;
-  for (char c : sides) side.push_back(static_cast<std::int8_t>(c - '0'));
-  const Sheet_cut cut(grid);
-  const Sheet_inflation inflated = inflate_sheet(cut, side);
-  REQUIRE(inflated.sheet);
-  const Boundary_first target = boundary_first(Hex_mesh::from_hexes(inflated.sheet->hexes, inflated.sheet->vertex_count));
+  const Grid_cut gc = inflated_grid_cut(nx, ny, nz, sides);
+  const Hex_mesh& grid = gc.grid;
+  const std::vector<std::int8_t>& side = gc.side;
+  const Boundary_first target = boundary_first(gc.mesh());
   const Quad_surface& s = *target.boundary;
   REQUIRE(hexability_problems(s).empty());
 
@@ -287,7 +302,7 @@ void check_insertion(std::size_t nx, std::size_t ny, std::size_t nz, const std::
   REQUIRE(ins);
   CHECK(ins->certified);
   CHECK(ins->column_hexes >= 1);
-  CHECK(ins->hexes.size() <= inflated.sheet->hexes.size());
+  CHECK(ins->hexes.size() <= gc.inflated.hexes.size());
   // The paper's claim on what was built: orientable iff identical type.
   const Hex_mesh built = Hex_mesh::from_hexes(ins->hexes, ins->vertex_count);
   const Sheet_analysis a = sheets(built);
@@ -327,13 +342,7 @@ TEST_CASE("a counterexample to orientable iff identical: a non-orientable sheet 
   // claim holds for the surfaces it builds (a disk with one curve, a Möbius
   // band); what the type decides in general is the parity of the Euler
   // characteristic plus the triple points.
-  const Hex_mesh grid = hex_grid(4, 4, 3);
-  std::vector<std::int8_t> side;
-  for (char c : std::string("101100010010100010111000001110001110111001101110")) side.push_back(static_cast<std::int8_t>(c - '0'));
-  const Sheet_cut cut(grid);
-  const Sheet_inflation inflated = inflate_sheet(cut, side);
-  REQUIRE(inflated.sheet);
-  const Hex_mesh m = Hex_mesh::from_hexes(inflated.sheet->hexes, inflated.sheet->vertex_count);
+  const Hex_mesh m = inflated_grid_cut(4, 4, 3, "101100010010100010111000001110001110111001101110").mesh();
   CHECK(m.hex_count() == 93);
   CHECK(certify(m).valid());
   const Sheet_claim_report report = check_sheet_claim(m);
@@ -352,13 +361,7 @@ TEST_CASE("the arrangement strategy inserts a self-intersecting chord's surface 
   // The 36-hex target of case (b): after 3 disks (layers) the strategy
   // collapses the self-intersecting 24-chord, meshes what is left, and puts
   // its surface back as a cut with a self-intersection column.
-  const Hex_mesh grid = hex_grid(3, 3, 2);
-  std::vector<std::int8_t> side;
-  for (char c : std::string("011101111110000000")) side.push_back(static_cast<std::int8_t>(c - '0'));
-  const Sheet_cut cut(grid);
-  const Sheet_inflation inflated = inflate_sheet(cut, side);
-  REQUIRE(inflated.sheet);
-  const Boundary_first target = boundary_first(Hex_mesh::from_hexes(inflated.sheet->hexes, inflated.sheet->vertex_count));
+  const Boundary_first target = boundary_first(inflated_grid_cut(3, 3, 2, "011101111110000000").mesh());
   const Quad_surface& s = *target.boundary;
   const Arrangement_result r = arrange_surfaces(s);
   REQUIRE(r.ok());
