@@ -177,38 +177,40 @@ std::optional<std::string> Sheet_cut::edge_problem(std::size_t e, std::span<cons
   return fmt::format("{} parts of the surface meet at edge ({},{}) of degree {}", c, edge.a, edge.b, edge.ring.size());
 }
 
+std::size_t Sheet_cut::star_index(Vertex_id v, std::uint32_t h) const {
+  const auto& s = stars_[v];
+  return static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), h) - s.begin());
+}
+
+std::size_t Sheet_cut::face_node(Vertex_id v, std::uint32_t b) const {
+  const auto& bf = vertex_faces_[v];
+  return stars_[v].size() + static_cast<std::size_t>(std::lower_bound(bf.begin(), bf.end(), b) - bf.begin());
+}
+
 std::vector<std::uint32_t> Sheet_cut::regions(Vertex_id v, std::span<const std::int8_t> side, std::size_t* count) const {
   const auto& s = stars_[v];
-  const auto& bf = vertex_faces_[v];
-  std::vector<std::uint32_t> parent(s.size() + bf.size());
+  std::vector<std::uint32_t> parent(s.size() + vertex_faces_[v].size());
   std::iota(parent.begin(), parent.end(), 0u);
   const auto join = [&](std::size_t i, std::size_t j) {
     parent[find_root(parent, static_cast<std::uint32_t>(i))] = find_root(parent, static_cast<std::uint32_t>(j));
   };
-  const auto face_node = [&](std::uint32_t b) {
-    return s.size() + static_cast<std::size_t>(std::lower_bound(bf.begin(), bf.end(), b) - bf.begin());
-  };
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const int k = corner_of_vertex(mesh_->hexes()[s[i]], v);
-    for (int f = 0; f < 6; ++f) {
-      const auto& fc = ref::faces[static_cast<std::size_t>(f)];
-      if (std::find(fc.begin(), fc.end(), k) == fc.end()) continue;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (int f : ref::faces_at_corner(corner_of_vertex(mesh_->hexes()[s[i]], v))) {
       const std::uint32_t nb = neighbour_[6 * s[i] + static_cast<std::size_t>(f)];
       if (nb == no_hex) {
         // Through its boundary quad to the outside there.
         const std::uint32_t b = face_index_[6 * s[i] + static_cast<std::size_t>(f)];
-        if (face_side(b, side) == side[s[i]]) join(i, face_node(b));
+        if (face_side(b, side) == side[s[i]]) join(i, face_node(v, b));
         continue;
       }
-      if (side[nb] != side[s[i]]) continue;
-      join(i, static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), nb) - s.begin()));
+      if (side[nb] == side[s[i]]) join(i, star_index(v, nb));
     }
-  }
   // Outside, boundary quads meet across the boundary edges at v.
   for (std::uint32_t e : vertex_edges_[v]) {
     const Edge& edge = edges_[e];
     if (edge.closed || edge.ends[0] == no_hex || edge.ends[1] == no_hex) continue;
-    if (face_side(edge.ends[0], side) == face_side(edge.ends[1], side)) join(face_node(edge.ends[0]), face_node(edge.ends[1]));
+    if (face_side(edge.ends[0], side) == face_side(edge.ends[1], side))
+      join(face_node(v, edge.ends[0]), face_node(v, edge.ends[1]));
   }
   std::vector<std::uint32_t> label(parent.size(), no_hex), out(parent.size());
   std::size_t next = 0;
@@ -250,18 +252,10 @@ struct Sheet_inflator {
   std::vector<std::vector<Vertex_id>> copy_of_region;  // per vertex, per region
   std::map<std::array<Vertex_id, 4>, Quad> faces;      // faces of new hexes, outward
 
-  Vertex_id copy(std::uint32_t hex, Vertex_id v) const {
-    const auto& s = cut.stars_[v];
-    const auto i = std::lower_bound(s.begin(), s.end(), hex) - s.begin();
-    return copy_of_region[v][region_of[v][static_cast<std::size_t>(i)]];
-  }
+  Vertex_id copy(std::uint32_t hex, Vertex_id v) const { return copy_of_region[v][region_of[v][cut.star_index(v, hex)]]; }
 
   // The copy of v outside boundary quad b.
-  Vertex_id outside_copy(std::uint32_t b, Vertex_id v) const {
-    const auto& bf = cut.vertex_faces_[v];
-    const auto i = cut.stars_[v].size() + static_cast<std::size_t>(std::lower_bound(bf.begin(), bf.end(), b) - bf.begin());
-    return copy_of_region[v][region_of[v][i]];
-  }
+  Vertex_id outside_copy(std::uint32_t b, Vertex_id v) const { return copy_of_region[v][region_of[v][cut.face_node(v, b)]]; }
 
   void add_faces(const Hex& g) {
     for (const auto& f : ref::faces) {
@@ -418,13 +412,10 @@ struct Sheet_inflator {
     const auto& s = cut.stars_[v];
     std::array<std::array<bool, 8>, 8> adj{};
     for (std::size_t i = 0; i < s.size(); ++i)
-      for (int f = 0; f < 6; ++f) {
-        const auto& fc = ref::faces[static_cast<std::size_t>(f)];
-        const int k = corner_of_vertex(mesh.hexes()[s[i]], v);
-        if (std::find(fc.begin(), fc.end(), k) == fc.end()) continue;
+      for (int f : ref::faces_at_corner(corner_of_vertex(mesh.hexes()[s[i]], v))) {
         const std::uint32_t nb = cut.neighbour(s[i], f);
         if (nb == no_hex || side[nb] == side[s[i]]) continue;
-        const auto j = static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), nb) - s.begin());
+        const std::size_t j = cut.star_index(v, nb);
         adj[region_of[v][i]][region_of[v][j]] = adj[region_of[v][j]][region_of[v][i]] = true;
       }
     const auto neighbours = [&](std::size_t r) {

@@ -63,6 +63,16 @@ constexpr std::array<int, 3> neighbours(int c) {
   return out;
 }
 
+// The three faces holding corner c, in increasing order.
+constexpr std::array<int, 3> faces_at_corner(int c) {
+  std::array<int, 3> out{};
+  int n = 0;
+  for (int f = 0; f < 6; ++f)
+    for (int k : faces[f])
+      if (k == c) out[n++] = f;
+  return out;
+}
+
 // The face (0..5) whose corners are the bits of mask, or -1.
 constexpr int face_with_corners(unsigned mask) {
   for (int f = 0; f < 6; ++f) {

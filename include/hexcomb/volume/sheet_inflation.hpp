@@ -89,6 +89,10 @@ class Sheet_cut {
     std::array<std::uint32_t, 2> ends{};  // boundary quads before ring.front() and after ring.back()
   };
   std::int8_t face_side(std::size_t b, std::span<const std::int8_t> side) const;
+  // The position of hex h in star(v), and of boundary quad b after the star
+  // hexes in v's regions.
+  std::size_t star_index(Vertex_id v, std::uint32_t h) const;
+  std::size_t face_node(Vertex_id v, std::uint32_t b) const;
   int inner_changes(std::size_t e, std::span<const std::int8_t> side) const;
   // Regions around v: the region of each star hex (same order as star(v)),
   // then of each boundary quad at v (same order as vertex_faces_[v]).
