@@ -9,7 +9,6 @@
 #include "hexcomb/strategy/cavity_canonical.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
-#include "hexcomb/volume/reference_hex.hpp"
 #include "hexcomb/volume/sheet_inflation.hpp"
 #include "hexcomb/volume/sheets.hpp"
 
@@ -140,16 +139,12 @@ TEST_CASE("collapsing the inflated sheet gives the mesh back, hex for hex") {
     const Sheet_inflation r = inflate_sheet(cut, sides(2, f));
     REQUIRE(r.sheet);
     const Hex_mesh m = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
-    // The old hexes stay first through every collapse, so the sheet through
-    // the first hex after them is always one of the added ones.
-    int vertical = 0;
-    while (reference_hex::edge_of(vertical) != 8) ++vertical;
+    // The old hexes stay first through every collapse, so the hexes after
+    // them always start with sheet hexes of an added sheet.
     Hex_mesh current = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
     std::size_t collapses = 0;
     while (current.hex_count() > g.hex_count()) {
-      const Sheet_analysis a = sheets(current);
-      const std::optional<Collapsed_sheet> c =
-          collapse_sheet(current, a.sheet_of_dart[Hex_mesh::dart(g.hex_count(), vertical)]);
+      const std::optional<Collapsed_sheet> c = collapse_sheet(current, inflated_sheets(sheets(current), g.hex_count(), 1).front());
       REQUIRE(c);
       current = Hex_mesh::from_hexes(c->hexes, c->vertex_count);
       ++collapses;

@@ -14,7 +14,6 @@
 #include "hexcomb/io/line_reader.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/sheet_inflation.hpp"
-#include "hexcomb/volume/reference_hex.hpp"
 #include "hexcomb/volume/sheets.hpp"
 
 #include <fmt/format.h>
@@ -155,17 +154,10 @@ int run_insert(const Sheet_cli_options& o) {
   const Hex_mesh m = compacted(r.sheet->hexes, r.sheet->vertex_count, r.sheet->points);
   certified_write(m, o.output, o.mesh_path);
   if (common().json) {
-    // The new sheets: those crossing the added hexes along their vertical edge.
     const Sheet_analysis a = sheets(m);
-    int vertical = 0;
-    while (reference_hex::edge_of(vertical) != 8) ++vertical;
-    std::vector<std::uint32_t> ids;
-    for (std::size_t h = file.mesh.hex_count(); h < file.mesh.hex_count() + r.sheet->sheet_hexes; ++h)
-      ids.push_back(a.sheet_of_dart[Hex_mesh::dart(h, vertical)]);
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     nlohmann::json added = nlohmann::json::array();
-    for (std::uint32_t id : ids) added.push_back(sheet_json(a.sheets[id]));
+    for (std::uint32_t id : inflated_sheets(a, file.mesh.hex_count(), r.sheet->sheet_hexes))
+      added.push_back(sheet_json(a.sheets[id]));
     std::cout << nlohmann::json{{"input", o.mesh_path},
                                 {"hexes_before", file.mesh.hex_count()},
                                 {"sheet_hexes", r.sheet->sheet_hexes},

@@ -4,18 +4,16 @@
 #include "hexcomb/strategy/surface_insertion.hpp"
 #include "hexcomb/surface/chord_collapse.hpp"
 #include "hexcomb/surface/chords.hpp"
-#include "hexcomb/volume/reference_hex.hpp"
-#include "hexcomb/volume/sheets.hpp"
 #include "hexcomb/volume/certificate.hpp"
+#include "hexcomb/volume/sheet_inflation.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
-#include <map>
-#include <unordered_set>
 #include <numeric>
 #include <optional>
+#include <unordered_set>
 
 namespace hexcomb {
 
@@ -126,18 +124,6 @@ std::optional<Hex> cube_hex(const Quad_surface& s) {
     h[static_cast<std::size_t>(4 + i)] = up;
   }
   return h;
-}
-
-// The sheets crossing the hexes the cut insertion added, read along each
-// hex's vertical edge (the new sheet's direction in it), without repeats.
-std::vector<std::uint32_t> inserted_sheets(const Sheet_analysis& a, std::size_t first, std::size_t count) {
-  std::vector<std::uint32_t> out;
-  int vertical = 0;
-  while (reference_hex::edge_of(vertical) != 8) ++vertical;
-  for (std::size_t h = first; h < first + count; ++h) out.push_back(a.sheet_of_dart[Hex_mesh::dart(h, vertical)]);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
 }
 
 class Eliminator {
@@ -268,7 +254,7 @@ class Eliminator {
     // The chord's own surface is the new sheet with a border; a cut may
     // also close off sheets around parts of the inner mesh.
     const Sheet_analysis analysis = sheets(grown);
-    for (std::uint32_t id : inserted_sheets(analysis, inner_mesh.hex_count(), ins->sheet_hexes)) {
+    for (std::uint32_t id : inflated_sheets(analysis, inner_mesh.hex_count(), ins->sheet_hexes)) {
       const Sheet& sheet = analysis.sheets[id];
       if (sheet.closed) {
         ++rec.closed_sheets;

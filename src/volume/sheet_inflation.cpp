@@ -1,7 +1,6 @@
 #include "hexcomb/volume/sheet_inflation.hpp"
 
 #include "hexcomb/volume/reference_hex.hpp"
-#include "hexcomb/volume/sheets.hpp"
 
 #include <fmt/format.h>
 
@@ -469,6 +468,18 @@ Sheet_inflation inflate_sheet(const Sheet_cut& cut, std::span<const std::int8_t>
   if (auto p = inflator.run()) result.problem = std::move(*p);
   else result.sheet = std::move(inflator.out);
   return result;
+}
+
+std::vector<std::uint32_t> inflated_sheets(const Sheet_analysis& analysis, std::size_t old_hexes,
+                                           std::size_t sheet_hexes) {
+  int vertical = 0;  // a dart on edge 0-4: the sheet hex's bottom and top are the two sides of Σ
+  while (ref::edge_of(vertical) != 8) ++vertical;
+  std::vector<std::uint32_t> out;
+  for (std::size_t h = old_hexes; h < old_hexes + sheet_hexes; ++h)
+    out.push_back(analysis.sheet_of_dart[Hex_mesh::dart(h, vertical)]);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 std::optional<Collapsed_sheet> collapse_sheet(const Hex_mesh& mesh, std::size_t sheet) {

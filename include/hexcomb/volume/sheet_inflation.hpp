@@ -40,6 +40,7 @@
 #pragma once
 
 #include "hexcomb/volume/hex_mesh.hpp"
+#include "hexcomb/volume/sheets.hpp"
 
 #include <array>
 #include <cstdint>
@@ -132,6 +133,13 @@ struct Sheet_inflation {
 
 // side: 0 or 1 per hex of cut.mesh(), then optionally per boundary quad.
 Sheet_inflation inflate_sheet(const Sheet_cut& cut, std::span<const std::int8_t> side);
+
+// The sheets of the inflated mesh through the hexes laid along Σ (they come
+// right after the old hexes, sheet_hexes of them), read along each one's
+// vertical edge, the new sheet's direction in it: increasing, without
+// repeats.  `analysis` is sheets() of the inflated mesh.
+std::vector<std::uint32_t> inflated_sheets(const Sheet_analysis& analysis, std::size_t old_hexes,
+                                           std::size_t sheet_hexes);
 
 // The inverse: sheet `sheet` of sheets(mesh) collapsed, every edge crossing
 // it contracted.  Its hexes go (a hex crossed once becomes a quad, twice an
