@@ -19,9 +19,7 @@ class Cut_search {
  public:
   Cut_search(const Hex_mesh& inner, const Quad_surface& target, const Surface_insertion_options& options)
       : cut_(inner), target_(target), options_(options), start_(std::chrono::steady_clock::now()),
-        target_form_(canonical_form(target.quads(), false)), hexable_(hexability_problems(target).empty()) {
-    for (std::size_t b = 0; b < cut_.boundary_face_count(); ++b) boundary_.push_back(cut_.boundary_face(b));
-  }
+        target_form_(canonical_form(target.quads(), false)), hexable_(hexability_problems(target).empty()) {}
 
   // Gives every boundary quad its side of the loop; false when a boundary
   // quad of the mesh is not one of collapsed's.  Hexes stay free: where a
@@ -102,9 +100,7 @@ class Cut_search {
     const std::size_t n = cut_.mesh().hex_count();
     const auto side_across = [&](int f) -> int {
       const std::uint32_t nb = cut_.neighbour(h, f);
-      if (nb != no_hex) return side_[nb];
-      const auto b = std::lower_bound(boundary_.begin(), boundary_.end(), std::pair{h, f}) - boundary_.begin();
-      return side_[n + static_cast<std::size_t>(b)];
+      return nb != no_hex ? side_[nb] : side_[n + cut_.boundary_face_at(h, f)];
     };
     int votes = 0;
     for (int f = 0; f < 6; ++f)
@@ -186,7 +182,6 @@ class Cut_search {
   Canonical_form target_form_;
   bool hexable_;
   std::vector<std::int8_t> side_;  // hexes, then boundary quads
-  std::vector<std::pair<std::uint32_t, int>> boundary_;  // (hex, face) of each boundary quad, increasing
   std::vector<std::uint32_t> order_, edge_left_, vertex_left_;
   std::size_t bound_ = 0, next_bound_ = 0, nodes_ = 0, candidates_ = 0;
   std::optional<Inserted_surface> found_;

@@ -99,7 +99,7 @@ Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
         for (std::size_t guard = 0; guard <= n; ++guard) {
           const std::uint32_t next = neighbour_[6 * cur + static_cast<std::size_t>(face)];
           if (next == no_hex) {
-            w.end = face_index_[6 * cur + static_cast<std::size_t>(face)];
+            w.end = boundary_face_at(cur, face);
             return w;
           }
           if (next == h) {
@@ -198,7 +198,7 @@ std::vector<std::uint32_t> Sheet_cut::regions(Vertex_id v, std::span<const std::
       const std::uint32_t nb = neighbour_[6 * s[i] + static_cast<std::size_t>(f)];
       if (nb == no_hex) {
         // Through its boundary quad to the outside there.
-        const std::uint32_t b = face_index_[6 * s[i] + static_cast<std::size_t>(f)];
+        const std::uint32_t b = boundary_face_at(s[i], f);
         if (face_side(b, side) == side[s[i]]) join(i, face_node(v, b));
         continue;
       }

@@ -74,6 +74,8 @@ class Sheet_cut {
   // Boundary quads, as (hex, face of the hex), in increasing order.
   std::size_t boundary_face_count() const { return boundary_faces_.size(); }
   std::pair<std::uint32_t, int> boundary_face(std::size_t b) const { return boundary_faces_[b]; }
+  // The boundary quad on face f of hex h, or -1 (max) when that face is inside.
+  std::uint32_t boundary_face_at(std::size_t h, int f) const { return face_index_[6 * h + static_cast<std::size_t>(f)]; }
 
   // Side changes around edge e, the boundary quads at its ends included
   // (every hex of its ring must have a side).
