@@ -33,7 +33,9 @@ class Searcher {
   Searcher(const Quad_surface& surface, const Search_options& options, const Mesh_database& db)
       : options_(options), db_(db), cavity_(surface.quads(), surface.vertex_count()), start_(Clock::now()) {
     const Canonical_form root = canonical_form(cavity_.alive_faces(), true);
-    for (std::size_t l = 1; l < root.labellings.size(); ++l) automorphisms_.push_back(automorphism(root, l));
+    // The root surface's automorphisms, from labelling 0 to each other one.
+    for (std::size_t l = 1; l < root.labellings.size(); ++l)
+      automorphisms_.push_back(labelled_isomorphism(root, 0, root, l));
   }
 
   Search_result run() {
@@ -81,15 +83,6 @@ class Searcher {
       last_report_ = t;
       fmt::print(stderr, "search: trying {} hexes, {} nodes, {:.0f} s\n", budget_, nodes_, t);
     }
-  }
-
-  // The root surface's automorphism from labelling 0 to labelling l, on vertex ids.
-  static std::vector<Vertex_id> automorphism(const Canonical_form& f, std::size_t l) {
-    std::vector<Vertex_id> by_label(f.vertices.size());
-    for (std::size_t i = 0; i < f.vertices.size(); ++i) by_label[f.labellings[l].label[i]] = f.vertices[i];
-    std::vector<Vertex_id> map(f.vertices.back() + 1);
-    for (std::size_t i = 0; i < f.vertices.size(); ++i) map[f.vertices[i]] = by_label[f.labellings[0].label[i]];
-    return map;
   }
 
   bool try_database(std::size_t budget, const Canonical_form& form) {

@@ -144,12 +144,10 @@ class Cut_search {
     if (boundary.quads.size() != target_.quad_count()) return false;
     const Canonical_form form = canonical_form(boundary.quads, false);
     if (form.code != target_form_.code) return false;
-    std::vector<Vertex_id> by_label(target_.vertex_count());
-    for (std::size_t i = 0; i < target_form_.vertices.size(); ++i)
-      by_label[target_form_.labellings[0].label[i]] = target_form_.vertices[i];
+    // Boundary vertices onto the target's, interior ones after them.
     constexpr Vertex_id none = static_cast<Vertex_id>(-1);
-    std::vector<Vertex_id> id(s.vertex_count, none);
-    for (std::size_t i = 0; i < form.vertices.size(); ++i) id[form.vertices[i]] = by_label[form.labellings[0].label[i]];
+    std::vector<Vertex_id> id = labelled_isomorphism(form, 0, target_form_, 0);
+    id.resize(s.vertex_count, none);
     Vertex_id next = static_cast<Vertex_id>(target_.vertex_count());
     for (Vertex_id& v : id)
       if (v == none) v = next++;

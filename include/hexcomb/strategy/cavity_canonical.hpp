@@ -34,6 +34,13 @@ struct Canonical_form {
 // reverse), any vertex ids.
 Canonical_form canonical_form(const std::vector<Quad>& faces, bool all_labellings);
 
+// The isomorphism between two surfaces of the same code that takes labelling
+// la of a to labelling lb of b: indexed by a's vertex ids (up to the largest),
+// the vertex of b with the same label, or -1 (max) for an id not on a.  It
+// reverses orientation when exactly one of the two labellings is mirrored.
+std::vector<Vertex_id> labelled_isomorphism(const Canonical_form& a, std::size_t la, const Canonical_form& b,
+                                            std::size_t lb);
+
 class Cavity;
 // A key for the search state (research-algorithms.md §3.4 caveat): the
 // cavity's code followed by, for every placed hex with two or more cavity
