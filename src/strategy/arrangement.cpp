@@ -31,14 +31,14 @@ struct Out_of_budget {
   std::string reason;
 };
 
-// The surface with one chord's strip collapsed: the quads on its two sides
-// glued along one loop.  `merge` maps every vertex of the collapsed side's
+// A simple chord's strip collapsed onto one of its sides, for laying its
+// disk under the other: `merge` maps every vertex of the collapsed side's
 // rail to its partner on the kept side (identity elsewhere); `layer` are the
-// quads on the collapsed side, under which the disk is re-inserted.
+// quads on the collapsed side, under which the disk is re-inserted.  (The
+// smaller surface itself comes from collapse_chord.)
 struct Collapse {
-  std::vector<Quad> quads;                 // the smaller surface, in the ids of the larger one
   std::vector<Vertex_id> merge;
-  std::vector<std::size_t> layer;          // quads of the larger surface on the collapsed side
+  std::vector<std::size_t> layer;  // quads of the larger surface on the collapsed side
 };
 
 // Collapses simple chord c towards its left side (keep_left) or its right
@@ -88,12 +88,6 @@ std::optional<Collapse> collapse(const Quad_surface& s, const Chords& chords, st
       }
     }
   out.layer = std::move(queue);
-  for (std::size_t q = 0; q < n; ++q) {
-    if (strip[q]) continue;
-    Quad m = s.quads()[q];
-    for (Vertex_id& v : m) v = out.merge[v];
-    out.quads.push_back(m);
-  }
   return out;
 }
 
