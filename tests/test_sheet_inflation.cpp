@@ -33,40 +33,41 @@ bool same_boundary(const Hex_mesh& a, const Hex_mesh& b) {
   return canonical_form(a.boundary().quads, false).code == canonical_form(b.boundary().quads, false).code;
 }
 
+// The 2x2x2 grid inflated along the cut f: the hexes added along the
+// surface, in its columns and at its triple points, and a valid result
+// bounded like the grid `like`.
+Inflated_sheet grid_inflation(const std::function<int(std::size_t, std::size_t, std::size_t)>& f, std::size_t sheet,
+                              std::size_t column, std::size_t triple, const Hex_mesh& like) {
+  const Sheet_inflation r = inflate_sheet(Sheet_cut(hex_grid(2, 2, 2)), sides(2, f));
+  REQUIRE(r.sheet);
+  CHECK(r.sheet->sheet_hexes == sheet);
+  CHECK(r.sheet->column_hexes == column);
+  CHECK(r.sheet->triple_hexes == triple);
+  CHECK(r.sheet->hexes.size() == 8 + sheet + column + triple);
+  const Hex_mesh m = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
+  CHECK(certify(m).valid());
+  CHECK(same_boundary(m, like));
+  return *r.sheet;
+}
+
 }  // namespace
 
 TEST_CASE("one mid-plane of the 2x2x2 grid inflates to the 2x2x3 grid: one sheet hex per quad of the plane") {
-  const Hex_mesh g = hex_grid(2, 2, 2);
-  const Sheet_cut cut(g);
-  const Sheet_inflation r = inflate_sheet(cut, sides(2, [](auto i, auto, auto) { return int(i); }));
-  REQUIRE(r.sheet);
-  CHECK(r.sheet->sheet_hexes == 4);
-  CHECK(r.sheet->column_hexes == 0);
-  CHECK(r.sheet->triple_hexes == 0);
-  CHECK(r.sheet->hexes.size() == 12);
-  const Hex_mesh m = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
-  CHECK(certify(m).valid());
-  CHECK(same_boundary(m, hex_grid(3, 2, 2)));
+  const Inflated_sheet r = grid_inflation([](auto i, auto, auto) { return int(i); }, 4, 0, 0, hex_grid(3, 2, 2));
+  CHECK(r.hexes.size() == 12);
   // The old hexes come first, on copies of their vertices.
+  const Hex_mesh g = hex_grid(2, 2, 2);
   for (std::size_t h = 0; h < g.hex_count(); ++h)
-    for (std::size_t k = 0; k < 8; ++k) CHECK(r.sheet->original[r.sheet->hexes[h][k]] == g.hexes()[h][k]);
+    for (std::size_t k = 0; k < 8; ++k) CHECK(r.original[r.hexes[h][k]] == g.hexes()[h][k]);
 }
 
 TEST_CASE("two crossing mid-planes: the surface crosses itself along a column of two hexes, giving the 3x3x2 grid") {
-  const Hex_mesh g = hex_grid(2, 2, 2);
-  const Sheet_cut cut(g);
-  const Sheet_inflation r = inflate_sheet(cut, sides(2, [](auto i, auto j, auto) { return int(i ^ j); }));
-  REQUIRE(r.sheet);
-  CHECK(r.sheet->sheet_hexes == 8);
-  CHECK(r.sheet->column_hexes == 2);  // the two edges of the vertical line through the centre
-  CHECK(r.sheet->triple_hexes == 0);
-  const Hex_mesh m = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
-  CHECK(certify(m).valid());
-  CHECK(same_boundary(m, hex_grid(3, 3, 2)));
+  // The column is the two edges of the vertical line through the centre.
+  const Inflated_sheet r = grid_inflation([](auto i, auto j, auto) { return int(i ^ j); }, 8, 2, 0, hex_grid(3, 3, 2));
   // Read back as sheets, the cut's surface is two disks (the middle layers
   // in x and in y of the 3x3x2 grid) crossing along the column: a cut says where
   // the surface runs, sheets() says how it splits into sheets.
-  const Sheet_analysis a = sheets(m);
+  const Sheet_analysis a = sheets(Hex_mesh::from_hexes(r.hexes, r.vertex_count));
   CHECK(a.sheets.size() == 8);  // 3 + 3 + 2 layers of the 3x3x2 grid
   for (const Sheet& s : a.sheets) {
     CHECK(s.is_disk());
@@ -75,20 +76,12 @@ TEST_CASE("two crossing mid-planes: the surface crosses itself along a column of
 }
 
 TEST_CASE("the three mid-planes of the 2x2x2 grid: 12 sheet hexes, 6 column hexes, 1 triple point, the 3x3x3 grid") {
-  const Hex_mesh g = hex_grid(2, 2, 2);
-  const Sheet_cut cut(g);
-  const Sheet_inflation r = inflate_sheet(cut, sides(2, [](auto i, auto j, auto k) { return int(i ^ j ^ k); }));
-  REQUIRE(r.sheet);
-  CHECK(r.sheet->sheet_hexes == 12);
-  CHECK(r.sheet->column_hexes == 6);
-  CHECK(r.sheet->triple_hexes == 1);
-  CHECK(r.sheet->hexes.size() == 27);
-  const Hex_mesh m = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count);
-  CHECK(certify(m).valid());
-  CHECK(same_boundary(m, hex_grid(3, 3, 3)));
+  const Inflated_sheet r =
+      grid_inflation([](auto i, auto j, auto k) { return int(i ^ j ^ k); }, 12, 6, 1, hex_grid(3, 3, 3));
+  CHECK(r.hexes.size() == 27);
   // The centre vertex of the 2x2x2 grid is split into the 8 corners of the triple-point hex.
   std::size_t centre_copies = 0;
-  for (Vertex_id v : r.sheet->original) centre_copies += v == 13;  // (1,1,1) in a 3x3x3 vertex lattice
+  for (Vertex_id v : r.original) centre_copies += v == 13;  // (1,1,1) in a 3x3x3 vertex lattice
   CHECK(centre_copies == 8);
 }
 
