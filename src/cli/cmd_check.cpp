@@ -8,20 +8,19 @@
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/strategy/arrangement_claim.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/defects.hpp"
 #include "hexcomb/volume/hex_chords.hpp"
 #include "hexcomb/volume/sheets.hpp"
-#include "hexcomb/strategy/arrangement_claim.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
-#include <optional>
-
 #include <iostream>
 #include <map>
+#include <optional>
 
 namespace hexcomb::cli {
 namespace {
@@ -75,7 +74,6 @@ int run(const Check_options& o) {
   const Certificate cert = certify(mesh, surface ? &*surface : nullptr, o.max_violations);
   const Defects def = defects(mesh);
   const Sheet_analysis sa = sheets(mesh);
-
   const Hex_chord_analysis ca = hex_chords(mesh);
   // The paper's claim on the sheets bounded by one chord with two
   // self-intersecting points joined by a column; it needs a valid mesh (a

@@ -29,10 +29,8 @@ std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords
   Chord_collapse out;
   out.rep.resize(s.vertex_count());
   for (Vertex_id v = 0; v < s.vertex_count(); ++v) out.rep[v] = root(v);
-  std::vector<std::size_t> index(n, n);
   for (std::size_t q = 0; q < n; ++q) {
     if (strip[q]) continue;
-    index[q] = out.kept.size();
     out.kept.push_back(q);
     Quad m = s.quads()[q];
     for (Vertex_id& v : m) v = out.rep[v];
