@@ -19,9 +19,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <charconv>
 #include <iostream>
+#include <string_view>
 
 namespace hexcomb::cli {
 namespace {
@@ -111,25 +110,18 @@ int run_collapse(const Sheet_cli_options& o) {
   return exit_ok;
 }
 
-// Hex indices (0-based), separated by blanks, '#' to the end of a line.
+// Hex indices (0-based), separated by blanks or commas, '#' to the end of a line.
 std::vector<std::size_t> read_hex_set(const std::string& path, std::size_t hex_count) {
   io::Line_reader in(path);
   std::vector<std::size_t> out;
   std::string line;
   while (in.next(line)) {
-    const std::string text = line.substr(0, line.find('#'));
-    const char* p = text.data();
-    const char* end = p + text.size();
-    while (p < end) {
-      while (p < end && (*p == ' ' || *p == '\t' || *p == ',' || *p == '\r')) ++p;
-      if (p == end) break;
-      std::size_t h = 0;
-      const auto [next, ec] = std::from_chars(p, end, h);
-      if (ec != std::errc() || (next < end && *next != ' ' && *next != '\t' && *next != ',' && *next != '\r'))
-        in.fail("hex index", fmt::format("not a hex index: '{}'", std::string(p, static_cast<std::size_t>(std::min<std::ptrdiff_t>(end - p, 20)))));
-      if (h >= hex_count) in.fail("hex index", fmt::format("hex {} is not in the mesh ({} hexes)", h, hex_count));
-      out.push_back(h);
-      p = next;
+    const std::string_view text = std::string_view(line).substr(0, line.find('#'));
+    for (std::string_view token : io::tokens(text, true)) {
+      const std::int64_t h = io::to_integer(in, token, "a hex index");
+      if (h < 0 || static_cast<std::size_t>(h) >= hex_count)
+        in.fail("hex index", fmt::format("hex {} is not in the mesh ({} hexes)", h, hex_count));
+      out.push_back(static_cast<std::size_t>(h));
     }
   }
   return out;
