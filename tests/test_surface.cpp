@@ -118,6 +118,10 @@ TEST_CASE("every malformed surface is rejected with its own rule") {
   CHECK(failure_of("invalid/non_manifold_vertex.txt") == Surface_rule::non_manifold_vertex);
   CHECK(failure_of("invalid/several_components.txt") == Surface_rule::several_components);
   CHECK(failure_of("invalid/unused_vertex.txt") == Surface_rule::unused_vertex);
+  // A header announcing more vertices than the quads can use is refused
+  // before anything is sized by it.
+  CHECK(failure_of("invalid/announced_vertex_count.txt") == Surface_rule::unused_vertex);
+  CHECK(message_of("invalid/announced_vertex_count.txt").find("4777777777773 vertices announced") != std::string::npos);
   // Messages name the file, the line of the offending quad and the rule.
   CHECK(message_of("invalid/index_out_of_range.txt").find("index_out_of_range.txt:7: index out of range") !=
         std::string::npos);

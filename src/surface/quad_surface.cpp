@@ -88,6 +88,11 @@ Quad_surface Quad_surface::from_soup(const Quad_soup& soup) {
   constexpr std::size_t nowhere = static_cast<std::size_t>(-1);
   if (nq == 0) fail(soup, Surface_rule::empty, nowhere, "no quads");
   if (nq > (std::size_t{1} << 28)) fail(soup, Surface_rule::parse, nowhere, "more than 2^28 quads");
+  // Checked before the per-vertex tables are sized, so that an announced
+  // count from a file header cannot request an unbounded allocation.
+  if (nv > 4 * nq)
+    fail(soup, Surface_rule::unused_vertex, nowhere,
+         fmt::format("{} vertices announced, but {} quads use at most {}", nv, nq, 4 * nq));
 
   // Per-quad rules.
   std::vector<std::uint32_t> uses(nv, 0);
