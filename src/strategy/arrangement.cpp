@@ -171,21 +171,9 @@ class Eliminator {
       const std::optional<Chord_collapse> col = collapse_chord(s, chords, c);
       if (!col) continue;
       // The smaller surface in its own compact ids.
-      std::vector<Vertex_id> small_id(s.vertex_count(), none);
-      std::vector<Vertex_id> large_id;
-      Quad_soup soup;
-      soup.name = s.name();
-      for (Quad q : col->quads) {
-        for (Vertex_id& v : q) {
-          if (small_id[v] == none) {
-            small_id[v] = static_cast<Vertex_id>(large_id.size());
-            large_id.push_back(v);
-          }
-          v = small_id[v];
-        }
-        soup.quads.push_back(q);
-      }
-      soup.vertex_count = large_id.size();
+      const Compact_collapse small = compact(*col, s.vertex_count(), s.name());
+      const std::vector<Vertex_id>& large_id = small.original;
+      const Quad_soup& soup = small.soup;
       std::optional<Quad_surface> smaller;
       try {
         smaller = Quad_surface::from_soup(soup);

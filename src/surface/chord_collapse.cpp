@@ -75,4 +75,23 @@ std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords
   return out;
 }
 
+Compact_collapse compact(const Chord_collapse& collapse, std::size_t vertex_count, std::string name) {
+  constexpr Vertex_id none = static_cast<Vertex_id>(-1);
+  Compact_collapse out;
+  out.soup.name = std::move(name);
+  std::vector<Vertex_id> id(vertex_count, none);
+  for (Quad q : collapse.quads) {
+    for (Vertex_id& v : q) {
+      if (id[v] == none) {
+        id[v] = static_cast<Vertex_id>(out.original.size());
+        out.original.push_back(v);
+      }
+      v = id[v];
+    }
+    out.soup.quads.push_back(q);
+  }
+  out.soup.vertex_count = out.original.size();
+  return out;
+}
+
 }  // namespace hexcomb

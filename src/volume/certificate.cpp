@@ -1,6 +1,6 @@
 #include "hexcomb/volume/certificate.hpp"
 
-#include "hex_complex.hpp"
+#include "hex_incidence.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 #include "tuple_index.hpp"
 
@@ -30,7 +30,7 @@ const char* to_string(Hex_rule rule) {
 namespace {
 
 namespace ref = reference_hex;
-using detail::Hex_complex;
+using detail::Hex_incidence;
 
 // Union-find over a few local indices.
 class Components {
@@ -388,7 +388,7 @@ class Checker {
   const std::vector<Hex>& hexes_;
   const Quad_soup* boundary_;
   std::size_t cap_;
-  Hex_complex cx_;
+  Hex_incidence cx_;
   Certificate cert_;
 };
 

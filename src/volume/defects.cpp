@@ -1,6 +1,6 @@
 #include "hexcomb/volume/defects.hpp"
 
-#include "hex_complex.hpp"
+#include "hex_incidence.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 #include "tuple_index.hpp"
 
@@ -14,7 +14,7 @@ namespace ref = reference_hex;
 
 Defects defects(const Hex_mesh& mesh) {
   const auto& hexes = mesh.hexes();
-  const detail::Hex_complex cx(hexes, mesh.vertex_count());
+  const detail::Hex_incidence cx(hexes, mesh.vertex_count());
   Defects out;
 
   // Two faces of one hex sharing two edges, by vertex pairs: only a hex with

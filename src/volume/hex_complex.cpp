@@ -1,74 +1,140 @@
-#include "hex_complex.hpp"
+#include "hexcomb/volume/hex_complex.hpp"
 
+#include "hexcomb/kernel/gmap_isomorphism.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
-#include "tuple_index.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
+#include <tuple>
 
-namespace hexcomb::detail {
+namespace hexcomb {
 
 namespace {
 
 namespace ref = reference_hex;
 
-// Builds the lists item -> owner given owner(item) (absent items skipped).
-Incidence invert(const std::vector<std::uint32_t>& owner, std::size_t owners) {
-  Incidence inc;
-  inc.start.assign(owners + 1, 0);
-  for (std::uint32_t o : owner)
-    if (o != Hex_complex::absent) ++inc.start[o + 1];
-  for (std::size_t i = 0; i < owners; ++i) inc.start[i + 1] += inc.start[i];
-  inc.items.resize(inc.start[owners]);
-  std::vector<std::uint32_t> next(inc.start.begin(), inc.start.end() - 1);
-  for (std::size_t k = 0; k < owner.size(); ++k)
-    if (owner[k] != Hex_complex::absent) inc.items[next[owner[k]]++] = static_cast<std::uint32_t>(k);
-  return inc;
+constexpr Alpha_set alphas(std::initializer_list<int> is) {
+  Alpha_set s = 0;
+  for (int i : is) s = static_cast<Alpha_set>(s | (1u << i));
+  return s;
+}
+
+// Distinct labels of `inner` per label of `outer`.
+std::vector<long> distinct_per(const std::vector<std::uint32_t>& outer, std::size_t outer_count,
+                               const std::vector<std::uint32_t>& inner) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  pairs.reserve(outer.size());
+  for (std::size_t d = 0; d < outer.size(); ++d) pairs.emplace_back(outer[d], inner[d]);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<long> n(outer_count, 0);
+  for (const auto& p : pairs) ++n[p.first];
+  return n;
 }
 
 }  // namespace
 
-int same_cycle(const Quad& a, const Quad& b) {
-  int start = -1;
-  for (int j = 0; j < 4; ++j)
-    if (b[static_cast<std::size_t>(j)] == a[0]) start = j;
-  if (start < 0) return 0;
-  auto at = [&](int j) { return b[static_cast<std::size_t>((start + j + 4) % 4)]; };
-  if (at(1) == a[1] && at(2) == a[2] && at(3) == a[3]) return 1;
-  if (at(-1) == a[1] && at(-2) == a[2] && at(-3) == a[3]) return -1;
-  return 0;
+std::size_t Hex_complex::add_hex() {
+  const std::size_t h = hex_count();
+  map_.create_darts(ref::darts);
+  for (int k = 0; k < ref::darts; ++k)
+    for (int i = 0; i < 3; ++i) {
+      const int l = ref::local_alpha[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+      if (k < l) map_.link_alpha(dart(h, k), dart(h, l), i);
+    }
+  return h;
 }
 
-Hex_complex::Hex_complex(const std::vector<Hex>& hexes, std::size_t vertex_count) {
-  const std::size_t n = hexes.size();
-  proper.assign(n, false);
-  face_id.assign(6 * n, absent);
-  edge_id.assign(12 * n, absent);
-  std::vector<std::uint32_t> vertex_of(8 * n, absent);
-  Tuple_index<4> face_index(3 * n + 16);
-  Tuple_index<2> edge_index(3 * n + 16);
-  for (std::size_t h = 0; h < n; ++h) {
-    const Hex& hex = hexes[h];
-    const Hex s = sorted(hex);
-    if (std::adjacent_find(s.begin(), s.end()) != s.end()) continue;
-    proper[h] = true;
-    ++proper_hexes;
-    for (std::size_t f = 0; f < 6; ++f) {
-      const auto& c = ref::faces[f];
-      face_id[6 * h + f] = face_index.insert(sorted(Quad{hex[c[0]], hex[c[1]], hex[c[2]], hex[c[3]]}));
+bool Hex_complex::glue(Dart a, Dart b) {
+  if (!map_.is_sewable(a, b, 3)) return false;
+  map_.sew(a, b, 3);
+  return true;
+}
+
+Hex_complex::Boundary Hex_complex::boundary() const {
+  Boundary out;
+  const std::size_t n = map_.number_of_darts();
+  std::vector<Dart> index(n, static_cast<Dart>(-1));
+  for (Dart d = 0; d < n; ++d)
+    if (map_.is_free(d, 3)) {
+      index[d] = static_cast<Dart>(out.of_dart.size());
+      out.of_dart.push_back(d);
     }
-    for (std::size_t e = 0; e < 12; ++e) {
-      const auto& c = ref::edges[e];
-      edge_id[12 * h + e] = edge_index.insert(sorted(std::array<Vertex_id, 2>{hex[c[0]], hex[c[1]]}));
-    }
-    for (std::size_t c = 0; c < 8; ++c) vertex_of[8 * h + c] = hex[c];
+  out.map.create_darts(out.of_dart.size());
+  for (Dart k = 0; k < out.of_dart.size(); ++k) {
+    const Dart d = out.of_dart[k];
+    Dart e = map_.alpha(d, 2);
+    while (!map_.is_free(e, 3)) e = map_.alpha(e, 3, 2);
+    const Dart links[3] = {map_.alpha(d, 0), map_.alpha(d, 1), e};
+    for (int i = 0; i < 3; ++i)
+      if (k < index[links[i]]) out.map.link_alpha(k, index[links[i]], i);
   }
-  faces.resize(face_index.size());
-  for (std::uint32_t f = 0; f < faces.size(); ++f) faces[f] = face_index.key(f);
-  edges.resize(edge_index.size());
-  for (std::uint32_t e = 0; e < edges.size(); ++e) edges[e] = edge_index.key(e);
-  face_uses = invert(face_id, faces.size());
-  edge_uses = invert(edge_id, edges.size());
-  vertex_uses = invert(vertex_of, vertex_count);
+  return out;
 }
 
-}  // namespace hexcomb::detail
+namespace {
+
+Hex_complex::Cells cells(const Gmap<3>& g, Alpha_set s) {
+  Hex_complex::Cells out;
+  std::size_t count = 0;
+  std::tie(out.of_dart, count) = g.orbit_labels(s);
+  out.dart.assign(count, static_cast<Dart>(-1));
+  out.on_boundary.assign(count, false);
+  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+    auto& first = out.dart[out.of_dart[d]];
+    if (first == static_cast<Dart>(-1)) first = d;
+    if (g.is_free(d, 3)) out.on_boundary[out.of_dart[d]] = true;
+  }
+  return out;
+}
+
+}  // namespace
+
+Hex_complex::Cells Hex_complex::faces() const { return cells(map_, alphas({0, 1, 3})); }
+Hex_complex::Cells Hex_complex::edges() const { return cells(map_, cell_alphas<3>(1)); }
+
+long Hex_complex::euler_characteristic() const {
+  return static_cast<long>(map_.number_of_cells(0)) - static_cast<long>(map_.number_of_cells(1)) +
+         static_cast<long>(map_.number_of_cells(2)) - static_cast<long>(map_.number_of_cells(3));
+}
+
+std::optional<std::string> Hex_complex::manifold_problem() const {
+  // The link of a vertex is the surface of its hex corners (triangles,
+  // <a1, a2>), glued along face corners (<a1, a3>), with one vertex per
+  // incident edge end (<a2, a3>).
+  const auto [vertex, vertices] = map_.orbit_labels(cell_alphas<3>(0));
+  const auto vl = distinct_per(vertex, vertices, map_.orbit_labels(alphas({2, 3})).first);
+  const auto el = distinct_per(vertex, vertices, map_.orbit_labels(alphas({1, 3})).first);
+  const auto fl = distinct_per(vertex, vertices, map_.orbit_labels(alphas({1, 2})).first);
+  std::vector<bool> on_boundary(vertices, false);
+  for (Dart d = 0; d < map_.number_of_darts(); ++d)
+    if (map_.is_free(d, 3)) on_boundary[vertex[d]] = true;
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const long chi = vl[v] - el[v] + fl[v];
+    if (chi != (on_boundary[v] ? 1 : 2))
+      return fmt::format("vertex {} ({}) has a link of Euler characteristic {} ({} corners), not a {}", v,
+                         on_boundary[v] ? "boundary" : "interior", chi, fl[v], on_boundary[v] ? "disk" : "sphere");
+  }
+  return std::nullopt;
+}
+
+std::optional<Hex_mesh> Hex_complex::to_hex_mesh() const {
+  const auto [vertex, vertices] = map_.orbit_labels(cell_alphas<3>(0));
+  std::vector<Hex> hexes(hex_count());
+  for (std::size_t h = 0; h < hexes.size(); ++h) {
+    for (int k = 0; k < ref::darts; ++k)
+      hexes[h][static_cast<std::size_t>(ref::corner_of(k))] = vertex[dart(h, k)];
+    Hex s = hexes[h];
+    std::sort(s.begin(), s.end());
+    if (std::adjacent_find(s.begin(), s.end()) != s.end()) return std::nullopt;
+  }
+  Hex_mesh mesh = Hex_mesh::from_hexes(std::move(hexes), vertices);
+  for (Dart d = 0; d < map_.number_of_darts(); ++d)
+    if (mesh.map().alpha(d, 3) != map_.alpha(d, 3)) return std::nullopt;
+  return mesh;
+}
+
+bool isomorphic(const Hex_complex& a, const Hex_complex& b) { return isomorphism(a.map(), b.map()).has_value(); }
+
+}  // namespace hexcomb

@@ -13,20 +13,6 @@ namespace {
 
 namespace ref = reference_hex;
 
-// Per local dart: its corner, alpha_0, alpha_1 and alpha_2 inside the hex.
-struct Local_darts {
-  std::array<std::array<int, 3>, ref::darts> alpha{};
-  constexpr Local_darts() {
-    for (int k = 0; k < ref::darts; ++k) {
-      const int base = k - k % 8;
-      const int q = k % 8;
-      alpha[k][0] = base + (q ^ 1);
-      alpha[k][1] = base + (q % 2 ? (q + 1) % 8 : (q + 7) % 8);
-      alpha[k][2] = ref::alpha2(k);
-    }
-  }
-};
-constexpr Local_darts local_darts;
 
 // The dart of face (h, f) at face corner i on the side towards face corner
 // j = i +- 1: dart 2i when j = i + 1, dart 2(i - 1) + 1 when j = i - 1.
@@ -70,7 +56,7 @@ Hex_mesh Hex_mesh::from_hexes(std::vector<Hex> hexes, std::size_t vertex_count, 
   for (std::size_t h = 0; h < n; ++h)
     for (int k = 0; k < ref::darts; ++k)
       for (int i = 0; i < 3; ++i) {
-        const int l = local_darts.alpha[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        const int l = ref::local_alpha[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
         if (k < l) g.link_alpha(dart(h, k), dart(h, l), i);
       }
 

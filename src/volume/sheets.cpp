@@ -14,9 +14,7 @@ namespace {
 
 namespace ref = reference_hex;
 
-// Direction (0, 1, 2 for the corner steps 0-1, 1-2, 0-4) of each local edge.
-constexpr std::array<int, 12> direction_of_edge{0, 1, 0, 1, 0, 1, 0, 1, 2, 2, 2, 2};
-int direction(Dart d) { return direction_of_edge[static_cast<std::size_t>(ref::edge_of(Hex_mesh::local_dart(d)))]; }
+int direction(Dart d) { return ref::direction_of(Hex_mesh::local_dart(d)); }
 
 // Distinct values per group, for pairs (group, value) listed in any order.
 std::vector<std::size_t> count_distinct(std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs, std::size_t groups) {
@@ -29,8 +27,8 @@ std::vector<std::size_t> count_distinct(std::vector<std::pair<std::uint32_t, std
 
 }  // namespace
 
-Sheet_analysis sheets(const Hex_mesh& mesh) {
-  const Gmap<3>& g = mesh.map();
+Sheet_analysis sheets(const Gmap<3>& g) {
+  const std::size_t hex_count = g.number_of_darts() / 48;
   const std::size_t darts = g.number_of_darts();
   Sheet_analysis out;
   std::size_t count = 0;
@@ -95,8 +93,8 @@ Sheet_analysis sheets(const Hex_mesh& mesh) {
   // Quads, hexes and self-intersections, one representative dart per (hex, direction).
   std::array<int, 3> representative{};
   for (int k = ref::darts - 1; k >= 0; --k) representative[static_cast<std::size_t>(direction(static_cast<Dart>(k)))] = k;
-  const Hex_chord_analysis columns = hex_chords(mesh);
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
+  const Hex_chord_analysis columns = hex_chords(g);
+  for (std::size_t h = 0; h < hex_count; ++h) {
     std::array<std::uint32_t, 3> s{};
     for (int dir = 0; dir < 3; ++dir) s[static_cast<std::size_t>(dir)] = sheet_of[Hex_mesh::dart(h, representative[static_cast<std::size_t>(dir)])];
     for (int dir = 0; dir < 3; ++dir) {

@@ -7,9 +7,11 @@
 #pragma once
 
 #include "hexcomb/surface/chords.hpp"
+#include "hexcomb/surface/quad_soup.hpp"
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace hexcomb {
@@ -25,5 +27,13 @@ struct Chord_collapse {
 // into a surface whose sides alternate across the loop.  The result may still
 // fail the rules of a closed surface (Quad_surface::from_soup decides).
 std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords& chords, std::size_t c);
+
+// The kept quads in compact ids 0..n-1, numbered in order of first use, and
+// the representative id each compact id stands for.
+struct Compact_collapse {
+  Quad_soup soup;
+  std::vector<Vertex_id> original;  // per compact id
+};
+Compact_collapse compact(const Chord_collapse& collapse, std::size_t vertex_count, std::string name);
 
 }  // namespace hexcomb

@@ -25,6 +25,8 @@ struct Hex_chord_analysis {
   std::vector<std::uint32_t> chord_of_dart;
 };
 
-Hex_chord_analysis hex_chords(const Hex_mesh& mesh);
+// Any map of 48-dart hexes: a Hex_mesh's, or a Hex_complex's.
+Hex_chord_analysis hex_chords(const Gmap<3>& hexes);
+inline Hex_chord_analysis hex_chords(const Hex_mesh& mesh) { return hex_chords(mesh.map()); }
 
 }  // namespace hexcomb

@@ -89,6 +89,11 @@ constexpr int opposite_face(int f) {
   return opposite[f];
 }
 
+// The direction of each local edge (0, 1, 2 for the corner steps 0-1, 1-2,
+// 0-4): parallel edges share it, and a sheet crosses a hex along one.
+inline constexpr std::array<int, 12> edge_direction{0, 1, 0, 1, 0, 1, 0, 1, 2, 2, 2, 2};
+constexpr int direction_of(int dart) { return edge_direction[static_cast<std::size_t>(edge_of(dart))]; }
+
 // alpha_2 inside one hex: the dart of the other face on the same edge at the
 // same corner.
 constexpr int alpha2(int dart) {
@@ -100,5 +105,25 @@ constexpr int alpha2(int dart) {
     if (edge_of(8 * g + k) == e && corner_of(8 * g + k) == c) return 8 * g + k;
   return -1;
 }
+
+// alpha_0 and alpha_1 inside one hex: the other end of the dart's side, and
+// the other side of its face at the same corner.
+constexpr int alpha0(int dart) { return dart - dart % 8 + ((dart % 8) ^ 1); }
+constexpr int alpha1(int dart) {
+  const int q = dart % 8;
+  return dart - q + (q % 2 ? (q + 1) % 8 : (q + 7) % 8);
+}
+// The dart of the opposite face "above" a dart: to the side face at its
+// edge, along the edge across, and back into the opposite face
+// (alpha_2 alpha_1 alpha_0 alpha_1 alpha_2).
+constexpr int opposite(int dart) { return alpha2(alpha1(alpha0(alpha1(alpha2(dart))))); }
+
+// alpha_0..alpha_2 of every local dart, tabulated once: hexes are built by
+// the million in the search.
+inline constexpr auto local_alpha = [] {
+  std::array<std::array<int, 3>, darts> t{};
+  for (int k = 0; k < darts; ++k) t[static_cast<std::size_t>(k)] = {alpha0(k), alpha1(k), alpha2(k)};
+  return t;
+}();
 
 }  // namespace hexcomb::reference_hex

@@ -40,6 +40,8 @@ struct Sheet_analysis {
   std::vector<std::uint32_t> boundary_chord_of_dart;
 };
 
-Sheet_analysis sheets(const Hex_mesh& mesh);
+// Any map of 48-dart hexes: a Hex_mesh's, or a Hex_complex's.
+Sheet_analysis sheets(const Gmap<3>& hexes);
+inline Sheet_analysis sheets(const Hex_mesh& mesh) { return sheets(mesh.map()); }
 
 }  // namespace hexcomb

@@ -20,7 +20,7 @@ struct Incidence {
   const std::uint32_t* end(std::size_t i) const { return items.data() + start[i + 1]; }
 };
 
-struct Hex_complex {
+struct Hex_incidence {
   static constexpr std::uint32_t absent = 0xFFFFFFFFu;
 
   // Hexes with 8 distinct vertices take part; the others are left out
@@ -35,7 +35,7 @@ struct Hex_complex {
   Incidence vertex_uses;                         // vertex -> 8h + c
   std::size_t proper_hexes = 0;
 
-  explicit Hex_complex(const std::vector<Hex>& hexes, std::size_t vertex_count);
+  explicit Hex_incidence(const std::vector<Hex>& hexes, std::size_t vertex_count);
   std::size_t uses_of_face(std::uint32_t f) const { return face_uses.size(f); }
 };
 

@@ -1,0 +1,78 @@
+// A hex complex: hexahedra glued face to face in any way, as a 3-G-map of
+// 48-dart blocks numbered as in reference_hex.hpp, with no vertex ids.
+//
+// It is the dual of an arrangement of interior surfaces whose chambers may
+// have any shape, which a Hex_mesh cannot hold: two hexes sharing several
+// faces (the paper's convexity lost), a face glued to another face of the
+// same hex (a self-loop of the dual graph), a chamber whose dual vertex is
+// pinched.  The stages of an arrangement built surface by surface are such
+// complexes; only the last one, after recovery, has to be a valid mesh.
+// A Hex_mesh's map is a hex complex, and to_hex_mesh() gives one back when
+// the gluing is the one its vertex ids determine.
+#pragma once
+
+#include "hexcomb/kernel/gmap.hpp"
+#include "hexcomb/volume/hex_mesh.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hexcomb {
+
+class Hex_complex {
+ public:
+  Hex_complex() = default;
+  explicit Hex_complex(const Hex_mesh& mesh) : map_(mesh.map()) {}
+
+  const Gmap<3>& map() const { return map_; }
+  std::size_t hex_count() const { return map_.number_of_darts() / 48; }
+  static Dart dart(std::size_t h, int k) { return Hex_mesh::dart(h, k); }
+
+  // A new hex, glued to nothing; returns its index.
+  std::size_t add_hex();
+  // Glues the free faces of darts a and b, dart a onto dart b (the rest of
+  // the two faces follows); false, and nothing changed, when they cannot be.
+  bool glue(Dart a, Dart b);
+  void unglue(Dart d) { map_.unsew(d, 3); }
+
+  // The boundary surface: the alpha_3-free darts as a closed 2-G-map, with
+  // alpha_2 turning around the edge inside the complex.  of_dart[k] is the
+  // complex dart of boundary dart k.
+  struct Boundary {
+    Gmap<2> map;
+    std::vector<Dart> of_dart;
+  };
+  Boundary boundary() const;
+
+  // Cells by label: per dart, the index of its face (orbit <a0, a1, a3>: one
+  // or two hex faces) or edge (<a0, a2, a3>), with one dart of each (the
+  // smallest) and whether the cell is on the boundary.
+  struct Cells {
+    std::vector<std::uint32_t> of_dart;
+    std::vector<Dart> dart;
+    std::vector<bool> on_boundary;
+    std::size_t size() const { return dart.size(); }
+  };
+  Cells faces() const;
+  Cells edges() const;
+
+  // Euler characteristic V - E + F - C of the complex, and the first vertex
+  // whose link is not a sphere (interior) or a disk (boundary), as a reason.
+  long euler_characteristic() const;
+  std::optional<std::string> manifold_problem() const;
+
+  // Vertex ids from the vertex orbits <a1, a2, a3>.  The Hex_mesh exists when
+  // every hex has 8 distinct vertices and gluing faces by vertex sets gives
+  // back exactly this complex's alpha_3.
+  std::optional<Hex_mesh> to_hex_mesh() const;
+
+ private:
+  Gmap<3> map_;
+};
+
+// Whether two connected complexes are the same up to relabelling of hexes
+// and their darts (mirror images included).
+bool isomorphic(const Hex_complex& a, const Hex_complex& b);
+
+}  // namespace hexcomb
