@@ -3,7 +3,7 @@
 // about the stages of the paper's Schneiders' pyramid arrangement (Table 1).
 #include <doctest/doctest.h>
 
-#include "corpus_path.hpp"
+#include "pyramid_stages.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
@@ -11,6 +11,7 @@
 #include "hexcomb/repair/pillow.hpp"
 #include "hexcomb/surface/chord_collapse.hpp"
 #include "hexcomb/volume/complex_sheets.hpp"
+#include "hexcomb/strategy/spanning_surfaces.hpp"
 #include "hexcomb/volume/face_surfaces.hpp"
 #include "hexcomb/volume/hex_complex.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
@@ -21,35 +22,9 @@
 
 using namespace hexcomb;
 
-namespace {
-
-Hex_complex table1() {
-  return Hex_complex(io::read_hex_mesh(test::corpus("arrangement/suzuki2005_table1_20hex.nas")).mesh);
-}
-
-Quad_surface pyramid() {
-  return Quad_surface::from_soup(io::read_surface(test::corpus("arrangement/schneiders_pyramid.txt")));
-}
-
-// The pyramid with its 8-chord collapsed: the 24-chord alone on the sphere.
-Quad_surface pyramid_without_8_chord() {
-  const Quad_surface s = pyramid();
-  const Chords chords(s);
-  const std::size_t c = chords.length(0) == 8 ? 0 : 1;
-  return Quad_surface::from_soup(compact(*collapse_chord(s, chords, c), s.vertex_count(), "q8").soup);
-}
-
-// The sheet of the complex with the given quad count.
-std::uint32_t sheet_with_quads(const Sheet_analysis& sa, std::size_t quads) {
-  for (std::uint32_t i = 0; i < sa.sheets.size(); ++i)
-    if (sa.sheets[i].quads == quads) return i;
-  FAIL("no sheet with ", quads, " quads");
-  return 0;
-}
-
-bool boundary_is(const Hex_complex& k, const Quad_surface& s) { return isomorphism(k.boundary().map, s.map()).has_value(); }
-
-}  // namespace
+using test::boundary_is;
+using test::sheet_with_quads;
+using test::table1;
 
 TEST_CASE("a mesh read as a complex: a ball, manifold, its boundary and the mesh back") {
   const Hex_mesh grid = hex_grid(2, 3, 2);
@@ -189,7 +164,7 @@ TEST_CASE("the paper's Table 1 taken apart surface by surface") {
   CHECK(sweep_and_cylinder->hex_count() == 8);
   CHECK(sweep_and_cylinder->euler_characteristic() == 1);
   CHECK_FALSE(sweep_and_cylinder->manifold_problem());
-  CHECK(boundary_is(*sweep_and_cylinder, pyramid_without_8_chord()));
+  CHECK(boundary_is(*sweep_and_cylinder, test::pyramid_without_8_chord().surface));
 
   // Without the cylinder too, the sweep alone has its 2 triple points, but
   // one of its self-intersection curves joins two boundary quads with no
@@ -236,41 +211,10 @@ TEST_CASE("the cylinder and the disk of Table 1 each cross curve segments twice 
   // a complex bounded by the pyramid, none of 20 hexes.
   const auto stage = collapse_sheet(t1, sa, sheet_with_quads(sa, 12));
   REQUIRE(stage);
-  const Quad_surface q8 = pyramid_without_8_chord();
-  const Quad_surface pyr = pyramid();
-  // The 8-chord's loop on the smaller surface: the rails its strip had.
-  const Chords chords(pyr);
-  const std::size_t c8 = chords.length(0) == 8 ? 0 : 1;
-  const auto col = collapse_chord(pyr, chords, c8);
-  const Compact_collapse small = compact(*col, pyr.vertex_count(), "q8");
-  std::vector<Vertex_id> compact_id(pyr.vertex_count(), static_cast<Vertex_id>(-1));
-  for (std::size_t v = 0; v < small.original.size(); ++v) compact_id[small.original[v]] = static_cast<Vertex_id>(v);
-  std::vector<std::pair<Vertex_id, Vertex_id>> loop;
-  for (std::size_t k = 0; k < chords.length(c8); ++k) {
-    const Quad& q = pyr.quads()[chords.quad(c8, k)];
-    const int s = chords.entry_side(c8, k);
-    for (int r : {s + 1, s + 3}) {
-      Vertex_id a = compact_id[col->rep[q[static_cast<std::size_t>(r % 4)]]], b = compact_id[col->rep[q[static_cast<std::size_t>((r + 1) % 4)]]];
-      loop.emplace_back(std::min(a, b), std::max(a, b));
-    }
-  }
-  std::sort(loop.begin(), loop.end());
-  loop.erase(std::unique(loop.begin(), loop.end()), loop.end());
-  CHECK(loop.size() == 8);
-  const Hex_complex::Boundary b = stage->boundary();
-  const auto iso = isomorphism(b.map, q8.map());
-  REQUIRE(iso);
-  const Hex_complex::Cells edges = stage->edges();
-  Face_surface_rules rules;
-  rules.boundary_faces = true;
-  for (Dart k = 0; k < b.map.number_of_darts(); ++k) {
-    const Dart m = (*iso)[k];
-    const Vertex_id u = q8.vertex(m), v = q8.vertex(q8.map().alpha(m, 0));
-    if (std::binary_search(loop.begin(), loop.end(), std::make_pair(std::min(u, v), std::max(u, v))))
-      rules.border.push_back(edges.of_dart[b.of_dart[k]]);
-  }
-  std::sort(rules.border.begin(), rules.border.end());
-  rules.border.erase(std::unique(rules.border.begin(), rules.border.end()), rules.border.end());
+  const test::Without_8_chord w = test::pyramid_without_8_chord();
+  const Quad_surface pyr = test::pyramid();
+  CHECK(w.loop.size() == 8);
+  const Face_surface_rules rules = test::eight_chord_disk_rules(*stage, w);
   CHECK(rules.border.size() == 8);
   const Hex_complex::Cells faces = stage->faces();
   std::map<std::size_t, int> by_size;
@@ -289,4 +233,25 @@ TEST_CASE("the cylinder and the disk of Table 1 each cross curve segments twice 
   CHECK(found == 25);
   CHECK(by_size[12] == 2);
   CHECK(by_size[20] == 0);
+}
+
+TEST_CASE("the collar of a surface, and a mesh's boundary layer removed again") {
+  const Quad_surface cube = Quad_surface::from_soup(io::read_surface(test::corpus("named/cube.txt")));
+  const Hex_complex c = collar(cube);
+  CHECK(c.hex_count() == 6);
+  CHECK_FALSE(c.manifold_problem());
+  // Two boundary components, the cube outside and its copy inside: a
+  // thickened sphere.
+  CHECK(c.boundary().map.number_of_connected_components() == 2);
+  CHECK(c.euler_characteristic() == 2);
+  // A layer along the whole boundary of a grid is a collar; taking it off
+  // gives the grid back.
+  const Hex_mesh g = hex_grid(2, 2, 1);
+  std::vector<std::size_t> all{0, 1, 2, 3};
+  const Layer_insertion layer = pillow_hexes(Hex_complex(g), all);
+  REQUIRE(layer.complex);
+  CHECK(layer.complex->hex_count() == 4 + 16);
+  // remove_collar() expects the collar first; the grid's hexes come first
+  // here, so it refuses.
+  CHECK_FALSE(remove_collar(*layer.complex, 16));
 }

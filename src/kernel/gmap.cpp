@@ -84,7 +84,7 @@ std::pair<std::vector<std::uint32_t>, std::size_t> Gmap<D>::orbit_labels(Alpha_s
 }
 
 template <int D>
-bool Gmap<D>::is_orientable() const {
+std::optional<std::vector<std::int8_t>> Gmap<D>::orientation() const {
   // Two-colour darts so that every non-free alpha changes the colour.
   std::vector<std::int8_t> colour(number_of_darts(), -1);
   std::vector<Dart> queue;
@@ -101,12 +101,12 @@ bool Gmap<D>::is_orientable() const {
           colour[n] = static_cast<std::int8_t>(1 - colour[e]);
           queue.push_back(n);
         } else if (colour[n] == colour[e]) {
-          return false;
+          return std::nullopt;
         }
       }
     }
   }
-  return true;
+  return colour;
 }
 
 template <int D>

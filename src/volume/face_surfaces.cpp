@@ -55,7 +55,10 @@ std::size_t for_each_face_surface(const Hex_complex& complex, const Face_surface
   std::vector<int> count(edges.size(), 0), undecided(edges.size(), 0);
   for (std::uint32_t f : order)
     for (std::uint32_t e : edges_of[f]) ++undecided[e];
-  auto allowed_final = [&](std::uint32_t e) { return is_border[e] ? count[e] == 1 : count[e] == 0 || count[e] == 2; };
+  auto allowed_final = [&](std::uint32_t e) {
+    if (rules.folds) return edges.on_boundary[e] ? count[e] == 0 : count[e] <= 2;
+    return is_border[e] ? count[e] == 1 : count[e] == 0 || count[e] == 2;
+  };
   auto too_many = [&](std::uint32_t e) { return count[e] > (is_border[e] ? 1 : 2); };
   for (std::uint32_t e : rules.border)
     if (e < edges.size() && undecided[e] == 0) return 0;  // a border edge no face can reach

@@ -120,18 +120,30 @@ std::optional<std::string> Hex_complex::manifold_problem() const {
 }
 
 std::optional<Hex_mesh> Hex_complex::to_hex_mesh() const {
+  // A mesh's hexes are oriented alike; a complex may hold mirror images.
+  const auto colour = map_.orientation();
+  if (!colour) return std::nullopt;
   const auto [vertex, vertices] = map_.orbit_labels(cell_alphas<3>(0));
   std::vector<Hex> hexes(hex_count());
+  std::vector<bool> flip(hex_count(), false);
   for (std::size_t h = 0; h < hexes.size(); ++h) {
+    flip[h] = (*colour)[dart(h, 0)] != (*colour)[0];
     for (int k = 0; k < ref::darts; ++k)
       hexes[h][static_cast<std::size_t>(ref::corner_of(k))] = vertex[dart(h, k)];
+    if (flip[h]) hexes[h] = inverted(hexes[h]);
     Hex s = hexes[h];
     std::sort(s.begin(), s.end());
     if (std::adjacent_find(s.begin(), s.end()) != s.end()) return std::nullopt;
   }
+  // The mesh's dart for each of this complex's darts.
+  auto in_mesh = [&](Dart d) {
+    const std::size_t h = Hex_mesh::hex_of(d);
+    const int k = Hex_mesh::local_dart(d);
+    return dart(h, flip[h] ? ref::mirrored(k) : k);
+  };
   Hex_mesh mesh = Hex_mesh::from_hexes(std::move(hexes), vertices);
   for (Dart d = 0; d < map_.number_of_darts(); ++d)
-    if (mesh.map().alpha(d, 3) != map_.alpha(d, 3)) return std::nullopt;
+    if (mesh.map().alpha(in_mesh(d), 3) != in_mesh(map_.alpha(d, 3))) return std::nullopt;
   return mesh;
 }
 

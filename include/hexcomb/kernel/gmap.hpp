@@ -16,6 +16,7 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
+#include <optional>
 #include <vector>
 
 namespace hexcomb {
@@ -217,7 +218,10 @@ class Gmap {
 
   // Orientable when the darts split into two classes exchanged by every
   // non-free alpha (checked per connected component).
-  bool is_orientable() const;
+  // A two-colouring of the darts that every non-free alpha changes, or
+  // nothing when the map is not orientable.
+  std::optional<std::vector<std::int8_t>> orientation() const;
+  bool is_orientable() const { return orientation().has_value(); }
 
   // The dual map: alpha_i of the dual is alpha_{D-i} of this map.  The i-cells
   // of the dual are the (D-i)-cells of this map, dart for dart.

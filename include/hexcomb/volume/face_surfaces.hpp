@@ -2,7 +2,8 @@
 // (complex_sheets.hpp), i.e. the interior surfaces that can be put into an
 // arrangement without refining it: a set of faces with 0 or 2 of them at
 // every edge, except the prescribed border edges (on the boundary) where
-// there is exactly 1.  In the dual, each face is an intersection-curve
+// there is exactly 1 -- or, for a pillow, 0, 1 or 2 at interior edges and
+// none at boundary edges.  In the dual, each face is an intersection-curve
 // segment the new surface crosses once.
 #pragma once
 
@@ -19,6 +20,7 @@ namespace hexcomb {
 struct Face_surface_rules {
   std::vector<std::uint32_t> border;   // edge labels (Hex_complex::edges()) with exactly one face
   bool boundary_faces = false;         // boundary faces may belong to the surface (a layer along it)
+  bool folds = false;                  // interior edges may hold 1 face: the faces of a pillow (Layer::pillow)
   std::size_t max_faces = std::numeric_limits<std::size_t>::max();
 };
 

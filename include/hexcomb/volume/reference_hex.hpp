@@ -118,6 +118,22 @@ constexpr int alpha1(int dart) {
 // (alpha_2 alpha_1 alpha_0 alpha_1 alpha_2).
 constexpr int opposite(int dart) { return alpha2(alpha1(alpha0(alpha1(alpha2(dart))))); }
 
+// The same dart in the hex with bottom and top swapped (hexcomb::inverted):
+// corner c becomes corner c +- 4, and the dart keeps its corner and edge.
+constexpr int mirrored(int dart) {
+  auto m = [](int c) { return (c + 4) % 8; };
+  const int c = m(corner_of(dart));
+  const auto& f = faces[face_of(dart)];
+  const int s = side_of(dart);
+  const int e = edge_between(m(f[s]), m(f[(s + 1) % 4]));
+  unsigned mask = 0;
+  for (int k : f) mask |= 1u << m(k);
+  const int g = face_with_corners(mask);
+  for (int k = 8 * g; k < 8 * g + 8; ++k)
+    if (corner_of(k) == c && edge_of(k) == e) return k;
+  return -1;
+}
+
 // alpha_0..alpha_2 of every local dart, tabulated once: hexes are built by
 // the million in the search.
 inline constexpr auto local_alpha = [] {
