@@ -24,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   random.three_connected = in.ConsumeIntegralInRange<int>(0, 5) != 0;
   // Mostly sizes the search handles, sometimes larger ones.
   const std::size_t quads = in.ConsumeBool() ? in.ConsumeIntegralInRange<std::size_t>(6, 24)
-                                             : in.ConsumeIntegralInRange<std::size_t>(6, 400);
+                                             : in.ConsumeIntegralInRange<std::size_t>(6, 240);
   const auto seed = in.ConsumeIntegral<std::uint64_t>();
   const Quad_soup soup = random_quad_sphere(quads, seed, random);
   const Quad_surface surface = Quad_surface::from_soup(soup);  // throws (a crash here) if the generator is wrong
@@ -36,9 +36,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.place_vertices = false;
   // Node limits, not time, keep runs reproducible.
   options.search.node_limit = in.ConsumeIntegralInRange<std::uint64_t>(1, 20000);
-  options.search.time_limit_seconds = 5;
-  // Bounded well inside libFuzzer's per-input timeout, sanitizers included.
-  options.arrangement.time_limit_seconds = 3;
+  // Bounded well inside libFuzzer's per-input timeout (25 s in CI), with the
+  // sanitizers and a loaded machine: 400-quad inputs with 5 s + 3 s took up
+  // to 20 s there.
+  options.search.time_limit_seconds = 2;
+  options.arrangement.time_limit_seconds = 1.5;
   try {
     const Mesh_result r = mesh_surface(surface, options);
     fuzz::require(problems.empty(), "a mesh was returned for a surface that bounds none");
