@@ -8,7 +8,9 @@
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/kernel/gmap_isomorphism.hpp"
+#include "hexcomb/repair/complex_repair.hpp"
 #include "hexcomb/repair/pillow.hpp"
+#include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/surface/chord_collapse.hpp"
 #include "hexcomb/volume/complex_sheets.hpp"
 #include "hexcomb/strategy/spanning_surfaces.hpp"
@@ -254,4 +256,23 @@ TEST_CASE("the collar of a surface, and a mesh's boundary layer removed again") 
   // remove_collar() expects the collar first; the grid's hexes come first
   // here, so it refuses.
   CHECK_FALSE(remove_collar(*layer.complex, 16));
+}
+
+TEST_CASE("recovery of complexes: Table 1 and a pillow pair become certified meshes with the same boundary") {
+  const Complex_repair_result t1 = repair_complex(table1());
+  REQUIRE(t1.ok());
+  CHECK(t1.complex_pillows == 0);  // Table 1 is a mesh already (with doublets)
+  CHECK(t1.hexes_as_mesh == 20);
+  CHECK(t1.repair.mesh->hex_count() == 74);
+  CHECK(boundary_is(Hex_complex(*t1.repair.mesh), test::pyramid()));
+
+  const Hex_complex g(hex_grid(3, 3, 3));
+  const Layer_insertion p = insert_layer(g, std::vector<Dart>{Hex_complex::dart(13, 8)}, Layer::pillow);
+  REQUIRE(p.complex);
+  REQUIRE(p.complex->mesh_problem());
+  const Complex_repair_result r = repair_complex(*p.complex);
+  CHECK(r.complex_pillows > 0);
+  REQUIRE(r.ok());
+  CHECK(certify(*r.repair.mesh).valid());
+  CHECK(isomorphism(Hex_complex(*r.repair.mesh).boundary().map, g.boundary().map).has_value());
 }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <tuple>
+#include <variant>
 
 namespace hexcomb {
 
@@ -119,32 +120,52 @@ std::optional<std::string> Hex_complex::manifold_problem() const {
   return std::nullopt;
 }
 
-std::optional<Hex_mesh> Hex_complex::to_hex_mesh() const {
+namespace {
+
+// The mesh a complex stands for, or the first hex that keeps it from one.
+std::variant<Hex_mesh, Hex_complex::Mesh_problem> as_mesh(const Hex_complex& c) {
+  const Gmap<3>& g = c.map();
   // A mesh's hexes are oriented alike; a complex may hold mirror images.
-  const auto colour = map_.orientation();
-  if (!colour) return std::nullopt;
-  const auto [vertex, vertices] = map_.orbit_labels(cell_alphas<3>(0));
-  std::vector<Hex> hexes(hex_count());
-  std::vector<bool> flip(hex_count(), false);
+  const auto colour = g.orientation();
+  if (!colour) return Hex_complex::Mesh_problem{0, 0, "the complex is not orientable"};
+  const auto [vertex, vertices] = g.orbit_labels(cell_alphas<3>(0));
+  std::vector<Hex> hexes(c.hex_count());
+  std::vector<bool> flip(c.hex_count(), false);
   for (std::size_t h = 0; h < hexes.size(); ++h) {
-    flip[h] = (*colour)[dart(h, 0)] != (*colour)[0];
+    flip[h] = (*colour)[Hex_complex::dart(h, 0)] != (*colour)[0];
     for (int k = 0; k < ref::darts; ++k)
-      hexes[h][static_cast<std::size_t>(ref::corner_of(k))] = vertex[dart(h, k)];
+      hexes[h][static_cast<std::size_t>(ref::corner_of(k))] = vertex[Hex_complex::dart(h, k)];
     if (flip[h]) hexes[h] = inverted(hexes[h]);
     Hex s = hexes[h];
     std::sort(s.begin(), s.end());
-    if (std::adjacent_find(s.begin(), s.end()) != s.end()) return std::nullopt;
+    if (std::adjacent_find(s.begin(), s.end()) != s.end()) return Hex_complex::Mesh_problem{h, h, "two corners are one vertex"};
   }
-  // The mesh's dart for each of this complex's darts.
+  // The mesh's dart for each of the complex's darts.
   auto in_mesh = [&](Dart d) {
     const std::size_t h = Hex_mesh::hex_of(d);
     const int k = Hex_mesh::local_dart(d);
-    return dart(h, flip[h] ? ref::mirrored(k) : k);
+    return Hex_complex::dart(h, flip[h] ? ref::mirrored(k) : k);
   };
   Hex_mesh mesh = Hex_mesh::from_hexes(std::move(hexes), vertices);
-  for (Dart d = 0; d < map_.number_of_darts(); ++d)
-    if (mesh.map().alpha(in_mesh(d), 3) != in_mesh(map_.alpha(d, 3))) return std::nullopt;
+  for (Dart d = 0; d < g.number_of_darts(); ++d)
+    if (mesh.map().alpha(in_mesh(d), 3) != in_mesh(g.alpha(d, 3)))
+      return Hex_complex::Mesh_problem{Hex_mesh::hex_of(d), Hex_mesh::hex_of(g.alpha(d, 3)),
+                                       "a face is glued otherwise than its vertices say"};
   return mesh;
+}
+
+}  // namespace
+
+std::optional<Hex_mesh> Hex_complex::to_hex_mesh() const {
+  auto m = as_mesh(*this);
+  if (auto* mesh = std::get_if<Hex_mesh>(&m)) return std::move(*mesh);
+  return std::nullopt;
+}
+
+std::optional<Hex_complex::Mesh_problem> Hex_complex::mesh_problem() const {
+  auto m = as_mesh(*this);
+  if (auto* p = std::get_if<Mesh_problem>(&m)) return *p;
+  return std::nullopt;
 }
 
 bool isomorphic(const Hex_complex& a, const Hex_complex& b) { return isomorphism(a.map(), b.map()).has_value(); }

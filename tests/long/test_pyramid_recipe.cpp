@@ -10,13 +10,17 @@
 //     which gives the paper's Table 1 without the 8-chord's disk;
 //  3. the 8-chord's disk: Table 1's disk folds (crosses curve segments
 //     twice), so the disks that go in as surfaces of faces are others: 25,
-//     none of 20 hexes.
+//     none of 20 hexes;
+//  4. recovery of those complexes by cylinders (repair_complex) into
+//     certified meshes bounded by the pyramid.
 #include <doctest/doctest.h>
 
 #include "../pyramid_stages.hpp"
 
+#include "hexcomb/repair/complex_repair.hpp"
 #include "hexcomb/strategy/spanning_surfaces.hpp"
 #include "hexcomb/surface/chord_analysis.hpp"
+#include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/complex_sheets.hpp"
 #include "hexcomb/volume/face_surfaces.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
@@ -99,6 +103,7 @@ TEST_CASE("Schneiders' pyramid by the paper's recipe: sweep, cylinder, disk") {
   const Face_surface_rules disk_rules = test::eight_chord_disk_rules(cylinders[0], w);
   const Hex_complex::Cells stage_faces = cylinders[0].faces();
   std::map<std::size_t, int> by_hexes;
+  std::size_t recovered = 0, fewest = 0;
   std::size_t disks = for_each_face_surface(cylinders[0], disk_rules, [&](std::span<const std::uint32_t> fs) {
     std::vector<Dart> darts;
     for (std::uint32_t f : fs) darts.push_back(stage_faces.dart[f]);
@@ -107,6 +112,15 @@ TEST_CASE("Schneiders' pyramid by the paper's recipe: sweep, cylinder, disk") {
     CHECK(test::boundary_is(*r.complex, pyr));
     CHECK_FALSE(isomorphic(*r.complex, t1));
     ++by_hexes[r.complex->hex_count()];
+    // 4. Recovery: cylinders (pillows) until a certified mesh.
+    const Complex_repair_result rec = repair_complex(*r.complex);
+    if (rec.ok()) {
+      const Hex_mesh& m = *rec.repair.mesh;
+      CHECK(certify(m).valid());
+      CHECK(test::boundary_is(Hex_complex(m), pyr));
+      ++recovered;
+      if (fewest == 0 || m.hex_count() < fewest) fewest = m.hex_count();
+    }
     return true;
   });
   fmt::print("stage 3: {} disks for the 8-chord without folds:", disks);
@@ -114,4 +128,11 @@ TEST_CASE("Schneiders' pyramid by the paper's recipe: sweep, cylinder, disk") {
   fmt::print("\n");
   CHECK(disks == 25);
   CHECK(by_hexes.count(20) == 0);
+  fmt::print("stage 4: {} of the {} recovered to certified meshes bounded by the pyramid, the smallest {} hexes\n",
+             recovered, disks, fewest);
+  CHECK(recovered >= 4);
+  // Table 1 itself, recovered the same way: 74 hexes (the paper: 146).
+  const Complex_repair_result t1_rec = repair_complex(t1);
+  REQUIRE(t1_rec.ok());
+  CHECK(t1_rec.repair.mesh->hex_count() == 74);
 }
