@@ -9,12 +9,18 @@
 // the grid so that the surface runs along boundary quads): when the cut
 // passes the local rules and inflates, the result has the old hexes on copies
 // of their vertices plus one hex per quad of the surface, per crossing edge
-// and per triple point, and passes the certificate.
+// and per triple point, and passes the certificate.  Then layers on hex
+// complexes: a random pillow of hexes, pillow around a face or surface of
+// faces put into a grid keeps the 3-G-map valid and the complex a ball, and
+// collapsing the new sheet gives the complex back up to isomorphism.
 #include "fuzz_support.hpp"
 
 #include "hexcomb/kernel/gmap.hpp"
 #include "hexcomb/repair/pillow.hpp"
 #include "hexcomb/volume/certificate.hpp"
+#include "hexcomb/volume/complex_sheets.hpp"
+#include "hexcomb/volume/face_surfaces.hpp"
+#include "hexcomb/volume/reference_hex.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
 #include "hexcomb/volume/sheet_inflation.hpp"
 
@@ -193,15 +199,83 @@ void run_inflation(FuzzedDataProvider& in) {
   if (!c.valid()) fuzz::fail("inflating a locally valid cut of a grid gave an invalid mesh: " + c.violations.front().detail);
 }
 
+void run_complex_layers(FuzzedDataProvider& in) {
+  Hex_complex k(hex_grid(in.ConsumeIntegralInRange<std::size_t>(1, 3), in.ConsumeIntegralInRange<std::size_t>(1, 3),
+                         in.ConsumeIntegralInRange<std::size_t>(1, 2)));
+  int vertical = 0;
+  while (reference_hex::direction_of(vertical) != 2) ++vertical;
+  for (int round = 0; round < 3 && in.remaining_bytes() > 0; ++round) {
+    Layer_insertion step;
+    switch (in.ConsumeIntegralInRange<int>(0, 2)) {
+      case 0: {
+        std::vector<std::size_t> set;
+        for (std::size_t h = 0; h < k.hex_count(); ++h)
+          if (in.ConsumeBool()) set.push_back(h);
+        step = pillow_hexes(k, set);
+        break;
+      }
+      case 1: {
+        const Hex_complex::Cells faces = k.faces();
+        step = insert_layer(k, std::vector<Dart>{faces.dart[in.ConsumeIntegralInRange<std::size_t>(0, faces.size() - 1)]},
+                            Layer::pillow);
+        break;
+      }
+      default: {
+        // The n-th surface of faces with at most a few faces ending on the
+        // boundary anywhere it likes: every boundary edge is a border.
+        Face_surface_rules rules;
+        rules.max_faces = in.ConsumeIntegralInRange<std::size_t>(1, 6);
+        const Hex_complex::Cells edges = k.edges(), faces = k.faces();
+        for (std::uint32_t e = 0; e < edges.size(); ++e)
+          if (edges.on_boundary[e] && in.ConsumeIntegralInRange<int>(0, 3) == 0) rules.border.push_back(e);
+        const std::size_t wanted = in.ConsumeIntegralInRange<std::size_t>(0, 20);
+        std::vector<Dart> chosen;
+        std::size_t seen = 0;
+        for_each_face_surface(k, rules, [&](std::span<const std::uint32_t> fs) {
+          if (seen++ < wanted) return true;
+          for (std::uint32_t f : fs) chosen.push_back(faces.dart[f]);
+          return false;
+        });
+        if (chosen.empty()) return;
+        step = insert_layer(k, chosen);
+        if (!step.complex) fuzz::fail("a surface the enumerator gave does not go in: " + step.problem);
+        break;
+      }
+    }
+    if (!step.complex) {
+      fuzz::require(!step.problem.empty(), "a refused layer gives no reason");
+      continue;
+    }
+    const Hex_complex& next = *step.complex;
+    fuzz::require(next.map().is_valid(), "a layer broke a G-map rule");
+    fuzz::require(next.euler_characteristic() == 1, "a layer changed the Euler characteristic of the ball");
+    fuzz::require(next.hex_count() == k.hex_count() + step.new_hexes.size(), "a layer added hexes it does not list");
+    // The new hexes may form several sheets (a set's boundary with several
+    // components); collapsing them all, the newest first (collapse keeps the
+    // order of the hexes it keeps, the old ones first), must give k back.
+    Hex_complex back = next;
+    while (back.hex_count() > k.hex_count()) {
+      const Sheet_analysis sa = sheets(back.map());
+      const auto smaller = collapse_sheet(back, sa, sa.sheet_of_dart[Hex_complex::dart(back.hex_count() - 1, vertical)]);
+      fuzz::require(smaller.has_value(), "a new sheet does not collapse");
+      fuzz::require(smaller->hex_count() >= k.hex_count(), "collapsing a new sheet removed old hexes");
+      back = *smaller;
+    }
+    fuzz::require(isomorphic(back, k), "collapsing the new sheets does not give the complex back");
+    k = next;
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  switch (in.ConsumeIntegralInRange<int>(0, 3)) {
+  switch (in.ConsumeIntegralInRange<int>(0, 4)) {
     case 0: run_gmap<2>(in); break;
     case 1: run_gmap<3>(in); break;
     case 2: run_pillow(in); break;
-    default: run_inflation(in); break;
+    case 3: run_inflation(in); break;
+    default: run_complex_layers(in); break;
   }
   return 0;
 }
