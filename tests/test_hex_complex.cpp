@@ -276,3 +276,39 @@ TEST_CASE("recovery of complexes: Table 1 and a pillow pair become certified mes
   CHECK(certify(*r.repair.mesh).valid());
   CHECK(isomorphism(Hex_complex(*r.repair.mesh).boundary().map, g.boundary().map).has_value());
 }
+
+TEST_CASE("folded layers: Table 1's disk put back from its trace, and the grid's layers") {
+  // The disk crosses 4 curve segments of the smaller complex twice: its trace
+  // is 8 faces with 1,1,2,2,2,2,1,1 copies, and insert_folded (continuing
+  // across hexes where it can) gives Table 1 back.
+  const Hex_complex t1 = table1();
+  const Sheet_analysis sa = sheets(t1.map());
+  Folded_layer trace;
+  const auto without = collapse_sheet(t1, sa, sheet_with_quads(sa, 12), &trace);
+  REQUIRE(without);
+  CHECK(trace.faces.size() == 8);
+  std::vector<std::uint8_t> copies = trace.copies;
+  std::sort(copies.begin(), copies.end());
+  CHECK(copies == std::vector<std::uint8_t>{1, 1, 1, 1, 2, 2, 2, 2});
+  const Layer_insertion back = insert_folded(*without, trace);
+  REQUIRE(back.complex);
+  CHECK(back.new_hexes.size() == 12);
+  CHECK(isomorphic(*back.complex, t1));
+  // A sheet of the grid collapsed and put back the same way.
+  const Hex_complex g(hex_grid(3, 2, 2));
+  const Sheet_analysis sg = sheets(g.map());
+  for (std::uint32_t s = 0; s < sg.sheets.size(); ++s) {
+    Folded_layer t;
+    const auto smaller = collapse_sheet(g, sg, s, &t);
+    REQUIRE(smaller);
+    const Layer_insertion again = insert_folded(*smaller, t);
+    REQUIRE(again.complex);
+    CHECK(isomorphic(*again.complex, g));
+  }
+  // An odd number of copies around an interior edge cannot be paired.
+  const Hex_complex big(hex_grid(3, 3, 3));
+  Folded_layer odd{{Hex_complex::dart(13, 8)}, {1}};
+  const Layer_insertion refused = insert_folded(big, odd);
+  CHECK_FALSE(refused.complex);
+  CHECK(refused.problem.find("cannot be paired") != std::string::npos);
+}

@@ -22,7 +22,7 @@ Dart opposite(Dart d) { return Hex_complex::dart(Hex_mesh::hex_of(d), ref::oppos
 }  // namespace
 
 std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Sheet_analysis& analysis,
-                                          std::uint32_t sheet) {
+                                          std::uint32_t sheet, Folded_layer* trace) {
   const Gmap<3>& g = complex.map();
   const std::size_t n = complex.hex_count();
   constexpr int kept = -1;
@@ -40,11 +40,13 @@ std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Shee
   // Where a kept face dart lands across the flattened hexes: through each one
   // from a face across its direction to the opposite face, until a kept hex
   // or the boundary (none).
-  auto land = [&](Dart d) -> Dart {
+  // `crossed` counts the flattened hexes passed.
+  auto land = [&](Dart d, std::size_t& crossed) -> Dart {
+    crossed = 0;
     Dart p = g.alpha(d, 3);
     if (p == d) return none;
-    for (std::size_t steps = 0; flattened[Hex_mesh::hex_of(p)] != kept; ++steps) {
-      if (steps > n) return none;
+    while (flattened[Hex_mesh::hex_of(p)] != kept) {
+      if (++crossed > n) return none;
       const Dart q = opposite(p);
       p = g.alpha(q, 3);
       if (p == q) return none;
@@ -61,7 +63,15 @@ std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Shee
     if (flattened[h] != kept) continue;
     for (int k = 0; k < ref::darts; ++k) {
       const Dart d = Hex_complex::dart(h, k);
-      const Dart r = land(d);
+      std::size_t crossed = 0;
+      const Dart r = land(d, crossed);
+      // The trace: each face of the result the sheet crossed, once, by the
+      // dart of its first slot seen.
+      if (trace && k % 8 == 0 && crossed > 0 &&
+          (r == none || renamed(d) < renamed(Hex_complex::dart(Hex_mesh::hex_of(r), 8 * Hex_mesh::face_of(r))))) {
+        trace->faces.push_back(renamed(d));
+        trace->copies.push_back(static_cast<std::uint8_t>(std::min<std::size_t>(crossed, 255)));
+      }
       if (r == none || !result.map().is_free(renamed(d), 3)) continue;
       if (Hex_mesh::hex_of(r) == h && ref::face_of(Hex_mesh::local_dart(r)) == ref::face_of(k))
         return std::nullopt;  // a face glued onto itself
@@ -117,42 +127,144 @@ Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> f
     }
   }
 
-  // Around each edge of each face, from each of its two sides, the next
-  // surface face (possibly the same face from its other side, where a
-  // pillow folds), or none at the boundary: recorded on the unchanged complex.
-  struct Side {
-    Dart from;      // a dart of the face at this edge, on one side
-    Dart reached;   // the surface dart reached around the edge, or none
-  };
-  std::vector<Side> sides;
-  auto walk = [&](Dart x) {
-    Dart d = g.alpha(x, 2);
-    for (std::size_t steps = 0; steps <= darts; ++steps) {
-      if (in_surface(d)) return d;
-      if (g.is_free(d, 3)) return none;
-      d = g.alpha(d, 3, 2);
+  Folded_layer layer;
+  layer.faces.assign(faces.begin(), faces.end());
+  layer.copies.assign(faces.size(), kind == Layer::sheet ? 1 : 2);
+  return insert_folded(complex, layer, continue_across);
+}
+
+int continue_across(std::uint32_t, std::span<const Fold_gap> gaps) {
+  // A gap across hexes to another face scores 2, a fold inside a stack 1, a
+  // way around the edge back to the same face 0.
+  int score[2] = {0, 0};
+  for (std::size_t i = 0; i < gaps.size(); ++i)
+    score[i % 2] += gaps[i].kind == Fold_gap::middle ? 1 : gaps[i].from_face != gaps[i].to_face ? 2 : 0;
+  return score[1] > score[0] ? 1 : 0;
+}
+
+Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& layer, const Fold_choice& choose) {
+  Layer_insertion out;
+  const Gmap<3>& g = complex.map();
+  const std::size_t darts = g.number_of_darts();
+  const Hex_complex::Cells all = complex.faces();
+  if (layer.copies.size() != layer.faces.size()) {
+    out.problem = "one copy count per face is needed";
+    return out;
+  }
+  // Per face: its index in the layer, or -1; per dart: on the bottom side
+  // (the given dart's hex) of its face.
+  std::vector<int> slot(all.size(), -1);
+  std::vector<bool> bottom_side(darts, false);
+  for (std::size_t i = 0; i < layer.faces.size(); ++i) {
+    const Dart x = layer.faces[i];
+    if (x >= darts || layer.copies[i] == 0) {
+      out.problem = fmt::format("face {} of the layer: dart {} or its copy count {} is out of range", i, x,
+                                layer.copies[i]);
+      return out;
     }
-    return none;
-  };
-  for (std::size_t i = 0; i < faces.size(); ++i) {
-    Dart x = faces[i];
-    for (int s = 0; s < 4; ++s, x = g.alpha(x, 0, 1)) {
-      sides.push_back({x, walk(x)});
-      if (!g.is_free(x, 3)) sides.push_back({g.alpha(x, 3), walk(g.alpha(x, 3))});
+    if (slot[all.of_dart[x]] >= 0) {
+      out.problem = fmt::format("face of dart {} is listed twice", x);
+      return out;
     }
+    slot[all.of_dart[x]] = static_cast<int>(i);
+    for (Dart d : g.orbit(x, static_cast<Alpha_set>((1u << 0) | (1u << 1)))) bottom_side[d] = true;
+  }
+  auto in_surface = [&](Dart d) { return slot[all.of_dart[d]] >= 0; };
+  auto copies_at = [&](Dart d) { return static_cast<std::size_t>(layer.copies[static_cast<std::size_t>(slot[all.of_dart[d]])]); };
+
+  // Around each edge (at the corner of its first dart), in walking order:
+  // each surface face crossed (entered from one side, left by the other),
+  // its copies in that order, and the gaps between consecutive copies --
+  // inside a stack (a middle gap) or across the hexes between two faces (a
+  // sector gap).  Recorded on the unchanged complex as darts to glue later.
+  struct Pending {
+    Dart from;  // a slot dart whose adjacent copy's side face is glued ...
+    Dart to;    // ... to that of this one's; for a middle gap, to == none and
+                // from is the entry dart with `step` copies before the gap
+    std::size_t step = 0;
+  };
+  std::vector<Pending> glue;
+  const Hex_complex::Cells edges = complex.edges();
+  std::vector<Fold_gap> gaps;
+  std::vector<Pending> candidates;
+  for (std::uint32_t e = 0; e < edges.size(); ++e) {
+    // Start where the walk is well defined: at a free dart for a boundary
+    // edge (walking back to it), anywhere for an interior one.
+    Dart d = edges.dart[e];
+    const bool boundary = edges.on_boundary[e];
+    if (boundary)
+      for (std::size_t n = 0; n <= darts && !g.is_free(d, 3); ++n) d = g.alpha(d, 3, 2);
+    // The faces around the edge: face(d_k), passed from alpha_3(d_k)'s hex
+    // into d_k's; d_{k+1} = alpha_3(alpha_2(d_k)).
+    gaps.clear();
+    candidates.clear();
+    Dart last_exit = none;   // the slot dart facing the current sector
+    Dart first_entry = none;  // where the first face was entered (closes a cycle)
+    bool first = true;
+    std::size_t total_copies = 0;
+    // entry: the slot dart on the side the walk comes from (none: from the
+    // outside); exit: the one on the side it goes on to (none: the outside).
+    auto pass = [&](Dart entry, Dart exit, Dart face_dart) {
+      const std::size_t m = copies_at(face_dart);
+      if (last_exit != none && entry != none) {
+        gaps.push_back({Fold_gap::sector, all.of_dart[last_exit], all.of_dart[entry]});
+        candidates.push_back({last_exit, entry, 0});
+      }
+      if (first) first_entry = entry;
+      first = false;
+      // Middle gap j: after j copies from the entry side, counted from the
+      // bottom slot when the walk enters from the outside.
+      for (std::size_t j = 1; j < m; ++j) {
+        gaps.push_back({Fold_gap::middle, all.of_dart[face_dart], all.of_dart[face_dart]});
+        candidates.push_back(entry != none ? Pending{entry, none, j} : Pending{exit, none, m - j});
+      }
+      total_copies += m;
+      last_exit = exit;
+    };
+    std::size_t n = 0;
+    Dart k = d;
+    bool closed = false;
+    if (boundary && in_surface(k)) pass(none, k, k);  // a boundary face of the surface, entered from outside
+    for (; n <= darts; ++n) {
+      const Dart next = g.alpha(k, 2);
+      if (g.is_free(next, 3)) {
+        if (in_surface(next)) pass(next, none, next);  // left to the outside
+        break;
+      }
+      k = g.alpha(next, 3);
+      if (in_surface(k)) pass(g.alpha(k, 3), k, k);
+      if (!boundary && k == d) {
+        closed = true;
+        break;
+      }
+    }
+    if (total_copies == 0) continue;
+    if (closed) {
+      // The last sector back to the first face; the walk began at d, whose
+      // face may itself be in the surface (then it was passed last).
+      if (last_exit != none && first_entry != none) {
+        gaps.push_back({Fold_gap::sector, all.of_dart[last_exit], all.of_dart[first_entry]});
+        candidates.push_back({last_exit, first_entry, 0});
+      }
+      if (total_copies % 2 == 1) {
+        out.problem = fmt::format("{} copies around an interior edge cannot be paired", total_copies);
+        return out;
+      }
+    }
+    const int parity = gaps.empty() ? 0 : choose(e, gaps);
+    for (std::size_t i = static_cast<std::size_t>(parity); i < candidates.size(); i += 2) glue.push_back(candidates[i]);
   }
 
-  // One hex per face (a sheet) or two stacked (a pillow), between its sides.
+  // The stacks of copies between the two sides of each face.
   Hex_complex result = complex;
   const int bottom = 0;
   const int top = ref::opposite(bottom);
-  const std::size_t copies = kind == Layer::sheet ? 1 : 2;
-  for (std::size_t i = 0; i < faces.size(); ++i) {
-    const Dart x = faces[i];
+  for (std::size_t i = 0; i < layer.faces.size(); ++i) {
+    const Dart x = layer.faces[i];
     const Dart above = g.alpha(x, 3);
     if (above != x) result.unglue(x);
     Dart below = x;
-    for (std::size_t c = 0; c < copies; ++c) {
+    for (std::size_t c = 0; c < layer.copies[i]; ++c) {
       const std::size_t h = result.add_hex();
       out.new_hexes.push_back(h);
       if (!result.glue(below, Hex_complex::dart(h, bottom))) {
@@ -166,15 +278,24 @@ Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> f
       return out;
     }
   }
-  // Side faces: the new hex against each side of a face is glued to the new
-  // hex against the face reached around the edge from that side.
+  // Side faces, pair by pair: the copy next to a slot dart is reached by
+  // alpha_3 from it; a middle gap lies `step` copies up its stack.
   const Gmap<3>& r = result.map();
-  for (const Side& side : sides) {
-    if (side.reached == none) continue;  // the border: a new boundary quad
-    const Dart a = r.alpha(r.alpha(side.from, 3), 2), b = r.alpha(r.alpha(side.reached, 3), 2);
-    if (r.alpha(a, 3) == b) continue;  // glued from the other face
+  for (const Pending& p : glue) {
+    Dart a, b;
+    if (p.to != none) {
+      a = r.alpha(r.alpha(p.from, 3), 2);
+      b = r.alpha(r.alpha(p.to, 3), 2);
+    } else {
+      Dart c = r.alpha(p.from, 3);
+      for (std::size_t j = 1; j < p.step; ++j) c = r.alpha(opposite(c), 3);
+      const Dart t = opposite(c);
+      a = r.alpha(t, 2);
+      b = r.alpha(r.alpha(t, 3), 2);
+    }
+    if (r.alpha(a, 3) == b) continue;
     if (!result.glue(a, b)) {
-      out.problem = fmt::format("the new hexes at the faces of darts {} and {} do not fit", side.from, side.reached);
+      out.problem = fmt::format("copies at the faces of darts {} and {} do not fit", p.from, p.to);
       return out;
     }
   }

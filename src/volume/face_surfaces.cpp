@@ -6,6 +6,13 @@ namespace hexcomb {
 
 std::size_t for_each_face_surface(const Hex_complex& complex, const Face_surface_rules& rules,
                                   const std::function<bool(std::span<const std::uint32_t>)>& found) {
+  return for_each_face_surface(complex, rules,
+                               [&](std::span<const std::uint32_t> faces, std::span<const std::uint8_t>) { return found(faces); });
+}
+
+std::size_t for_each_face_surface(
+    const Hex_complex& complex, const Face_surface_rules& rules,
+    const std::function<bool(std::span<const std::uint32_t> faces, std::span<const std::uint8_t> copies)>& found) {
   const Gmap<3>& g = complex.map();
   const Hex_complex::Cells faces = complex.faces();
   const Hex_complex::Cells edges = complex.edges();
@@ -55,46 +62,68 @@ std::size_t for_each_face_surface(const Hex_complex& complex, const Face_surface
   std::vector<int> count(edges.size(), 0), undecided(edges.size(), 0);
   for (std::uint32_t f : order)
     for (std::uint32_t e : edges_of[f]) ++undecided[e];
+  const bool multiple = rules.max_copies > 1;
   auto allowed_final = [&](std::uint32_t e) {
+    if (multiple) return count[e] % 2 == (is_border[e] ? 1 : 0);
     if (rules.folds) return edges.on_boundary[e] ? count[e] == 0 : count[e] <= 2;
     return is_border[e] ? count[e] == 1 : count[e] == 0 || count[e] == 2;
   };
-  auto too_many = [&](std::uint32_t e) { return count[e] > (is_border[e] ? 1 : 2); };
+  auto too_many = [&](std::uint32_t e) {
+    return count[e] > (multiple ? 4 * rules.max_copies : is_border[e] ? 1 : 2);
+  };
   for (std::uint32_t e : rules.border)
     if (e < edges.size() && undecided[e] == 0) return 0;  // a border edge no face can reach
 
   std::vector<std::uint32_t> chosen;
+  std::vector<std::uint8_t> copies;
+  std::size_t total = 0;
   std::size_t reported = 0;
   bool stop = false;
-  // Decide face order[k]: taken (with) or not.
+  const int most = std::max<int>(1, rules.max_copies);
+  // Decide face order[k]: crossed `take` times, most first.
   std::function<void(std::size_t)> decide = [&](std::size_t k) {
     if (stop) return;
     if (k == order.size()) {
       if (chosen.empty()) return;
-      std::vector<std::uint32_t> sorted = chosen;
-      std::sort(sorted.begin(), sorted.end());
+      std::vector<std::size_t> by_face(chosen.size());
+      for (std::size_t i = 0; i < by_face.size(); ++i) by_face[i] = i;
+      std::sort(by_face.begin(), by_face.end(), [&](std::size_t a, std::size_t b) { return chosen[a] < chosen[b]; });
+      std::vector<std::uint32_t> sorted_faces;
+      std::vector<std::uint8_t> sorted_copies;
+      for (std::size_t i : by_face) {
+        sorted_faces.push_back(chosen[i]);
+        sorted_copies.push_back(copies[i]);
+      }
       ++reported;
-      if (!found(sorted)) stop = true;
+      if (!found(sorted_faces, sorted_copies)) stop = true;
       return;
     }
     const std::uint32_t f = order[k];
-    for (int take = 1; take >= 0 && !stop; --take) {
-      if (take && chosen.size() >= rules.max_faces) continue;
+    for (int take = most; take >= 0 && !stop; --take) {
+      if (take > 0 && total + (multiple ? static_cast<std::size_t>(take) : 1) > rules.max_faces) continue;
       bool ok = true;
       for (std::uint32_t e : edges_of[f]) {
         --undecided[e];
-        if (take) ++count[e];
+        count[e] += take;
       }
       for (std::uint32_t e : edges_of[f])
         if (too_many(e) || (undecided[e] == 0 && !allowed_final(e))) ok = false;
       if (ok) {
-        if (take) chosen.push_back(f);
+        if (take) {
+          chosen.push_back(f);
+          copies.push_back(static_cast<std::uint8_t>(take));
+          total += multiple ? static_cast<std::size_t>(take) : 1;
+        }
         decide(k + 1);
-        if (take) chosen.pop_back();
+        if (take) {
+          chosen.pop_back();
+          copies.pop_back();
+          total -= multiple ? static_cast<std::size_t>(take) : 1;
+        }
       }
       for (std::uint32_t e : edges_of[f]) {
         ++undecided[e];
-        if (take) --count[e];
+        count[e] -= take;
       }
     }
   };

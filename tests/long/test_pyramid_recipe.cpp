@@ -12,7 +12,9 @@
 //     twice), so the disks that go in as surfaces of faces are others: 25,
 //     none of 20 hexes;
 //  4. recovery of those complexes by cylinders (repair_complex) into
-//     certified meshes bounded by the pyramid.
+//     certified meshes bounded by the pyramid;
+//  3b/4b. disks that may cross a face twice (insert_folded): Table 1 is
+//     among them exactly once, and the best of them recovers to 38 hexes.
 #include <doctest/doctest.h>
 
 #include "../pyramid_stages.hpp"
@@ -131,6 +133,53 @@ TEST_CASE("Schneiders' pyramid by the paper's recipe: sweep, cylinder, disk") {
   fmt::print("stage 4: {} of the {} recovered to certified meshes bounded by the pyramid, the smallest {} hexes\n",
              recovered, disks, fewest);
   CHECK(recovered >= 4);
+  // 3b. Disks that may cross a face twice (folds, insert_folded), up to 12
+  // copies: the paper's disk is one of them, found once.
+  Face_surface_rules folded_rules = disk_rules;
+  folded_rules.max_copies = 2;
+  folded_rules.max_faces = 12;
+  std::size_t folded = 0, twenty = 0, table1_found = 0, tried_recovery = 0, certified_recovery = 0, best = 0;
+  int vertical_dart = 0;
+  while (reference_hex::direction_of(vertical_dart) != 2) ++vertical_dart;
+  for_each_face_surface(cylinders[0], folded_rules, [&](std::span<const std::uint32_t> fs, std::span<const std::uint8_t> cp) {
+    ++folded;
+    Folded_layer layer;
+    for (std::size_t i = 0; i < fs.size(); ++i) {
+      layer.faces.push_back(stage_faces.dart[fs[i]]);
+      layer.copies.push_back(cp[i]);
+    }
+    const Layer_insertion r = insert_folded(cylinders[0], layer);
+    if (!r.complex || r.complex->manifold_problem() || !test::boundary_is(*r.complex, pyr)) return true;
+    const Sheet_analysis sa = sheets(r.complex->map());
+    if (sa.sheets.size() != 3 || !sa.sheets[sa.sheet_of_dart[Hex_complex::dart(r.new_hexes.back(), vertical_dart)]].is_disk())
+      return true;
+    if (r.complex->hex_count() == 20) {
+      ++twenty;
+      if (isomorphic(*r.complex, t1)) ++table1_found;
+    }
+    // 4b. Recovery where the complex is a mesh already.
+    if (r.complex->to_hex_mesh()) {
+      Repair_options options;
+      options.max_pillows = 8;
+      options.time_limit_seconds = 60;  // never reached here: the figures do not depend on the machine
+      const Complex_repair_result rec = repair_complex(*r.complex, options);
+      ++tried_recovery;
+      if (rec.ok()) {
+        ++certified_recovery;
+        CHECK(certify(*rec.repair.mesh).valid());
+        CHECK(test::boundary_is(Hex_complex(*rec.repair.mesh), pyr));
+        if (best == 0 || rec.repair.mesh->hex_count() < best) best = rec.repair.mesh->hex_count();
+      }
+    }
+    return true;
+  });
+  fmt::print("stage 3b: {} disks with folds (at most 12 copies), {} of 20 hexes, Table 1 among them {} time(s)\n",
+             folded, twenty, table1_found);
+  fmt::print("stage 4b: {} of them are meshes, {} recovered to certified meshes, the smallest {} hexes\n",
+             tried_recovery, certified_recovery, best);
+  CHECK(table1_found == 1);
+  CHECK(best == 38);
+
   // Table 1 itself, recovered the same way: 74 hexes (the paper: 146).
   const Complex_repair_result t1_rec = repair_complex(t1);
   REQUIRE(t1_rec.ok());

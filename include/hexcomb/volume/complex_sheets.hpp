@@ -8,6 +8,8 @@
 #include "hexcomb/volume/hex_complex.hpp"
 #include "hexcomb/volume/sheets.hpp"
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -22,8 +24,11 @@ namespace hexcomb {
 // triple points are removed and the chambers on its two sides merge.
 // Nothing when the sheet crosses a hex in two directions (it meets itself),
 // or when a face would end up glued to itself.
+// With `trace`, also the faces of the result the sheet crossed and how many
+// times (its hexes stacked there): insert_folded's input for putting it back.
+struct Folded_layer;
 std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Sheet_analysis& analysis,
-                                          std::uint32_t sheet);
+                                          std::uint32_t sheet, Folded_layer* trace = nullptr);
 
 // Putting a surface of faces in.  A sheet: one new hex per face, its bottom
 // glued to one side of the face (the given dart's hex) and its top to the
@@ -47,6 +52,32 @@ struct Layer_insertion {
   std::string problem;                 // why the faces are not such a surface
 };
 Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> faces, Layer kind = Layer::sheet);
+
+// The general layer: a surface crossing faces any number of times (a fold
+// crosses one twice in a row).  Face i gets copies[i] stacked hexes, the
+// bottom one on the given dart's side.  Around each edge, the copies in
+// their order around it are joined in pairs of neighbours, every other gap:
+// either gaps inside a stack (the surface turns over the face's edge) or gaps
+// across the hexes between two faces.  Where there are two ways, `choose`
+// gets the gaps in walking order and returns 0 (the first, third, ...) or 1.
+// On a boundary edge the copies at the two ends may stay unpaired: their
+// side faces become boundary quads.
+struct Folded_layer {
+  std::vector<Dart> faces;
+  std::vector<std::uint8_t> copies;
+};
+struct Fold_gap {
+  enum Kind { middle, sector } kind;
+  std::uint32_t from_face, to_face;  // Hex_complex::faces() labels (equal for a middle gap)
+};
+using Fold_choice = std::function<int(std::uint32_t edge, std::span<const Fold_gap> gaps)>;
+// The default: the way with more gaps across hexes to another face (the
+// surface goes on), then with more folds, rather than around the edge back
+// to the same face.  insert_layer uses it; it also puts Table 1's folded
+// disk back from its copy counts.
+int continue_across(std::uint32_t edge, std::span<const Fold_gap> gaps);
+Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& layer,
+                              const Fold_choice& choose = continue_across);
 
 // Pillowing a set of hexes: a sheet along the boundary of the set, its
 // faces on the domain boundary included (repair/pillow.hpp on meshes).

@@ -21,7 +21,10 @@ struct Face_surface_rules {
   std::vector<std::uint32_t> border;   // edge labels (Hex_complex::edges()) with exactly one face
   bool boundary_faces = false;         // boundary faces may belong to the surface (a layer along it)
   bool folds = false;                  // interior edges may hold 1 face: the faces of a pillow (Layer::pillow)
-  std::size_t max_faces = std::numeric_limits<std::size_t>::max();
+  // Above 1: a face may be crossed up to this many times (insert_folded);
+  // the copies at every edge must then be even in number, odd at the border.
+  std::uint8_t max_copies = 1;
+  std::size_t max_faces = std::numeric_limits<std::size_t>::max();  // faces, or copies in all
 };
 
 // Calls found(faces), with face labels of Hex_complex::faces() in
@@ -31,5 +34,9 @@ struct Face_surface_rules {
 // Returns the number of surfaces reported.
 std::size_t for_each_face_surface(const Hex_complex& complex, const Face_surface_rules& rules,
                                   const std::function<bool(std::span<const std::uint32_t>)>& found);
+// The same with copies per face (all 1 unless rules.max_copies > 1).
+std::size_t for_each_face_surface(
+    const Hex_complex& complex, const Face_surface_rules& rules,
+    const std::function<bool(std::span<const std::uint32_t> faces, std::span<const std::uint8_t> copies)>& found);
 
 }  // namespace hexcomb
