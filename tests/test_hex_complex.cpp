@@ -13,6 +13,8 @@
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/surface/chord_collapse.hpp"
 #include "hexcomb/volume/complex_sheets.hpp"
+#include "hexcomb/strategy/cavity_canonical.hpp"
+#include "hexcomb/strategy/mesh_database.hpp"
 #include "hexcomb/strategy/spanning_surfaces.hpp"
 #include "hexcomb/volume/face_surfaces.hpp"
 #include "hexcomb/volume/hex_complex.hpp"
@@ -311,4 +313,17 @@ TEST_CASE("folded layers: Table 1's disk put back from its trace, and the grid's
   const Layer_insertion refused = insert_folded(big, odd);
   CHECK_FALSE(refused.complex);
   CHECK(refused.problem.find("cannot be paired") != std::string::npos);
+}
+
+TEST_CASE("the recipe's 38-hex mesh of Schneiders' pyramid: certified with the pyramid's vertex ids, and in the database") {
+  const io::Hex_mesh_file file = io::read_hex_mesh(test::corpus("arrangement/schneiders_pyramid_recipe_38.vtk"));
+  CHECK(file.mesh.hex_count() == 38);
+  const Quad_soup pyramid = io::read_surface(test::corpus("arrangement/schneiders_pyramid.txt"));
+  Quad_soup boundary = pyramid;
+  boundary.vertex_count = file.mesh.vertex_count();
+  CHECK(certify(file.mesh, &boundary).valid());
+  const Quad_surface s = Quad_surface::from_soup(pyramid);
+  const auto* stored = Mesh_database::builtin().find(canonical_form(s.quads(), false).code);
+  REQUIRE(stored);
+  CHECK(stored->front().hexes.size() == 38);
 }

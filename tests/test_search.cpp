@@ -227,11 +227,13 @@ TEST_CASE("search without the database: every mesh grown by outward moves is fou
 
 TEST_CASE("the shipped database is the one the generator grows") {
   // Every mesh of up to 7 hexes (4,505 meshes of 4,192 boundaries) and the
-  // band growth's meshes of boundaries up to 18 quads.
+  // band growth's meshes of boundaries up to 18 quads: 7,300 meshes of 6,952
+  // boundaries; plus the known meshes (mesh_database_known.inc), one: the
+  // pyramid's from the paper's recipe.
   const Mesh_database& db = Mesh_database::builtin();
   CHECK(db.max_hexes() == 52);
-  CHECK(db.boundary_count() == 6952);
-  CHECK(db.mesh_count() == 7300);
+  CHECK(db.boundary_count() == 6952 + 1);
+  CHECK(db.mesh_count() == 7300 + 1);
   const Quad_surface spindle = load("named/tetragonal_trapezohedron.txt");
   const auto* spindle_meshes = db.find(canonical_form(spindle.quads(), false).code);
   REQUIRE(spindle_meshes != nullptr);
@@ -322,11 +324,13 @@ TEST_CASE("every odd and every not 3-connected quadrangulation of the corpus is 
 
 TEST_CASE("search with the built-in database meshes the octagonal spindle and Schneiders' pyramid") {
   // Deepening on the hexes placed before a database match (the default):
-  // the spindle's boundary is in the database, the pyramid is a few moves away.
+  // the spindle's boundary is in the grown database; the pyramid's 38-hex
+  // mesh from the paper's recipe (corpus/arrangement, the known meshes) is
+  // matched at once.
   Search_options o;
   o.time_limit_seconds = 30;
   for (const auto& [file, most] : {std::pair{"named/tetragonal_trapezohedron.txt", 44u},
-                                   std::pair{"named/schneiders_pyramid.txt", 48u}}) {
+                                   std::pair{"named/schneiders_pyramid.txt", 38u}}) {
     CAPTURE(file);
     const Quad_surface s = load(file);
     const Search_result r = search_hexes(s, o);

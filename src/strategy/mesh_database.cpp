@@ -257,17 +257,24 @@ namespace hexcomb {
 
 namespace {
 
-// Mesh_database::write() output, from `hexcomb generate search-database`.
+// Mesh_database::write() output, from `hexcomb generate search-database`
+// (grown) and `hexcomb generate known-meshes` (found otherwise: the paper's
+// recipe for Schneiders' pyramid).
 constexpr const char* database_text =
 #include "mesh_database_data.inc"
+    ;
+constexpr const char* known_text =
+#include "mesh_database_known.inc"
     ;
 
 }  // namespace
 
 const Mesh_database& Mesh_database::builtin() {
   static const Mesh_database db = [] {
-    std::istringstream in(database_text);
-    return read(in);
+    std::istringstream grown(database_text), known(known_text);
+    Mesh_database all = read(grown);
+    all.merge(read(known));
+    return all;
   }();
   return db;
 }

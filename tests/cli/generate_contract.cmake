@@ -35,3 +35,17 @@ if(EXISTS ${WORK}/unknown.txt)
   message(FATAL_ERROR "a failed generate named left a file behind")
 endif()
 expect(2 "--quads" generate random --seed 1)
+
+# Known meshes for the search's database: certified files only.
+file(REMOVE ${WORK}/known.inc ${WORK}/known_bad.inc)
+expect(0 "1 meshes of 1 boundaries" generate known-meshes ${CORPUS}/arrangement/schneiders_pyramid_recipe_38.vtk
+       -o ${WORK}/known.inc)
+file(READ ${WORK}/known.inc known)
+string(FIND "${known}" "hexcomb-mesh-database 1 38" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "generate known-meshes wrote no 38-hex database entry")
+endif()
+expect(1 "not a valid mesh" generate known-meshes ${CORPUS}/arrangement/suzuki2005_table1_20hex.nas -o ${WORK}/known_bad.inc)
+if(EXISTS ${WORK}/known_bad.inc)
+  message(FATAL_ERROR "a failed generate known-meshes left a file behind")
+endif()

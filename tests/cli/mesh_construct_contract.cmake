@@ -18,9 +18,10 @@ foreach(f odd.vtk not3.vtk)
     message(FATAL_ERROR "a failed mesh command wrote ${f}")
   endif()
 endforeach()
-# auto on an input the search (given no time) and the arrangement (the
-# pyramid's chords self-intersect) do not mesh.
-expect(0 "by construct, certified" mesh ${N}/schneiders_pyramid.txt -o ${WORK}/auto.vtk --time-limit 0 --no-geometry)
+# auto on an input the search (given no time, and not in its database) and
+# the arrangement do not mesh: the first 14-quad plantri sphere.  (The
+# pyramid no longer serves: its 38-hex recipe mesh is in the database.)
+expect(0 "by construct, certified" mesh ${CORPUS}/quadrangulations/q3c_F14.txt --mesh 0 -o ${WORK}/auto.vtk --time-limit 0 --no-geometry)
 # The benchmark: one JSON object, the whole pipeline, pillowed templates.
 expect(0 "\"bench\": \"construct\"" bench construct ${N}/schneiders_pyramid.txt)
 expect(0 "\"hexes\": 1280" bench construct ${N}/schneiders_pyramid.txt)
