@@ -339,6 +339,13 @@ TEST_CASE("search with the built-in database meshes the octagonal spindle and Sc
     CHECK(r.hexes.size() >= 17);  // no mesh of the pyramid has fewer (Verhetsel et al. 2018); the spindle's is larger still
     CHECK(certifies(s, r.hexes, r.vertex_count));
   }
+  // Without the known meshes the search finds its own: 48 hexes.
+  o.known_meshes = false;
+  const Quad_surface pyramid = load("named/schneiders_pyramid.txt");
+  const Search_result own = search_hexes(pyramid, o);
+  REQUIRE(own.status == Search_result::Status::solved);
+  CHECK(own.hexes.size() == 48);
+  CHECK(certifies(pyramid, own.hexes, own.vertex_count));
 }
 
 TEST_CASE("improving the first mesh: a smaller certified mesh, never a larger one") {

@@ -110,6 +110,9 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
       ->capture_default_str()->check(non_negative());
   sub->add_flag("--fewest-hexes", o->options.search.fewest_hexes,
                 "Search by iterative deepening on the total hex count (smallest meshes, much slower)");
+  sub->add_flag("--no-known-meshes", [o](std::int64_t) { o->options.search.known_meshes = false; },
+                "Search only the grown database, not the meshes found otherwise (the pyramid's 38 hexes place with "
+                "inverted hexes; the search's 48 do not)");
   sub->add_option("--node-limit", o->options.search.node_limit, "Search nodes at most (0 = no limit)")->capture_default_str()->check(non_negative());
   sub->add_option("--memory-limit", o->options.search.memory_limit_mb, "Search memory in MiB")->capture_default_str()->check(non_negative());
   sub->add_flag("--no-geometry", [o](std::int64_t) { o->options.place_vertices = false; },

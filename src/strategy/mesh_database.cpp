@@ -269,14 +269,18 @@ constexpr const char* known_text =
 
 }  // namespace
 
-const Mesh_database& Mesh_database::builtin() {
-  static const Mesh_database db = [] {
-    std::istringstream grown(database_text), known(known_text);
-    Mesh_database all = read(grown);
-    all.merge(read(known));
-    return all;
+const Mesh_database& Mesh_database::builtin(bool known_meshes) {
+  static const Mesh_database grown = [] {
+    std::istringstream in(database_text);
+    return read(in);
   }();
-  return db;
+  static const Mesh_database all = [] {
+    std::istringstream in(known_text);
+    Mesh_database db = grown;
+    db.merge(read(in));
+    return db;
+  }();
+  return known_meshes ? all : grown;
 }
 
 }  // namespace hexcomb

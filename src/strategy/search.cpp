@@ -223,7 +223,7 @@ class Searcher {
 }  // namespace
 
 Search_result search_hexes(const Quad_surface& surface, const Search_options& options) {
-  return search_hexes(surface, options, Mesh_database::builtin());
+  return search_hexes(surface, options, Mesh_database::builtin(options.known_meshes));
 }
 
 Search_result search_hexes(const Quad_surface& surface, const Search_options& options, const Mesh_database& database) {

@@ -43,3 +43,7 @@ endforeach()
 expect(0 "\"solved\": 2" bench search ${S}/small_meshes.txt --time-limit 5)
 expect(0 "\"benchmark\": \"search\"" bench search ${S}/small_meshes.txt --time-limit 5)
 expect(0 "17 meshes of 17 boundaries (largest 4 hexes)" generate search-database --max-hexes 4 -o ${WORK}/db.inc)
+# The pyramid: 38 hexes from the database's known meshes (the paper's
+# recipe), 48 by the search's own database without them.
+expect(0 "38 hexes" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid38.vtk --no-geometry)
+expect(0 "48 hexes" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry --no-known-meshes)

@@ -33,6 +33,11 @@ struct Search_options {
   // seconds (within time_limit_seconds) for meshes with fewer hexes, and
   // return the smallest found.
   double improve_seconds = 0;
+  // The built-in database's known meshes (found by other means, such as the
+  // paper's recipe's 38 hexes for Schneiders' pyramid) besides the grown
+  // ones.  They may have fewer hexes but place worse: the pyramid's has 8
+  // boundary edges in a single hex on its flat faces.
+  bool known_meshes = true;
 };
 
 struct Search_result {
