@@ -189,8 +189,8 @@ TEST_CASE("the paper's Table 1 taken apart surface by surface") {
 TEST_CASE("the cylinder and the disk of Table 1 each cross curve segments twice in a row") {
   // A sheet crossing a hex and, across that hex's faces in the sheet's
   // direction, a neighbour in the same direction, crosses the curve segment
-  // between them twice: no surface of faces can put it back (insert_layer
-  // crosses each face once), only a fold such as a pillow.
+  // between them twice: insert_layer (each face once) cannot put it back;
+  // insert_folded, with two copies on that face, can (the folded-layer test).
   const Hex_complex t1 = table1();
   const Sheet_analysis sa = sheets(t1.map());
   auto stacked = [&](std::uint32_t s) {

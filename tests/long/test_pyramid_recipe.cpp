@@ -9,8 +9,8 @@
 //     cross the bare curve and leave no face glued to its own hex -- one,
 //     which gives the paper's Table 1 without the 8-chord's disk;
 //  3. the 8-chord's disk: Table 1's disk folds (crosses curve segments
-//     twice), so the disks that go in as surfaces of faces are others: 25,
-//     none of 20 hexes;
+//     twice), so the disks that go in crossing each face once are others:
+//     25, none of 20 hexes;
 //  4. recovery of those complexes by cylinders (repair_complex) into
 //     certified meshes bounded by the pyramid;
 //  3b/4b. disks that may cross a face twice (insert_folded): Table 1 is
