@@ -1,5 +1,11 @@
 // hexcomb sheet collapse MESH --sheet K -o OUT [--json]
 // hexcomb sheet insert MESH --hexes FILE [--along-boundary] -o OUT [--json]
+// hexcomb sheet spanning SURFACE [--triple-points T] [--bare-curves K] [--json]
+//
+// `spanning` lists every interior surface spanning the single chord of a quad
+// sphere with T triple points and K self-intersection curves without one
+// (strategy/spanning_surfaces.hpp): orientability, Euler characteristic,
+// columns, and the quads each bare curve joins.
 //
 // Sheet editing (volume/sheet_inflation.hpp): remove a sheet (contract every
 // edge crossing it), or insert one along the interface of a set of hexes
@@ -8,10 +14,13 @@
 // certifies (no boundary is imposed: both operations change the boundary,
 // collapsing or opening chords); exit 1 with the reason otherwise.
 #include "command.hpp"
+#include "surface_input.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/line_reader.hpp"
+#include "hexcomb/strategy/spanning_surfaces.hpp"
+#include "hexcomb/surface/chords.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/sheet_inflation.hpp"
 #include "hexcomb/volume/sheets.hpp"
@@ -19,6 +28,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <chrono>
 #include <iostream>
 #include <string_view>
 
@@ -171,6 +183,57 @@ int run_insert(const Sheet_cli_options& o) {
   return exit_ok;
 }
 
+struct Spanning_cli_options {
+  std::string surface_path;
+  std::size_t mesh = 0;
+  Spanning_options spanning;
+};
+
+int run_spanning(Spanning_cli_options& o) {
+  const Quad_surface s = load_surface(o.surface_path, o.mesh);
+  const std::size_t chords = Chords(s).size();
+  if (chords != 1)
+    throw Failure{exit_check_failed,
+                  fmt::format("{}: {} chords; spanning surfaces are enumerated for a surface of one chord "
+                              "(collapse the others first)", o.surface_path, chords)};
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  if (tty) o.spanning.progress = [](std::size_t n) { fmt::print(stderr, "\r{} gluings tried", n); };
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = spanning_surfaces(s, o.spanning);
+  if (tty) fmt::print(stderr, "\n");
+  if (!r)
+    throw Failure{exit_check_failed, fmt::format("{}: {} quads cannot hold {} triple points and {} bare curves",
+                                                 o.surface_path, s.quad_count(), o.spanning.triple_points,
+                                                 o.spanning.bare_curves)};
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json list = nlohmann::json::array();
+  for (const Spanning_surface& x : r->surfaces) {
+    nlohmann::json bare = nlohmann::json::array();
+    for (const auto& b : x.bare_curves) bare.push_back({b[0], b[1]});
+    list.push_back({{"orientable", x.orientable}, {"euler_characteristic", x.euler_characteristic},
+                    {"self_intersection_columns", x.self_intersection_columns}, {"bare_curves", bare}});
+  }
+  if (common().json) {
+    std::cout << nlohmann::json{{"surface", o.surface_path}, {"triple_points", o.spanning.triple_points},
+                                {"bare_curves", o.spanning.bare_curves}, {"gluings_tried", r->gluings_tried},
+                                {"complexes_found", r->complexes_found}, {"surfaces", list}, {"seconds", seconds}}
+                     .dump(2)
+              << "\n";
+  } else {
+    fmt::print("{}: {} surfaces spanning its chord with {} triple points and {} bare curves ({} gluings, {:.1f} s)\n",
+               o.surface_path, r->surfaces.size(), o.spanning.triple_points, o.spanning.bare_curves, r->gluings_tried,
+               seconds);
+    for (std::size_t i = 0; i < r->surfaces.size(); ++i) {
+      const Spanning_surface& x = r->surfaces[i];
+      fmt::print("  {}: {}, Euler characteristic {}, {} columns", i, x.orientable ? "orientable" : "non-orientable",
+                 x.euler_characteristic, x.self_intersection_columns);
+      for (const auto& b : x.bare_curves) fmt::print(", bare curve between quads {} and {}", b[0], b[1]);
+      fmt::print("\n");
+    }
+  }
+  return exit_ok;
+}
+
 const bool registered = register_command([](CLI::App& app, Action& action) {
   auto* group = app.add_subcommand("sheet", "Edit sheets: collapse one, or insert one along the interface of a set of hexes");
   group->require_subcommand(1);
@@ -194,6 +257,19 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     sub->add_option("-o,--output", o->output, "Output hex mesh")->required();
     sub->add_flag("--json", common().json, "Print one JSON object on stdout");
     sub->callback([o, &action] { action = [o] { return run_insert(*o); }; });
+  }
+  {
+    auto o = std::make_shared<Spanning_cli_options>();
+    auto* sub = group->add_subcommand(
+        "spanning", "List the interior surfaces spanning the single chord of a quad sphere (as hex complexes with a collar)");
+    sub->add_option("SURFACE", o->surface_path, "Surface file (.txt .obj .off .vtk .msh, optionally .gz)")->required();
+    add_mesh_option(sub, o->mesh);
+    sub->add_option("--triple-points", o->spanning.triple_points, "Triple points of the surface (1 or 2)")
+        ->capture_default_str()->check(CLI::Range(1, 2));
+    sub->add_option("--bare-curves", o->spanning.bare_curves, "Self-intersection curves without a triple point")
+        ->capture_default_str()->check(non_negative());
+    sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+    sub->callback([o, &action] { action = [o] { return run_spanning(*o); }; });
   }
 });
 

@@ -138,7 +138,7 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
   // that meets the slot's dart 0.
   std::vector<int> partner(slots, -1), orient(slots, 0);
   auto try_gluing = [&] {
-    ++result.gluings_tried;
+    if (++result.gluings_tried % 100000 == 0 && options.progress) options.progress(result.gluings_tried);
     Hex_complex inner;
     for (std::size_t h = 0; h < t; ++h) inner.add_hex();
     auto slot_dart = [](std::size_t a, int j) { return Hex_complex::dart(a / 6, 8 * static_cast<int>(a % 6) + j); };

@@ -38,3 +38,13 @@ expect(0 "64 hexes" generate grid 4 -o ${WORK}/g4.vtk)
 expect(0 "64 hexes -> 130" sheet insert ${WORK}/g4.vtk --hexes ${CORPUS}/arrangement/klein_cut_grid4.txt -o ${WORK}/klein.vtk)
 expect(0 "1 sheets in scope, 1 counterexamples" check ${WORK}/klein.vtk)
 expect(0 "\"identical_iff_odd_euler_plus_triple_points\": true" check ${WORK}/klein.vtk --json)
+
+# Spanning surfaces of a one-chord sphere (the 8-quad plantri sphere, which
+# is the pyramid with its 8-chord collapsed): with 2 triple points every
+# such surface needs a curve without triple point, so none with 0 of them.
+set(F08 ${CORPUS}/quadrangulations/q3c_F08.txt)
+expect(0 "0 surfaces spanning its chord with 2 triple points and 0 bare curves" sheet spanning ${F08} --bare-curves 0)
+expect(0 "\"gluings_tried\"" sheet spanning ${F08} --bare-curves 0 --json)
+expect(1 "3 chords" sheet spanning ${CORPUS}/named/cube.txt)
+expect(1 "cannot hold 1 triple points and 0 bare curves" sheet spanning ${F08} --triple-points 1 --bare-curves 0)
+expect(2 "" sheet spanning ${F08} --triple-points 3)

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -35,6 +36,8 @@ Hex_complex collar(const Quad_surface& surface);
 struct Spanning_options {
   std::size_t triple_points = 2;  // 1 or 2 (hexes inside the collar)
   std::size_t bare_curves = 1;    // self-intersection curves without triple point
+  // Called every 100,000 gluings with the count so far (progress).
+  std::function<void(std::size_t gluings)> progress;
 };
 
 struct Spanning_surface {
