@@ -1,6 +1,9 @@
 // hexcomb generate grid N [-o FILE] [--surface FILE] [--json]: the N x N x N
 // grid of unit cubes, certified, as a hex mesh (format by extension) and
-// optionally its boundary quad surface (same vertex ids).
+// optionally its boundary quad surface.  Boundary vertices are numbered
+// first, so the surface uses the mesh's vertex ids and no others: it is a
+// valid surface file that `hexcomb mesh` reads, and `check --boundary` matches
+// it vertex for vertex.
 #include "command.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
@@ -11,6 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 namespace hexcomb::cli {
@@ -23,11 +27,34 @@ struct Grid_options {
   double msh_version = 4.1;
 };
 
+// The same mesh with its boundary vertices renumbered 0..B-1 (in their old
+// order) and the interior ones after them.
+Hex_mesh boundary_first(const Hex_mesh& mesh) {
+  std::vector<bool> on_boundary(mesh.vertex_count(), false);
+  for (const Quad& q : mesh.boundary().quads)
+    for (Vertex_id v : q) on_boundary[v] = true;
+  std::vector<Vertex_id> id(mesh.vertex_count());
+  Vertex_id next = 0;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t v = 0; v < id.size(); ++v)
+      if (on_boundary[v] == (pass == 0)) id[v] = next++;
+  std::vector<Hex> hexes = mesh.hexes();
+  for (Hex& h : hexes)
+    for (Vertex_id& v : h) v = id[v];
+  std::vector<Point> points(mesh.points().size());
+  for (std::size_t v = 0; v < points.size(); ++v) points[id[v]] = mesh.points()[v];
+  return Hex_mesh::from_hexes(std::move(hexes), mesh.vertex_count(), std::move(points));
+}
+
 int run(const Grid_options& o) {
   if (!o.output.empty() && io::hex_format_of(o.output).empty())
     throw Failure{exit_usage, fmt::format("{}: not a hex mesh format (use .vtk, .msh, .nas, .bdf or .mesh)", o.output)};
-  const Hex_mesh grid = hex_grid(o.n, o.n, o.n);
+  const Hex_mesh grid = boundary_first(hex_grid(o.n, o.n, o.n));
   Quad_soup boundary = grid.boundary();
+  boundary.vertex_count = 0;  // the boundary's own vertices: the first ids
+  for (const Quad& q : boundary.quads)
+    for (Vertex_id v : q) boundary.vertex_count = std::max<std::size_t>(boundary.vertex_count, v + 1);
+  boundary.points.resize(std::min(boundary.points.size(), boundary.vertex_count));
   boundary.name = fmt::format("grid_{}", o.n);
   // The generator is a producer of results like any strategy: certified first.
   const Certificate cert = certify(grid, &boundary, 1);
@@ -58,7 +85,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   CLI::App* cmd = generate_command(app)->add_subcommand("grid", "The N x N x N grid of unit cubes as a hex mesh");
   cmd->add_option("n", o->n, "Cubes along each axis")->required()->check(CLI::Range(1, 160));
   cmd->add_option("-o,--output", o->output, "Hex mesh file (.vtk .msh .nas .bdf .mesh)");
-  cmd->add_option("--surface", o->surface, "Also write the boundary quad surface (.txt .obj .off), same vertex ids");
+  cmd->add_option("--surface", o->surface, "Also write the boundary quad surface (.txt .obj .off), on the mesh's vertex ids (boundary first)");
   cmd->add_option("--msh-version", o->msh_version, "MSH version for .msh output")->check(CLI::IsMember({2.2, 4.1}))->default_val(4.1);
   cmd->add_flag("--json", common().json, "One JSON object on stdout");
   cmd->callback([o, &action] { action = [o] { return run(*o); }; });

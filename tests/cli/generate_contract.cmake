@@ -49,3 +49,9 @@ expect(1 "not a valid mesh" generate known-meshes ${CORPUS}/arrangement/suzuki20
 if(EXISTS ${WORK}/known_bad.inc)
   message(FATAL_ERROR "a failed generate known-meshes left a file behind")
 endif()
+
+# The grid's boundary surface is a valid surface on the mesh's vertex ids
+# (boundary vertices first): it meshes, and it is the mesh's boundary.
+expect(0 "certified" generate grid 3 -o ${WORK}/grid3.vtk --surface ${WORK}/grid3.txt)
+expect(0 "27 hexes" mesh ${WORK}/grid3.txt -o ${WORK}/grid3_again.vtk --no-geometry)
+expect(0 "valid: yes" check ${WORK}/grid3.vtk --boundary ${WORK}/grid3.txt)

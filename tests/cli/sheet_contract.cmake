@@ -18,9 +18,10 @@ expect(0 "sheet 0 collapsed, 27 hexes -> 18, certified" sheet collapse ${WORK}/g
 file(WRITE ${WORK}/one.txt "0\n")
 expect(0 "8 hexes -> 14 (+6 along it" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/one.txt --along-boundary -o ${WORK}/p.vtk)
 
-# Two diagonal hexes of the bottom layer: their crossing stops inside.
+# Two diagonal hexes of the bottom layer: their crossing stops inside, at
+# the centre vertex (26: generate grid numbers the 26 boundary vertices first).
 file(WRITE ${WORK}/half.txt "0 3\n")
-expect(1 "not an immersion at vertex 13" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/half.txt -o ${WORK}/bad.vtk)
+expect(1 "not an immersion at vertex 26" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/half.txt -o ${WORK}/bad.vtk)
 expect(2 "has 9 sheets" sheet collapse ${WORK}/g3.vtk --sheet 9 -o ${WORK}/bad2.vtk)
 expect(2 "not a hex mesh format" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/parity.txt -o ${WORK}/bad3.obj)
 file(WRITE ${WORK}/junk.txt "1 2\nx\n")
