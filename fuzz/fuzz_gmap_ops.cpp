@@ -202,8 +202,7 @@ void run_inflation(FuzzedDataProvider& in) {
 void run_complex_layers(FuzzedDataProvider& in) {
   Hex_complex k(hex_grid(in.ConsumeIntegralInRange<std::size_t>(1, 3), in.ConsumeIntegralInRange<std::size_t>(1, 3),
                          in.ConsumeIntegralInRange<std::size_t>(1, 2)));
-  int vertical = 0;
-  while (reference_hex::direction_of(vertical) != 2) ++vertical;
+  constexpr int vertical = reference_hex::first_dart_in_direction[2];  // across a new layer
   for (int round = 0; round < 3 && in.remaining_bytes() > 0; ++round) {
     Layer_insertion step;
     switch (in.ConsumeIntegralInRange<int>(0, 2)) {

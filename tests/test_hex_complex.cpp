@@ -107,8 +107,7 @@ TEST_CASE("a pillow around one interior face: two hexes crossing its curve segme
   const Sheet_analysis sa = sheets(k.map());
   // The pillow crosses its new hexes between bottom and top: along their
   // vertical edges (direction 2).
-  int vertical = 0;
-  while (reference_hex::direction_of(vertical) != 2) ++vertical;
+  constexpr int vertical = reference_hex::first_dart_in_direction[2];
   const std::uint32_t pillow_sheet = sa.sheet_of_dart[Hex_complex::dart(p.new_hexes[0], vertical)];
   CHECK(sa.sheets[pillow_sheet].closed);
   CHECK(sa.sheets[pillow_sheet].quads == 2);
@@ -140,12 +139,7 @@ TEST_CASE("the paper's Table 1 taken apart surface by surface") {
   std::map<std::vector<std::uint32_t>, int> kinds;
   for (std::size_t h = 0; h < t1.hex_count(); ++h) {
     std::vector<std::uint32_t> k;
-    for (int dir = 0; dir < 3; ++dir)
-      for (int d = 0; d < reference_hex::darts; ++d)
-        if (reference_hex::direction_of(d) == dir) {
-          k.push_back(sa.sheet_of_dart[Hex_complex::dart(h, d)]);
-          break;
-        }
+    for (int d : reference_hex::first_dart_in_direction) k.push_back(sa.sheet_of_dart[Hex_complex::dart(h, d)]);
     std::sort(k.begin(), k.end());
     ++kinds[k];
   }
@@ -271,7 +265,7 @@ TEST_CASE("recovery of complexes: Table 1 and a pillow pair become certified mes
   const Hex_complex g(hex_grid(3, 3, 3));
   const Layer_insertion p = insert_layer(g, std::vector<Dart>{Hex_complex::dart(13, 8)}, Layer::pillow);
   REQUIRE(p.complex);
-  REQUIRE(p.complex->mesh_problem());
+  REQUIRE_FALSE(p.complex->to_hex_mesh());
   const Complex_repair_result r = repair_complex(*p.complex);
   CHECK(r.complex_pillows > 0);
   REQUIRE(r.ok());

@@ -13,37 +13,35 @@ Complex_repair_result as_mesh_then_repair(Hex_complex current, const Repair_opti
                                           std::size_t pillows_before) {
   Complex_repair_result out;
   out.complex_pillows = pillows_before;
-  while (const auto problem = current.mesh_problem()) {
+  Hex_complex::Mesh_problem problem;
+  std::optional<Hex_mesh> mesh;
+  while (!(mesh = current.to_hex_mesh(&problem))) {
     if (out.complex_pillows >= options.max_pillows || current.hex_count() > options.max_hexes) {
       out.reason = fmt::format("still no mesh after {} pillows ({} hexes): hex {}: {}", out.complex_pillows,
-                               current.hex_count(), problem->hex, problem->why);
+                               current.hex_count(), problem.hex, problem.why);
       out.repair.status = Repair_status::limit;
       return out;
     }
-    const Gmap<3>& g = current.map();
-    std::optional<Dart> loop;
-    for (Dart d = 0; d < g.number_of_darts() && !loop; ++d)
-      if (g.alpha(d, 3) != d && Hex_mesh::hex_of(g.alpha(d, 3)) == Hex_mesh::hex_of(d)) loop = d;
+    const std::optional<Dart> loop = current.face_glued_to_own_hex();
     Layer_insertion step;
     if (loop) step = insert_layer(current, std::vector<Dart>{*loop}, Layer::pillow);
     if (!step.complex) {
       // Both hexes at the face: their corners inside the pillow get vertices
       // of their own, so the face no longer shares its vertex set with another.
-      const std::size_t h = loop ? Hex_mesh::hex_of(*loop) : problem->hex;
+      const std::size_t h = loop ? Hex_mesh::hex_of(*loop) : problem.hex;
       std::vector<std::size_t> set{h};
-      if (!loop && problem->across != h) set.push_back(problem->across);
+      if (!loop && problem.across != h) set.push_back(problem.across);
       step = pillow_hexes(current, set);
       if (!step.complex && set.size() > 1) step = pillow_hexes(current, std::vector<std::size_t>{h});
     }
     if (!step.complex) {
-      out.reason = fmt::format("hex {} ({}) cannot be pillowed: {}", problem->hex, problem->why, step.problem);
+      out.reason = fmt::format("hex {} ({}) cannot be pillowed: {}", problem.hex, problem.why, step.problem);
       out.repair.status = Repair_status::unrepairable;
       return out;
     }
     current = std::move(*step.complex);
     ++out.complex_pillows;
   }
-  const auto mesh = current.to_hex_mesh();
   out.hexes_as_mesh = mesh->hex_count();
   out.repair = repair(*mesh, nullptr, options);
   return out;

@@ -16,10 +16,10 @@ namespace ref = reference_hex;
 
 constexpr int inner_face = 0, outer_face = 1;
 
-// Vertex degrees of a closed 2-G-map, sorted: a cheap invariant tried before
-// an isomorphism.
+// Darts per vertex of a closed 2-G-map (twice its degree), sorted: a cheap
+// invariant tried before an isomorphism.
 std::vector<int> degrees(const Gmap<2>& m) {
-  const auto [label, n] = m.orbit_labels(static_cast<Alpha_set>((1u << 1) | (1u << 2)));
+  const auto [label, n] = m.orbit_labels(cell_alphas<2>(0));
   std::vector<int> d(n, 0);
   for (auto l : label) ++d[l];
   std::sort(d.begin(), d.end());
@@ -36,7 +36,7 @@ struct Inner_surface {
 };
 std::optional<Inner_surface> inner_surface(const Hex_complex& c, std::size_t collar) {
   const Hex_complex::Boundary b = c.boundary();
-  std::vector<Dart> index(b.of_dart.size(), static_cast<Dart>(-1));
+  std::vector<Dart> index(b.of_dart.size(), null_dart);
   Inner_surface out;
   std::vector<Dart> keep;
   for (Dart k = 0; k < b.of_dart.size(); ++k) {
@@ -51,19 +51,15 @@ std::optional<Inner_surface> inner_surface(const Hex_complex& c, std::size_t col
   for (Dart k = 0; k < keep.size(); ++k)
     for (int i = 0; i < 3; ++i) {
       const Dart n = index[b.map.alpha(keep[k], i)];
-      if (n == static_cast<Dart>(-1)) return std::nullopt;
+      if (n == null_dart) return std::nullopt;
       if (k < n) out.map.link_alpha(k, n, i);
     }
   out.degrees = degrees(out.map);
   return out;
 }
 
-// The collar hexes' vertical darts (direction 2: across the collar sheet).
-int vertical_dart() {
-  int k = 0;
-  while (ref::direction_of(k) != 2) ++k;
-  return k;
-}
+// A collar hex's dart across the collar sheet (direction 2: bottom to top).
+constexpr int vertical_dart = ref::first_dart_in_direction[2];
 
 }  // namespace
 
@@ -84,7 +80,7 @@ Hex_complex collar(const Quad_surface& surface) {
 std::optional<Hex_complex> remove_collar(const Hex_complex& complex, std::size_t collar_hexes) {
   if (collar_hexes == 0 || collar_hexes > complex.hex_count()) return std::nullopt;
   const Sheet_analysis sa = sheets(complex.map());
-  const std::uint32_t sheet = sa.sheet_of_dart[Hex_complex::dart(0, vertical_dart())];
+  const std::uint32_t sheet = sa.sheet_of_dart[Hex_complex::dart(0, vertical_dart)];
   const Sheet& s = sa.sheets[sheet];
   if (!s.closed || s.hexes.size() != collar_hexes || s.hexes.back() != collar_hexes - 1) return std::nullopt;
   auto out = collapse_sheet(complex, sa, sheet);
@@ -171,7 +167,7 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
         ++result.complexes_found;
         if (std::any_of(found.begin(), found.end(), [&](const Spanning_surface& s) { return isomorphic(s.complex, c); }))
           continue;
-        const std::uint32_t collar_sheet = sa.sheet_of_dart[Hex_complex::dart(0, vertical_dart())];
+        const std::uint32_t collar_sheet = sa.sheet_of_dart[Hex_complex::dart(0, vertical_dart)];
         Spanning_surface s;
         s.sheet = 1 - collar_sheet;
         s.orientable = sa.sheets[s.sheet].orientable;

@@ -5,15 +5,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 
 namespace hexcomb {
 
 namespace {
 
 namespace ref = reference_hex;
-
-constexpr Dart none = static_cast<Dart>(-1);
 
 int direction(Dart d) { return ref::direction_of(Hex_mesh::local_dart(d)); }
 
@@ -39,17 +36,17 @@ std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Shee
 
   // Where a kept face dart lands across the flattened hexes: through each one
   // from a face across its direction to the opposite face, until a kept hex
-  // or the boundary (none).
+  // or the boundary (null_dart).
   // `crossed` counts the flattened hexes passed.
   auto land = [&](Dart d, std::size_t& crossed) -> Dart {
     crossed = 0;
     Dart p = g.alpha(d, 3);
-    if (p == d) return none;
+    if (p == d) return null_dart;
     while (flattened[Hex_mesh::hex_of(p)] != kept) {
-      if (++crossed > n) return none;
+      if (++crossed > n) return null_dart;
       const Dart q = opposite(p);
       p = g.alpha(q, 3);
-      if (p == q) return none;
+      if (p == q) return null_dart;
     }
     return p;
   };
@@ -68,11 +65,11 @@ std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Shee
       // The trace: each face of the result the sheet crossed, once, by the
       // dart of its first slot seen.
       if (trace && k % 8 == 0 && crossed > 0 &&
-          (r == none || renamed(d) < renamed(Hex_complex::dart(Hex_mesh::hex_of(r), 8 * Hex_mesh::face_of(r))))) {
+          (r == null_dart || renamed(d) < renamed(Hex_complex::dart(Hex_mesh::hex_of(r), 8 * Hex_mesh::face_of(r))))) {
         trace->faces.push_back(renamed(d));
         trace->copies.push_back(static_cast<std::uint8_t>(std::min<std::size_t>(crossed, 255)));
       }
-      if (r == none || !result.map().is_free(renamed(d), 3)) continue;
+      if (r == null_dart || !result.map().is_free(renamed(d), 3)) continue;
       if (Hex_mesh::hex_of(r) == h && ref::face_of(Hex_mesh::local_dart(r)) == ref::face_of(k))
         return std::nullopt;  // a face glued onto itself
       if (!result.glue(renamed(d), renamed(r))) return std::nullopt;
@@ -86,24 +83,20 @@ Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> f
   const Gmap<3>& g = complex.map();
   const std::size_t darts = g.number_of_darts();
   const Hex_complex::Cells all = complex.faces();
-  std::vector<int> slot(all.dart.size(), -1);  // per face: its index in `faces`, or -1
-  for (std::size_t i = 0; i < faces.size(); ++i) {
-    if (faces[i] >= darts) {
-      out.problem = fmt::format("dart {} is not in the complex ({} darts)", faces[i], darts);
+  // A face listed twice is refused by insert_folded.
+  std::vector<bool> chosen(all.size(), false);
+  for (const Dart x : faces) {
+    if (x >= darts) {
+      out.problem = fmt::format("dart {} is not in the complex ({} darts)", x, darts);
       return out;
     }
-    int& s = slot[all.of_dart[faces[i]]];
-    if (s >= 0) {
-      out.problem = fmt::format("face of dart {} is listed twice", faces[i]);
+    if (kind == Layer::pillow && g.is_free(x, 3)) {
+      out.problem = fmt::format("face of dart {} is on the boundary, which a pillow may not touch", x);
       return out;
     }
-    if (kind == Layer::pillow && g.is_free(faces[i], 3)) {
-      out.problem = fmt::format("face of dart {} is on the boundary, which a pillow may not touch", faces[i]);
-      return out;
-    }
-    s = static_cast<int>(i);
+    chosen[all.of_dart[x]] = true;
   }
-  auto in_surface = [&](Dart d) { return slot[all.of_dart[d]] >= 0; };
+  auto in_surface = [&](Dart d) { return chosen[all.of_dart[d]]; };
 
   // The surface's faces around each edge: a sheet ends only on the
   // boundary, a pillow only inside (where it folds over its faces).
@@ -151,10 +144,8 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
     out.problem = "one copy count per face is needed";
     return out;
   }
-  // Per face: its index in the layer, or -1; per dart: on the bottom side
-  // (the given dart's hex) of its face.
+  // Per face: its index in the layer, or -1.
   std::vector<int> slot(all.size(), -1);
-  std::vector<bool> bottom_side(darts, false);
   for (std::size_t i = 0; i < layer.faces.size(); ++i) {
     const Dart x = layer.faces[i];
     if (x >= darts || layer.copies[i] == 0) {
@@ -167,7 +158,6 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
       return out;
     }
     slot[all.of_dart[x]] = static_cast<int>(i);
-    for (Dart d : g.orbit(x, static_cast<Alpha_set>((1u << 0) | (1u << 1)))) bottom_side[d] = true;
   }
   auto in_surface = [&](Dart d) { return slot[all.of_dart[d]] >= 0; };
   auto copies_at = [&](Dart d) { return static_cast<std::size_t>(layer.copies[static_cast<std::size_t>(slot[all.of_dart[d]])]); };
@@ -179,7 +169,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
   // sector gap).  Recorded on the unchanged complex as darts to glue later.
   struct Pending {
     Dart from;  // a slot dart whose adjacent copy's side face is glued ...
-    Dart to;    // ... to that of this one's; for a middle gap, to == none and
+    Dart to;    // ... to that of this one's; for a middle gap, to == null_dart and
                 // from is the entry dart with `step` copies before the gap
     std::size_t step = 0;
   };
@@ -198,15 +188,15 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
     // into d_k's; d_{k+1} = alpha_3(alpha_2(d_k)).
     gaps.clear();
     candidates.clear();
-    Dart last_exit = none;   // the slot dart facing the current sector
-    Dart first_entry = none;  // where the first face was entered (closes a cycle)
+    Dart last_exit = null_dart;   // the slot dart facing the current sector
+    Dart first_entry = null_dart;  // where the first face was entered (closes a cycle)
     bool first = true;
     std::size_t total_copies = 0;
-    // entry: the slot dart on the side the walk comes from (none: from the
-    // outside); exit: the one on the side it goes on to (none: the outside).
+    // entry: the slot dart on the side the walk comes from (null_dart: from the
+    // outside); exit: the one on the side it goes on to (null_dart: the outside).
     auto pass = [&](Dart entry, Dart exit, Dart face_dart) {
       const std::size_t m = copies_at(face_dart);
-      if (last_exit != none && entry != none) {
+      if (last_exit != null_dart && entry != null_dart) {
         gaps.push_back({Fold_gap::sector, all.of_dart[last_exit], all.of_dart[entry]});
         candidates.push_back({last_exit, entry, 0});
       }
@@ -216,7 +206,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
       // bottom slot when the walk enters from the outside.
       for (std::size_t j = 1; j < m; ++j) {
         gaps.push_back({Fold_gap::middle, all.of_dart[face_dart], all.of_dart[face_dart]});
-        candidates.push_back(entry != none ? Pending{entry, none, j} : Pending{exit, none, m - j});
+        candidates.push_back(entry != null_dart ? Pending{entry, null_dart, j} : Pending{exit, null_dart, m - j});
       }
       total_copies += m;
       last_exit = exit;
@@ -224,11 +214,11 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
     std::size_t n = 0;
     Dart k = d;
     bool closed = false;
-    if (boundary && in_surface(k)) pass(none, k, k);  // a boundary face of the surface, entered from outside
+    if (boundary && in_surface(k)) pass(null_dart, k, k);  // a boundary face of the surface, entered from outside
     for (; n <= darts; ++n) {
       const Dart next = g.alpha(k, 2);
       if (g.is_free(next, 3)) {
-        if (in_surface(next)) pass(next, none, next);  // left to the outside
+        if (in_surface(next)) pass(next, null_dart, next);  // left to the outside
         break;
       }
       k = g.alpha(next, 3);
@@ -242,7 +232,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
     if (closed) {
       // The last sector back to the first face; the walk began at d, whose
       // face may itself be in the surface (then it was passed last).
-      if (last_exit != none && first_entry != none) {
+      if (last_exit != null_dart && first_entry != null_dart) {
         gaps.push_back({Fold_gap::sector, all.of_dart[last_exit], all.of_dart[first_entry]});
         candidates.push_back({last_exit, first_entry, 0});
       }
@@ -283,7 +273,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
   const Gmap<3>& r = result.map();
   for (const Pending& p : glue) {
     Dart a, b;
-    if (p.to != none) {
+    if (p.to != null_dart) {
       a = r.alpha(r.alpha(p.from, 3), 2);
       b = r.alpha(r.alpha(p.to, 3), 2);
     } else {

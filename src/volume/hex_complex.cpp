@@ -2,12 +2,12 @@
 
 #include "hexcomb/kernel/gmap_isomorphism.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
+#include "orbit_labels.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <tuple>
-#include <variant>
 
 namespace hexcomb {
 
@@ -19,19 +19,6 @@ constexpr Alpha_set alphas(std::initializer_list<int> is) {
   Alpha_set s = 0;
   for (int i : is) s = static_cast<Alpha_set>(s | (1u << i));
   return s;
-}
-
-// Distinct labels of `inner` per label of `outer`.
-std::vector<long> distinct_per(const std::vector<std::uint32_t>& outer, std::size_t outer_count,
-                               const std::vector<std::uint32_t>& inner) {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  pairs.reserve(outer.size());
-  for (std::size_t d = 0; d < outer.size(); ++d) pairs.emplace_back(outer[d], inner[d]);
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  std::vector<long> n(outer_count, 0);
-  for (const auto& p : pairs) ++n[p.first];
-  return n;
 }
 
 }  // namespace
@@ -56,7 +43,7 @@ bool Hex_complex::glue(Dart a, Dart b) {
 Hex_complex::Boundary Hex_complex::boundary() const {
   Boundary out;
   const std::size_t n = map_.number_of_darts();
-  std::vector<Dart> index(n, static_cast<Dart>(-1));
+  std::vector<Dart> index(n, null_dart);
   for (Dart d = 0; d < n; ++d)
     if (map_.is_free(d, 3)) {
       index[d] = static_cast<Dart>(out.of_dart.size());
@@ -80,11 +67,11 @@ Hex_complex::Cells cells(const Gmap<3>& g, Alpha_set s) {
   Hex_complex::Cells out;
   std::size_t count = 0;
   std::tie(out.of_dart, count) = g.orbit_labels(s);
-  out.dart.assign(count, static_cast<Dart>(-1));
+  out.dart.assign(count, null_dart);
   out.on_boundary.assign(count, false);
   for (Dart d = 0; d < g.number_of_darts(); ++d) {
     auto& first = out.dart[out.of_dart[d]];
-    if (first == static_cast<Dart>(-1)) first = d;
+    if (first == null_dart) first = d;
     if (g.is_free(d, 3)) out.on_boundary[out.of_dart[d]] = true;
   }
   return out;
@@ -92,7 +79,7 @@ Hex_complex::Cells cells(const Gmap<3>& g, Alpha_set s) {
 
 }  // namespace
 
-Hex_complex::Cells Hex_complex::faces() const { return cells(map_, alphas({0, 1, 3})); }
+Hex_complex::Cells Hex_complex::faces() const { return cells(map_, cell_alphas<3>(2)); }
 Hex_complex::Cells Hex_complex::edges() const { return cells(map_, cell_alphas<3>(1)); }
 
 long Hex_complex::euler_characteristic() const {
@@ -105,14 +92,19 @@ std::optional<std::string> Hex_complex::manifold_problem() const {
   // <a1, a2>), glued along face corners (<a1, a3>), with one vertex per
   // incident edge end (<a2, a3>).
   const auto [vertex, vertices] = map_.orbit_labels(cell_alphas<3>(0));
-  const auto vl = distinct_per(vertex, vertices, map_.orbit_labels(alphas({2, 3})).first);
-  const auto el = distinct_per(vertex, vertices, map_.orbit_labels(alphas({1, 3})).first);
-  const auto fl = distinct_per(vertex, vertices, map_.orbit_labels(alphas({1, 2})).first);
+  auto per_vertex = [&, &vertex = vertex, vertices = vertices](Alpha_set s) {
+    const std::vector<std::uint32_t> inner = map_.orbit_labels(s).first;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    pairs.reserve(inner.size());
+    for (std::size_t d = 0; d < inner.size(); ++d) pairs.emplace_back(vertex[d], inner[d]);
+    return detail::count_distinct(std::move(pairs), vertices);
+  };
+  const auto vl = per_vertex(alphas({2, 3})), el = per_vertex(alphas({1, 3})), fl = per_vertex(alphas({1, 2}));
   std::vector<bool> on_boundary(vertices, false);
   for (Dart d = 0; d < map_.number_of_darts(); ++d)
     if (map_.is_free(d, 3)) on_boundary[vertex[d]] = true;
   for (std::size_t v = 0; v < vertices; ++v) {
-    const long chi = vl[v] - el[v] + fl[v];
+    const long chi = static_cast<long>(vl[v]) - static_cast<long>(el[v]) + static_cast<long>(fl[v]);
     if (chi != (on_boundary[v] ? 1 : 2))
       return fmt::format("vertex {} ({}) has a link of Euler characteristic {} ({} corners), not a {}", v,
                          on_boundary[v] ? "boundary" : "interior", chi, fl[v], on_boundary[v] ? "disk" : "sphere");
@@ -120,51 +112,42 @@ std::optional<std::string> Hex_complex::manifold_problem() const {
   return std::nullopt;
 }
 
-namespace {
-
-// The mesh a complex stands for, or the first hex that keeps it from one.
-std::variant<Hex_mesh, Hex_complex::Mesh_problem> as_mesh(const Hex_complex& c) {
-  const Gmap<3>& g = c.map();
+std::optional<Hex_mesh> Hex_complex::to_hex_mesh(Mesh_problem* problem) const {
+  auto fail = [&](std::size_t hex, std::size_t across, const char* why) -> std::optional<Hex_mesh> {
+    if (problem) *problem = {hex, across, why};
+    return std::nullopt;
+  };
   // A mesh's hexes are oriented alike; a complex may hold mirror images.
-  const auto colour = g.orientation();
-  if (!colour) return Hex_complex::Mesh_problem{0, 0, "the complex is not orientable"};
-  const auto [vertex, vertices] = g.orbit_labels(cell_alphas<3>(0));
-  std::vector<Hex> hexes(c.hex_count());
-  std::vector<bool> flip(c.hex_count(), false);
+  const auto colour = map_.orientation();
+  if (!colour) return fail(0, 0, "the complex is not orientable");
+  const auto [vertex, vertices] = map_.orbit_labels(cell_alphas<3>(0));
+  std::vector<Hex> hexes(hex_count());
+  std::vector<bool> flip(hex_count(), false);
   for (std::size_t h = 0; h < hexes.size(); ++h) {
-    flip[h] = (*colour)[Hex_complex::dart(h, 0)] != (*colour)[0];
+    flip[h] = (*colour)[dart(h, 0)] != (*colour)[0];
     for (int k = 0; k < ref::darts; ++k)
-      hexes[h][static_cast<std::size_t>(ref::corner_of(k))] = vertex[Hex_complex::dart(h, k)];
+      hexes[h][static_cast<std::size_t>(ref::corner_of(k))] = vertex[dart(h, k)];
     if (flip[h]) hexes[h] = inverted(hexes[h]);
     Hex s = hexes[h];
     std::sort(s.begin(), s.end());
-    if (std::adjacent_find(s.begin(), s.end()) != s.end()) return Hex_complex::Mesh_problem{h, h, "two corners are one vertex"};
+    if (std::adjacent_find(s.begin(), s.end()) != s.end()) return fail(h, h, "two corners are one vertex");
   }
   // The mesh's dart for each of the complex's darts.
   auto in_mesh = [&](Dart d) {
     const std::size_t h = Hex_mesh::hex_of(d);
     const int k = Hex_mesh::local_dart(d);
-    return Hex_complex::dart(h, flip[h] ? ref::mirrored(k) : k);
+    return dart(h, flip[h] ? ref::mirrored(k) : k);
   };
   Hex_mesh mesh = Hex_mesh::from_hexes(std::move(hexes), vertices);
-  for (Dart d = 0; d < g.number_of_darts(); ++d)
-    if (mesh.map().alpha(in_mesh(d), 3) != in_mesh(g.alpha(d, 3)))
-      return Hex_complex::Mesh_problem{Hex_mesh::hex_of(d), Hex_mesh::hex_of(g.alpha(d, 3)),
-                                       "a face is glued otherwise than its vertices say"};
+  for (Dart d = 0; d < map_.number_of_darts(); ++d)
+    if (mesh.map().alpha(in_mesh(d), 3) != in_mesh(map_.alpha(d, 3)))
+      return fail(Hex_mesh::hex_of(d), Hex_mesh::hex_of(map_.alpha(d, 3)), "a face is glued otherwise than its vertices say");
   return mesh;
 }
 
-}  // namespace
-
-std::optional<Hex_mesh> Hex_complex::to_hex_mesh() const {
-  auto m = as_mesh(*this);
-  if (auto* mesh = std::get_if<Hex_mesh>(&m)) return std::move(*mesh);
-  return std::nullopt;
-}
-
-std::optional<Hex_complex::Mesh_problem> Hex_complex::mesh_problem() const {
-  auto m = as_mesh(*this);
-  if (auto* p = std::get_if<Mesh_problem>(&m)) return *p;
+std::optional<Dart> Hex_complex::face_glued_to_own_hex() const {
+  for (Dart d = 0; d < map_.number_of_darts(); d += 8)  // one dart per hex face
+    if (map_.alpha(d, 3) != d && Hex_mesh::hex_of(map_.alpha(d, 3)) == Hex_mesh::hex_of(d)) return d;
   return std::nullopt;
 }
 

@@ -4,6 +4,7 @@
 
 #include "hexcomb/kernel/gmap.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -33,6 +34,17 @@ std::pair<std::vector<std::uint32_t>, std::size_t> orbit_labels(std::size_t dart
     ++next;
   }
   return {std::move(label), next};
+}
+
+// Distinct values per group, for pairs (group, value) listed in any order:
+// e.g. how many orbits of one kind each orbit of a larger kind holds.
+inline std::vector<std::size_t> count_distinct(std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs,
+                                               std::size_t groups) {
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<std::size_t> n(groups, 0);
+  for (const auto& p : pairs) ++n[p.first];
+  return n;
 }
 
 }  // namespace hexcomb::detail

@@ -16,15 +16,6 @@ namespace ref = reference_hex;
 
 int direction(Dart d) { return ref::direction_of(Hex_mesh::local_dart(d)); }
 
-// Distinct values per group, for pairs (group, value) listed in any order.
-std::vector<std::size_t> count_distinct(std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs, std::size_t groups) {
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  std::vector<std::size_t> n(groups, 0);
-  for (const auto& p : pairs) ++n[p.first];
-  return n;
-}
-
 }  // namespace
 
 Sheet_analysis sheets(const Gmap<3>& g) {
@@ -84,15 +75,14 @@ Sheet_analysis sheets(const Gmap<3>& g) {
     sides.emplace_back(sheet_of[d], side_of[d]);
     if (out.boundary_chord_of_dart[d] != interior) chords.emplace_back(sheet_of[d], out.boundary_chord_of_dart[d]);
   }
-  const auto v_count = count_distinct(std::move(vertices), count);
-  const auto e_count = count_distinct(std::move(sides), count);
+  const auto v_count = detail::count_distinct(std::move(vertices), count);
+  const auto e_count = detail::count_distinct(std::move(sides), count);
   std::sort(chords.begin(), chords.end());
   chords.erase(std::unique(chords.begin(), chords.end()), chords.end());
   for (const auto& [s, c] : chords) out.sheets[s].boundary_chords.push_back(c);
 
   // Quads, hexes and self-intersections, one representative dart per (hex, direction).
-  std::array<int, 3> representative{};
-  for (int k = ref::darts - 1; k >= 0; --k) representative[static_cast<std::size_t>(direction(static_cast<Dart>(k)))] = k;
+  const auto& representative = ref::first_dart_in_direction;
   const Hex_chord_analysis columns = hex_chords(g);
   for (std::size_t h = 0; h < hex_count; ++h) {
     std::array<std::uint32_t, 3> s{};

@@ -75,8 +75,7 @@ TEST_CASE("Schneiders' pyramid by the paper's recipe: sweep, cylinder, disk") {
   pillow_rules.folds = true;
   pillow_rules.max_faces = 4;
   const Hex_complex::Cells faces = sweep.complex.faces();
-  int vertical = 0;
-  while (reference_hex::direction_of(vertical) != 2) ++vertical;
+  constexpr int vertical = reference_hex::first_dart_in_direction[2];  // across a new layer
   std::size_t tried = 0;
   std::vector<Hex_complex> cylinders;
   for_each_face_surface(sweep.complex, pillow_rules, [&](std::span<const std::uint32_t> fs) {
@@ -90,8 +89,7 @@ TEST_CASE("Schneiders' pyramid by the paper's recipe: sweep, cylinder, disk") {
     if (!pillow.closed || pillow.euler_characteristic != 2) return true;
     const auto k = remove_collar(*r.complex, 8);
     if (!k || k->manifold_problem() || !test::boundary_is(*k, w.surface)) return true;
-    for (Dart d = 0; d < k->map().number_of_darts(); ++d)
-      if (Hex_mesh::hex_of(k->map().alpha(d, 3)) == Hex_mesh::hex_of(d) && k->map().alpha(d, 3) != d) return true;
+    if (k->face_glued_to_own_hex()) return true;
     cylinders.push_back(*k);
     return true;
   });
@@ -139,8 +137,6 @@ TEST_CASE("Schneiders' pyramid by the paper's recipe: sweep, cylinder, disk") {
   folded_rules.max_copies = 2;
   folded_rules.max_faces = 12;
   std::size_t folded = 0, twenty = 0, table1_found = 0, tried_recovery = 0, certified_recovery = 0, best = 0;
-  int vertical_dart = 0;
-  while (reference_hex::direction_of(vertical_dart) != 2) ++vertical_dart;
   for_each_face_surface(cylinders[0], folded_rules, [&](std::span<const std::uint32_t> fs, std::span<const std::uint8_t> cp) {
     ++folded;
     Folded_layer layer;
@@ -151,7 +147,7 @@ TEST_CASE("Schneiders' pyramid by the paper's recipe: sweep, cylinder, disk") {
     const Layer_insertion r = insert_folded(cylinders[0], layer);
     if (!r.complex || r.complex->manifold_problem() || !test::boundary_is(*r.complex, pyr)) return true;
     const Sheet_analysis sa = sheets(r.complex->map());
-    if (sa.sheets.size() != 3 || !sa.sheets[sa.sheet_of_dart[Hex_complex::dart(r.new_hexes.back(), vertical_dart)]].is_disk())
+    if (sa.sheets.size() != 3 || !sa.sheets[sa.sheet_of_dart[Hex_complex::dart(r.new_hexes.back(), vertical)]].is_disk())
       return true;
     if (r.complex->hex_count() == 20) {
       ++twenty;

@@ -17,8 +17,7 @@ namespace detail {
 // The map a -> b sending dart 0 of a to start, or nothing.
 template <int D>
 std::optional<std::vector<Dart>> isomorphism_from(const Gmap<D>& a, const Gmap<D>& b, Dart start) {
-  constexpr Dart unset = static_cast<Dart>(-1);
-  std::vector<Dart> image(a.number_of_darts(), unset), preimage(b.number_of_darts(), unset);
+  std::vector<Dart> image(a.number_of_darts(), null_dart), preimage(b.number_of_darts(), null_dart);
   std::vector<Dart> queue{0};
   image[0] = start;
   preimage[start] = 0;
@@ -26,7 +25,7 @@ std::optional<std::vector<Dart>> isomorphism_from(const Gmap<D>& a, const Gmap<D
     const Dart d = queue[k];
     for (int i = 0; i <= D; ++i) {
       const Dart n = a.alpha(d, i), m = b.alpha(image[d], i);
-      if (image[n] == unset && preimage[m] == unset) {
+      if (image[n] == null_dart && preimage[m] == null_dart) {
         image[n] = m;
         preimage[m] = n;
         queue.push_back(n);

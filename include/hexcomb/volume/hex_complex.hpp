@@ -65,14 +65,17 @@ class Hex_complex {
   // Vertex ids from the vertex orbits <a1, a2, a3>, mirrored hexes turned.
   // The Hex_mesh exists when the complex is orientable, every hex has 8
   // distinct vertices and gluing faces by vertex sets gives back exactly this
-  // complex's alpha_3.  mesh_problem() names the first hex that fails.
-  std::optional<Hex_mesh> to_hex_mesh() const;
+  // complex's alpha_3; otherwise `problem`, when given, names the first hex
+  // that fails.
   struct Mesh_problem {
     std::size_t hex = 0;
     std::size_t across = 0;  // the hex glued to it at the face in question (hex itself when none)
     std::string why;
   };
-  std::optional<Mesh_problem> mesh_problem() const;
+  std::optional<Hex_mesh> to_hex_mesh(Mesh_problem* problem = nullptr) const;
+  // A dart of a face glued to another face of its own hex (a self-loop of
+  // the dual graph), if there is one.
+  std::optional<Dart> face_glued_to_own_hex() const;
 
  private:
   Gmap<3> map_;

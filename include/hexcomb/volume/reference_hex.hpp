@@ -93,6 +93,13 @@ constexpr int opposite_face(int f) {
 // 0-4): parallel edges share it, and a sheet crosses a hex along one.
 inline constexpr std::array<int, 12> edge_direction{0, 1, 0, 1, 0, 1, 0, 1, 2, 2, 2, 2};
 constexpr int direction_of(int dart) { return edge_direction[static_cast<std::size_t>(edge_of(dart))]; }
+// The smallest dart on an edge of each direction: one dart per (hex,
+// direction), whose sheet is the one crossing the hex that way.
+inline constexpr std::array<int, 3> first_dart_in_direction = [] {
+  std::array<int, 3> first{};
+  for (int k = darts - 1; k >= 0; --k) first[static_cast<std::size_t>(direction_of(k))] = k;
+  return first;
+}();
 
 // alpha_2 inside one hex: the dart of the other face on the same edge at the
 // same corner.
