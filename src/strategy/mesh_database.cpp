@@ -270,17 +270,23 @@ constexpr const char* known_text =
 }  // namespace
 
 const Mesh_database& Mesh_database::builtin(bool known_meshes) {
-  static const Mesh_database grown = [] {
+  // Each built on first use only: the usual caller wants both parts, and
+  // then the grown part is read once, not read and copied.
+  auto grown = [] {
     std::istringstream in(database_text);
     return read(in);
-  }();
-  static const Mesh_database all = [] {
+  };
+  if (!known_meshes) {
+    static const Mesh_database only_grown = grown();
+    return only_grown;
+  }
+  static const Mesh_database all = [&] {
+    Mesh_database db = grown();
     std::istringstream in(known_text);
-    Mesh_database db = grown;
     db.merge(read(in));
     return db;
   }();
-  return known_meshes ? all : grown;
+  return all;
 }
 
 }  // namespace hexcomb
