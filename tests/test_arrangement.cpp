@@ -60,19 +60,28 @@ TEST_CASE("the 2x2x2 cube surface: its 6 simple chords bound disks; inserting 3 
   for (const Surface_insertion& i : r.insertions) CHECK(i.recovery_pillows == 0);
 }
 
-TEST_CASE("Schneiders' pyramid: no order of surface insertions reaches it from the cube") {
+TEST_CASE("Schneiders' pyramid: no order of surface insertions reaches it from the cube; composition does") {
   const Quad_surface s = named("schneiders_pyramid");
   const Chords chords(s);
   REQUIRE(chords.size() == 2);
   std::vector<std::size_t> lengths{chords.length(0), chords.length(1)};
   std::sort(lengths.begin(), lengths.end());
   CHECK(lengths == std::vector<std::size_t>{8, 24});
-  const Arrangement_result r = arrange_surfaces(s);
+  Arrangement_options collapses_only;
+  collapses_only.compose = false;
+  const Arrangement_result r = arrange_surfaces(s, collapses_only);
   CHECK(r.status == Arrangement_result::Status::not_handled);
   CHECK(r.hexes.empty());
   // Collapsing the 24-chord leaves no quad.  Collapsing the 8-chord leaves
   // 8 quads crossed twice each by one 16-chord, whose collapse leaves none.
   CHECK(r.reason == "no chord of a 8-quad surface collapses to a smaller closed surface (1 chords, 1 of them self-intersecting)");
+  // The fallback: a column between base points of the 24-chord.
+  const Arrangement_result c = arrange_surfaces(s);
+  REQUIRE(c.ok());
+  REQUIRE(c.insertions.size() == 1);
+  CHECK(c.insertions[0].kind == Surface_insertion::Kind::column);
+  CHECK(c.insertions[0].chord_length == 24);
+  CHECK(c.insertions[0].orientable);
 }
 
 TEST_CASE("mesh_surface with the arrangement strategy returns only certified meshes") {
@@ -83,6 +92,9 @@ TEST_CASE("mesh_surface with the arrangement strategy returns only certified mes
   CHECK(m.certificate.valid());
   CHECK(m.strategy == "arrangement");
   CHECK(m.mesh.hex_count() == 27);
+  const Mesh_result pyramid = mesh_surface(named("schneiders_pyramid"), o);
+  CHECK(pyramid.certificate.valid());
+  o.arrangement.compose = false;
   CHECK_THROWS_AS(mesh_surface(named("schneiders_pyramid"), o), Mesh_failure);
 }
 

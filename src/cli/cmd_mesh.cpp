@@ -73,12 +73,14 @@ int run(Mesh_cli_options o) {
       // The interior surfaces as inserted, innermost first (arrangement.hpp).
       nlohmann::json surfaces = nlohmann::json::array();
       for (const Surface_insertion& i : r.insertions)
-        surfaces.push_back({{"kind", i.kind == Surface_insertion::Kind::cut ? "cut" : "layer"},
+        surfaces.push_back({{"kind", to_string(i.kind)},
                             {"into_quads", i.quads},
                             {"chord_length", i.chord_length},
                             {"chord_self_intersections", i.chord_self_intersections},
                             {"sheet_hexes", i.layer_hexes},
                             {"column_hexes", i.column_hexes},
+                            {"inner_hexes", i.inner_hexes},
+                            {"cylinder_hexes", i.cylinder_hexes},
                             {"triple_hexes", i.triple_hexes},
                             {"orientable", i.orientable},
                             {"euler_characteristic", i.euler_characteristic},
@@ -113,6 +115,9 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   sub->add_flag("--no-known-meshes", [o](std::int64_t) { o->options.search.known_meshes = false; },
                 "Search only the grown database, not the meshes found otherwise (the pyramid's 38 hexes place with "
                 "inverted hexes; the search's 48 do not)");
+  sub->add_flag("--no-composition", [o](std::int64_t) { o->options.arrangement.compose = false; },
+                "Arrangement: do not fall back on composition by a pair of base points (a column opened in a "
+                "mesh of the surface smoothed there)");
   sub->add_option("--node-limit", o->options.search.node_limit, "Search nodes at most (0 = no limit)")->capture_default_str()->check(non_negative());
   sub->add_option("--memory-limit", o->options.search.memory_limit_mb, "Search memory in MiB")->capture_default_str()->check(non_negative());
   sub->add_flag("--no-geometry", [o](std::int64_t) { o->options.place_vertices = false; },

@@ -324,6 +324,15 @@ class Eliminator {
 
 }  // namespace
 
+const char* to_string(Surface_insertion::Kind kind) {
+  switch (kind) {
+    case Surface_insertion::Kind::cut: return "cut";
+    case Surface_insertion::Kind::layer: return "layer";
+    case Surface_insertion::Kind::column: return "column";
+  }
+  return "unknown";
+}
+
 Arrangement_result arrange_surfaces(const Quad_surface& surface, const Arrangement_options& options) {
   Arrangement_result result;
   if (const auto problems = hexability_problems(surface); !problems.empty()) {
@@ -355,6 +364,33 @@ Arrangement_result arrange_surfaces(const Quad_surface& surface, const Arrangeme
     return result;
   }
   result.reason = eliminator.reason().empty() ? "no sequence of simple-chord disks reaches the cube" : eliminator.reason();
+  if (!options.compose) return result;
+  Composition_options co = options.composition;
+  co.time_limit_seconds = std::min(co.time_limit_seconds, options.time_limit_seconds);
+  co.recovery.max_hexes = std::min(co.recovery.max_hexes, options.max_hexes);
+  Composition_result c = compose_by_base_points(surface, co);
+  if (!c.ok()) {
+    result.reason += "; composition by base points: " + c.reason;
+    return result;
+  }
+  const Composition_step& step = *c.step;
+  Surface_insertion rec;
+  rec.kind = Surface_insertion::Kind::column;
+  rec.quads = surface.quad_count();
+  rec.chord_length = step.chord_length;
+  rec.chord_self_intersections = step.chord_self_intersections;
+  rec.column_hexes = step.column_hexes;
+  rec.inner_hexes = step.inner_hexes;
+  rec.cylinder_hexes = step.cylinder_hexes;
+  rec.orientable = step.type == Point_type::identical;
+  rec.closed_sheets = 1;
+  rec.recovery_pillows = step.recovery_pillows;
+  rec.recovery_hexes = step.recovery_hexes;
+  result.status = Arrangement_result::Status::meshed;
+  result.vertex_count = c.mesh->vertex_count();
+  result.hexes = c.mesh->hexes();
+  result.insertions = {rec};
+  result.reason.clear();
   return result;
 }
 

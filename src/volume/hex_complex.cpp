@@ -1,6 +1,7 @@
 #include "hexcomb/volume/hex_complex.hpp"
 
 #include "hexcomb/kernel/gmap_isomorphism.hpp"
+#include "hexcomb/surface/surface_problem.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 #include "orbit_labels.hpp"
 
@@ -149,6 +150,54 @@ std::optional<Dart> Hex_complex::face_glued_to_own_hex() const {
   for (Dart d = 0; d < map_.number_of_darts(); d += 8)  // one dart per hex face
     if (map_.alpha(d, 3) != d && Hex_mesh::hex_of(map_.alpha(d, 3)) == Hex_mesh::hex_of(d)) return d;
   return std::nullopt;
+}
+
+std::optional<Hex_mesh> Hex_complex::to_hex_mesh_bounded_by(const Quad_surface& surface) const {
+  const std::optional<Hex_mesh> mesh = to_hex_mesh();
+  if (!mesh) return std::nullopt;
+  // The boundary in compact ids, as a surface to match.
+  constexpr Vertex_id none = static_cast<Vertex_id>(-1);
+  std::vector<Vertex_id> compact(mesh->vertex_count(), none), original;
+  Quad_soup soup;
+  for (Quad q : mesh->boundary().quads) {
+    for (Vertex_id& v : q) {
+      if (compact[v] == none) {
+        compact[v] = static_cast<Vertex_id>(original.size());
+        original.push_back(v);
+      }
+      v = compact[v];
+    }
+    soup.quads.push_back(q);
+  }
+  soup.vertex_count = original.size();
+  if (soup.quads.size() != surface.quad_count() || soup.vertex_count != surface.vertex_count()) return std::nullopt;
+  std::optional<Quad_surface> boundary;
+  try {
+    boundary = Quad_surface::from_soup(soup);
+  } catch (const Surface_error&) {
+    return std::nullopt;
+  }
+  const auto iso = isomorphism(boundary->map(), surface.map());
+  if (!iso) return std::nullopt;
+  std::vector<Vertex_id> id(mesh->vertex_count(), none);
+  for (Dart d = 0; d < boundary->map().number_of_darts(); ++d)
+    id[original[boundary->vertex(d)]] = surface.vertex((*iso)[d]);
+  auto next = static_cast<Vertex_id>(surface.vertex_count());
+  for (Vertex_id& v : id)
+    if (v == none) v = next++;
+  // The isomorphism may mirror: then quad 0 of the boundary runs against its image.
+  const Quad& q = soup.quads[0];
+  const Dart d0 = Quad_surface::dart(0, 0);
+  const Dart m0 = (*iso)[d0];
+  const Quad& image = surface.quads()[Quad_surface::quad_of(m0)];
+  const auto at = static_cast<std::size_t>(std::find(image.begin(), image.end(), id[original[q[0]]]) - image.begin());
+  const bool mirrored = image[(at + 1) % 4] != id[original[q[1]]];
+  std::vector<Hex> hexes = mesh->hexes();
+  for (Hex& h : hexes) {
+    for (Vertex_id& v : h) v = id[v];
+    if (mirrored) h = inverted(h);
+  }
+  return Hex_mesh::from_hexes(std::move(hexes), next);
 }
 
 bool isomorphic(const Hex_complex& a, const Hex_complex& b) { return isomorphism(a.map(), b.map()).has_value(); }

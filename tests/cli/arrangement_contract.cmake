@@ -11,7 +11,11 @@ expect(0 "by arrangement, certified" mesh ${N}/cube_3x3x3.txt --strategy arrange
 # sweep input has one surface inserted as a cut through its self-crossing chord.
 expect(0 "\"kind\": \"layer\"" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry --json -o ${WORK}/grid3j.vtk)
 expect(0 "\"chord_self_intersections\": 2" mesh ${CORPUS}/arrangement/sweep_3x3x2.txt --strategy arrangement --no-geometry --json -o ${WORK}/sweep.vtk)
-expect(5 "no chord of a 8-quad surface collapses" mesh ${N}/schneiders_pyramid.txt --strategy arrangement -o ${WORK}/pyramid.vtk)
-if(EXISTS ${WORK}/pyramid.vtk)
+# Schneiders' pyramid: no order of collapses reaches the cube (its 24-chord
+# alone is left), so the 24-chord's surface gets a self-intersection column
+# between two base points of identical type (composition by base points).
+expect(0 "\"kind\": \"column\"" mesh ${N}/schneiders_pyramid.txt --strategy arrangement --no-geometry --json -o ${WORK}/pyramid.vtk)
+expect(5 "no chord of a 8-quad surface collapses" mesh ${N}/schneiders_pyramid.txt --strategy arrangement --no-composition -o ${WORK}/pyramid_no.vtk)
+if(EXISTS ${WORK}/pyramid_no.vtk)
   message(FATAL_ERROR "a failed arrangement wrote its output")
 endif()

@@ -23,6 +23,12 @@
 //     pillowing (repair.hpp).  This still meshes where the cut search runs
 //     out of budget.
 //
+// Composition.  When no order of collapses reaches the cube, a chord's
+// surface gets the self-intersection curve of one triple-circuit instead
+// (column_composition.hpp): its two base points smoothed, the smaller sphere
+// meshed by the search inside one closed cylinder, and a column opened from
+// one base point to the other.  This is how Schneiders' pyramid is meshed.
+//
 // Limit.  Every intermediate state is a hex mesh of the collapsed surface,
 // so a surface is reached only if some order of collapses leaves closed
 // surfaces all the way down to the cube.  Few small surfaces have one: a
@@ -34,6 +40,7 @@
 #pragma once
 
 #include "hexcomb/repair/repair.hpp"
+#include "hexcomb/strategy/column_composition.hpp"
 #include "hexcomb/strategy/surface_insertion.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
@@ -49,30 +56,37 @@ struct Arrangement_options {
   std::size_t max_hexes = 20000;
   Repair_options recovery;              // for the cylinders inserted after a layer
   Surface_insertion_options insertion;  // the search for a cut
+  bool compose = true;                  // fall back on composition by base points
+  Composition_options composition;
 };
 
 // One interior surface inserted, on the surface where it was inserted.  A
 // cut insertion (surface_insertion.hpp) is any surface bounded by the chord;
 // a layer insertion is the disk of a simple chord laid under one side of its
-// loop, followed by recovery pillows when the mesh is not valid.
+// loop, followed by recovery pillows when the mesh is not valid; a column
+// insertion is a composition by base points.
 struct Surface_insertion {
-  enum class Kind { cut, layer };
+  enum class Kind { cut, layer, column };
   Kind kind = Kind::layer;
   std::size_t quads = 0;                     // quads of the surface it was inserted into
   std::size_t chord_length = 0;              // quads of the chord's strip, with multiplicity
   std::size_t chord_self_intersections = 0;  // quads the chord crosses twice
   std::size_t layer_hexes = 0;               // hexes along the surface (one per quad it cuts)
-  std::size_t column_hexes = 0;              // cut: hexes along its self-intersection curves
+  std::size_t column_hexes = 0;              // cut, column: hexes along its self-intersection curves
+  std::size_t inner_hexes = 0;               // column: the smoothed surface's mesh, and its cylinder
+  std::size_t cylinder_hexes = 0;
   std::size_t triple_hexes = 0;              // cut: its triple points
   // cut: the chord's new sheet as sheets() sees it right after insertion,
   // and the closed sheets the same cut added.
   bool orientable = true;
   long euler_characteristic = 1;
   std::size_t self_intersection_columns = 0;
-  std::size_t closed_sheets = 0;
+  std::size_t closed_sheets = 0;             // column: the cylinder
   std::size_t recovery_pillows = 0;
   std::size_t recovery_hexes = 0;
 };
+
+const char* to_string(Surface_insertion::Kind kind);
 
 struct Arrangement_result {
   enum class Status { meshed, not_handled, limit };

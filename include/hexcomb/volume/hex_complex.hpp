@@ -12,6 +12,7 @@
 #pragma once
 
 #include "hexcomb/kernel/gmap.hpp"
+#include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
 
 #include <optional>
@@ -73,6 +74,12 @@ class Hex_complex {
     std::string why;
   };
   std::optional<Hex_mesh> to_hex_mesh(Mesh_problem* problem = nullptr) const;
+  // The mesh in the vertex ids of a surface its boundary is isomorphic to
+  // (through any isomorphism: every one gives a mesh bounded by the surface
+  // exactly), its hexes turned to the surface's orientation and interior
+  // vertices numbered after the surface's.  Nothing when there is no mesh
+  // or the boundaries are not isomorphic.
+  std::optional<Hex_mesh> to_hex_mesh_bounded_by(const Quad_surface& surface) const;
   // A dart of a face glued to another face of its own hex (a self-loop of
   // the dual graph), if there is one.
   std::optional<Dart> face_glued_to_own_hex() const;

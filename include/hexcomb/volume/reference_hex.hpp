@@ -83,6 +83,14 @@ constexpr int face_with_corners(unsigned mask) {
   return -1;
 }
 
+// The dart of face f at corner c on the edge from c to corner to, or -1.
+constexpr int dart_at(int f, int c, int to) {
+  const int e = edge_between(c, to);
+  for (int k = 8 * f; k < 8 * f + 8; ++k)
+    if (corner_of(k) == c && edge_of(k) == e) return k;
+  return -1;
+}
+
 // The opposite face of f (the one sharing no corner).
 constexpr int opposite_face(int f) {
   constexpr std::array<int, 6> opposite{1, 0, 4, 5, 2, 3};

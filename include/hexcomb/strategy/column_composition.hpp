@@ -1,0 +1,72 @@
+// Composition by a pair of base points (Suzuki, Takahashi & Shepherd §5):
+// a chord's interior surface gets the self-intersection curve of one
+// triple-circuit's basic surface, on top of an arrangement of the surface
+// with that pair of self-crossings smoothed.
+//
+// For a triple-circuit of a chord with base points P and Q (identical type
+// first, the paper's orientable choice), the quads P and Q collapse along a
+// diagonal each (diagonal_collapse.hpp): the chord's crossings there are
+// smoothed and its loops cut off, leaving a smaller sphere S'.  A mesh of S'
+// is found (the search), wrapped in one closed cylinder (a pillow of all its
+// hexes, which gives the glued corners of P and Q interior room), and a
+// column of hexes is opened from P to Q along a ladder (complex_columns.hpp).
+// The column is the basic self-intersection curve: the two smoothed sheets
+// cross along it again.  Convexity lost on the way is recovered by cylinders
+// (repair.hpp), and only certified meshes bounded by the surface come out.
+#pragma once
+
+#include "hexcomb/repair/repair.hpp"
+#include "hexcomb/strategy/search.hpp"
+#include "hexcomb/surface/point_type.hpp"
+#include "hexcomb/surface/quad_surface.hpp"
+#include "hexcomb/volume/hex_mesh.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hexcomb {
+
+struct Composition_options {
+  double time_limit_seconds = 10.0;
+  std::size_t max_quads = 200;         // larger surfaces are not tried (chord analysis, ladders)
+  std::size_t max_ladder_length = 8;   // column hexes
+  std::size_t max_ladders = 64;        // per smoothing and side
+  Search_options inner;                // the mesh of the smoothed surface
+  Repair_options recovery;             // after the column
+  Composition_options() {
+    inner.time_limit_seconds = 2.0;
+    recovery.time_limit_seconds = 5.0;
+  }
+};
+
+// The pair that gave the mesh, and the hexes of each stage.
+struct Composition_step {
+  std::size_t chord = 0;
+  std::size_t p = 0, q = 0;  // base point quads
+  Point_type type = Point_type::identical;
+  std::size_t chord_length = 0;
+  std::size_t chord_self_intersections = 0;
+  std::size_t inner_quads = 0;   // of the smoothed surface
+  std::size_t inner_hexes = 0;   // its mesh
+  std::size_t cylinder_hexes = 0;
+  std::size_t column_hexes = 0;
+  std::size_t recovery_pillows = 0;
+  std::size_t recovery_hexes = 0;
+};
+
+struct Composition_result {
+  std::optional<Hex_mesh> mesh;  // certified, bounded by the surface exactly
+  std::optional<Composition_step> step;
+  // What was tried: smoothings whose surface bounds a mesh, ladders found,
+  // columns whose complex was a mesh bounded by the surface.
+  std::size_t smoothings = 0, ladders = 0, columns = 0;
+  std::string reason;  // why there is no mesh
+  bool ok() const { return mesh.has_value(); }
+};
+
+// The smallest certified mesh over the triple-circuits of every chord, both
+// diagonals at each base point and the ladders found, within the limits.
+Composition_result compose_by_base_points(const Quad_surface& surface, const Composition_options& options = {});
+
+}  // namespace hexcomb

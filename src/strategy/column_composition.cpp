@@ -1,0 +1,190 @@
+#include "hexcomb/strategy/column_composition.hpp"
+
+#include "hexcomb/repair/pillow.hpp"
+#include "hexcomb/surface/chord_analysis.hpp"
+#include "hexcomb/surface/diagonal_collapse.hpp"
+#include "hexcomb/surface/surface_problem.hpp"
+#include "hexcomb/volume/certificate.hpp"
+#include "hexcomb/volume/complex_columns.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <numeric>
+
+namespace hexcomb {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Quad sorted(Quad q) {
+  std::sort(q.begin(), q.end());
+  return q;
+}
+
+// The smoothed surface S' and how its ids and quads stand for the input's.
+struct Smoothing {
+  Quad_surface surface;
+  std::vector<Vertex_id> id;     // per input vertex, its id in S'
+  std::vector<std::size_t> kept;  // per quad of S', the input quad
+};
+
+std::optional<Smoothing> smooth(const Quad_surface& s, std::span<const Diagonal> diagonals) {
+  const auto glued = collapse_diagonals(s, diagonals);
+  if (!glued) return std::nullopt;
+  Compact_collapse c = compact(*glued, s.vertex_count(), s.name() + " smoothed");
+  std::optional<Quad_surface> smaller;
+  try {
+    smaller = Quad_surface::from_soup(c.soup);
+  } catch (const Surface_error&) {
+    return std::nullopt;
+  }
+  if (!hexability_problems(*smaller).empty()) return std::nullopt;
+  Smoothing out{std::move(*smaller), std::vector<Vertex_id>(s.vertex_count()), glued->kept};
+  std::vector<Vertex_id> compact_of(s.vertex_count(), 0);
+  for (std::size_t k = 0; k < c.original.size(); ++k) compact_of[c.original[k]] = static_cast<Vertex_id>(k);
+  for (Vertex_id v = 0; v < s.vertex_count(); ++v) out.id[v] = compact_of[glued->rep[v]];
+  return out;
+}
+
+// The ends of the column's ladder in the complex of `mesh` (a mesh of the
+// smoothed surface): at P's glued corner, the boundary darts on the rungs to
+// P's other two corners that lie on quads around corner `a` of P in the
+// input; at Q's glued corner, the boundary edges to Q's other two corners.
+std::optional<Ladder_ends> column_ends(const Hex_mesh& mesh, const Hex_complex& complex, const Quad_surface& s,
+                                       const Smoothing& sm, const Quad& p, int p_corner, Vertex_id a, const Quad& q,
+                                       int q_corner) {
+  std::map<Quad, std::size_t> quad_of;
+  for (std::size_t k = 0; k < sm.surface.quad_count(); ++k) quad_of[sorted(sm.surface.quads()[k])] = k;
+  const auto corner = [&](const Quad& x, int k) { return sm.id[x[static_cast<std::size_t>(k % 4)]]; };
+  const Vertex_id pv = corner(p, p_corner), pb = corner(p, p_corner + 1), pd = corner(p, p_corner + 3);
+  const Vertex_id qv = corner(q, q_corner), qb = corner(q, q_corner + 1), qd = corner(q, q_corner + 3);
+  const Hex_complex::Cells edges = complex.edges();
+  Ladder_ends ends;
+  bool start[2] = {false, false};
+  std::vector<std::uint32_t> end_rungs;
+  const Gmap<3>& g = mesh.map();
+  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+    if (!g.is_free(d, 3)) continue;
+    const Vertex_id u = mesh.vertex(d), v = mesh.vertex(g.alpha(d, 0));
+    if (u == qv && (v == qb || v == qd) &&
+        std::find(end_rungs.begin(), end_rungs.end(), edges.of_dart[d]) == end_rungs.end())
+      end_rungs.push_back(edges.of_dart[d]);
+    if (u != pv || (v != pb && v != pd)) continue;
+    const auto it = quad_of.find(sorted(mesh.face(Hex_mesh::hex_of(d), Hex_mesh::face_of(d))));
+    if (it == quad_of.end()) return std::nullopt;
+    const Quad& input = s.quads()[sm.kept[it->second]];
+    if (std::find(input.begin(), input.end(), a) == input.end()) continue;
+    const int k = v == pb ? 0 : 1;
+    ends.start[static_cast<std::size_t>(k)] = d;
+    start[k] = true;
+  }
+  if (!start[0] || !start[1] || end_rungs.size() != 2) return std::nullopt;
+  ends.end_rungs = {end_rungs[0], end_rungs[1]};
+  return ends;
+}
+
+}  // namespace
+
+Composition_result compose_by_base_points(const Quad_surface& surface, const Composition_options& options) {
+  const auto start = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  Composition_result out;
+  if (const auto problems = hexability_problems(surface); !problems.empty()) {
+    out.reason = problems.front().message();
+    return out;
+  }
+  if (surface.quad_count() > options.max_quads) {
+    out.reason = fmt::format("more than {} quads", options.max_quads);
+    return out;
+  }
+  const Chord_analysis analysis = analyze_chords(surface);
+  Quad_soup target;
+  target.vertex_count = surface.vertex_count();
+  target.quads = surface.quads();
+  std::size_t triples = 0;
+  for (std::size_t c = 0; c < analysis.reports.size(); ++c) {
+    std::vector<Triple_circuit> ts = triple_circuits(analysis.reports[c].circuits.curve);
+    std::stable_partition(ts.begin(), ts.end(), [](const Triple_circuit& t) { return t.orientable(); });
+    triples += ts.size();
+    for (const Triple_circuit& t : ts)
+      for (int pc = 0; pc < 2; ++pc)
+        for (int qc = 0; qc < 2; ++qc) {
+          if (elapsed() > options.time_limit_seconds) {
+            if (!out.ok()) out.reason = fmt::format("time limit of {} s reached", options.time_limit_seconds);
+            return out;
+          }
+          const Diagonal diagonals[2] = {{t.p, pc}, {t.q, qc}};
+          const std::optional<Smoothing> sm = smooth(surface, diagonals);
+          if (!sm) continue;
+          ++out.smoothings;
+          Search_options inner = options.inner;
+          inner.time_limit_seconds = std::min(inner.time_limit_seconds, options.time_limit_seconds - elapsed());
+          const Search_result r = search_hexes(sm->surface, inner);
+          if (r.status != Search_result::Status::solved) continue;
+          const Hex_mesh bare = Hex_mesh::from_hexes(r.hexes, r.vertex_count);
+          std::vector<std::size_t> all(bare.hex_count());
+          std::iota(all.begin(), all.end(), std::size_t{0});
+          const Hex_mesh wrapped = pillow(bare, all);
+          const Hex_complex complex(wrapped);
+          const Quad& p = surface.quads()[t.p];
+          const Quad& q = surface.quads()[t.q];
+          // Corner a of the column is either glued corner of P.
+          for (int side = 0; side < 2; ++side) {
+            const Vertex_id a = p[static_cast<std::size_t>(pc + 2 * side)];
+            const auto ends = column_ends(wrapped, complex, surface, *sm, p, pc, a, q, qc);
+            if (!ends) continue;
+            Ladder_options lo;
+            lo.max_length = options.max_ladder_length;
+            lo.max_ladders = options.max_ladders;
+            for (const Ladder& ladder : ladders(complex, *ends, lo)) {
+              ++out.ladders;
+              const auto opened = insert_column(complex, ladder);
+              if (!opened || opened->manifold_problem()) continue;
+              const auto mesh = opened->to_hex_mesh_bounded_by(surface);
+              if (!mesh) continue;
+              ++out.columns;
+              Composition_step step{c,
+                                    t.p,
+                                    t.q,
+                                    t.type,
+                                    analysis.chords.length(c),
+                                    analysis.chords.self_intersections(c).size(),
+                                    sm->surface.quad_count(),
+                                    bare.hex_count(),
+                                    wrapped.hex_count() - bare.hex_count(),
+                                    ladder.length(),
+                                    0,
+                                    0};
+              std::optional<Hex_mesh> certified;
+              if (certify(*mesh, &target, 1).valid()) {
+                certified = *mesh;
+              } else {
+                Repair_options ro = options.recovery;
+                ro.time_limit_seconds = std::min(ro.time_limit_seconds, options.time_limit_seconds - elapsed());
+                Repair_result rr = repair(*mesh, &target, ro);
+                if (!rr.ok()) continue;
+                step.recovery_pillows = rr.steps.size();
+                step.recovery_hexes = rr.mesh->hex_count() - mesh->hex_count();
+                certified = std::move(rr.mesh);
+              }
+              if (!out.mesh || certified->hex_count() < out.mesh->hex_count()) {
+                out.mesh = std::move(certified);
+                out.step = step;
+              }
+            }
+          }
+        }
+  }
+  if (!out.ok())
+    out.reason = triples == 0 ? "no chord has a triple-circuit"
+                              : fmt::format("{} triple-circuits: {} smoothings bound a mesh, {} ladders, {} columns "
+                                            "bounded by the surface, none certified",
+                                            triples, out.smoothings, out.ladders, out.columns);
+  return out;
+}
+
+}  // namespace hexcomb
