@@ -12,12 +12,15 @@
 // and per triple point, and passes the certificate.  Then layers on hex
 // complexes: a random pillow of hexes, pillow around a face or surface of
 // faces put into a grid keeps the 3-G-map valid and the complex a ball, and
-// collapsing the new sheet gives the complex back up to isomorphism.
+// collapsing the new sheet gives the complex back up to isomorphism.  Last,
+// column surgery: a column of a pillowed grid collapsed along a diagonal and
+// opened again along its ladder gives the complex back.
 #include "fuzz_support.hpp"
 
 #include "hexcomb/kernel/gmap.hpp"
 #include "hexcomb/repair/pillow.hpp"
 #include "hexcomb/volume/certificate.hpp"
+#include "hexcomb/volume/complex_columns.hpp"
 #include "hexcomb/volume/complex_sheets.hpp"
 #include "hexcomb/volume/face_surfaces.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
@@ -265,16 +268,46 @@ void run_complex_layers(FuzzedDataProvider& in) {
   }
 }
 
+// A column of a pillowed grid, from a boundary dart anywhere, collapsed along
+// its diagonal and put back along the ladder the collapse gives: the complex
+// must come back.  Any column will do (a grid's are straight), the pillows
+// bend them.
+void run_complex_columns(FuzzedDataProvider& in) {
+  Hex_complex k(hex_grid(in.ConsumeIntegralInRange<std::size_t>(1, 3), in.ConsumeIntegralInRange<std::size_t>(1, 3),
+                         in.ConsumeIntegralInRange<std::size_t>(1, 2)));
+  for (int round = in.ConsumeIntegralInRange<int>(0, 2); round > 0; --round) {
+    std::vector<std::size_t> set;
+    for (std::size_t h = 0; h < k.hex_count(); ++h)
+      if (in.ConsumeBool()) set.push_back(h);
+    Layer_insertion p = pillow_hexes(k, set);
+    if (p.complex) k = std::move(*p.complex);
+  }
+  std::vector<Dart> free_darts;
+  for (Dart d = 0; d < k.map().number_of_darts(); ++d)
+    if (k.map().is_free(d, 3)) free_darts.push_back(d);
+  const Dart start = free_darts[in.ConsumeIntegralInRange<std::size_t>(0, free_darts.size() - 1)];
+  const auto collapsed = collapse_column(k, start);
+  if (!collapsed) return;
+  fuzz::require(collapsed->complex.map().is_valid(), "a column collapse broke a G-map rule");
+  fuzz::require(collapsed->complex.hex_count() + collapsed->ladder.length() == k.hex_count(),
+                "a column collapse removed other hexes than its column");
+  const auto back = insert_column(collapsed->complex, collapsed->ladder);
+  fuzz::require(back.has_value(), "a collapsed column's ladder is refused");
+  fuzz::require(back->map().is_valid(), "a column insertion broke a G-map rule");
+  fuzz::require(isomorphic(*back, k), "putting a collapsed column back does not give the complex back");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  switch (in.ConsumeIntegralInRange<int>(0, 4)) {
+  switch (in.ConsumeIntegralInRange<int>(0, 5)) {
     case 0: run_gmap<2>(in); break;
     case 1: run_gmap<3>(in); break;
     case 2: run_pillow(in); break;
     case 3: run_inflation(in); break;
-    default: run_complex_layers(in); break;
+    case 4: run_complex_layers(in); break;
+    default: run_complex_columns(in); break;
   }
   return 0;
 }

@@ -258,43 +258,19 @@ TEST_CASE("every self-intersection column of the pyramid's 38-hex mesh and of se
 }
 
 // Column collapses one after another until none applies, then the columns
-// back in reverse order: every stage comes back, up to isomorphism.
+// back in reverse order: every collapse removes a self-intersection column
+// and the whole comes back.
 std::size_t decompose_and_recompose(const Hex_mesh& m) {
-  std::vector<Hex_complex> stages{Hex_complex(m)};
-  std::vector<Ladder> taken;
-  while (true) {
-    const Hex_complex& k = stages.back();
-    const Hex_chord_analysis ca = hex_chords(k.map());
-    std::optional<Column_collapse> next;
-    for (const Sheet& sheet : sheets(k.map()).sheets)
-      for (std::size_t c : sheet.self_intersection_chords)
-        for (int j = 0; j < 8 && !next && !ca.chords[c].closed; ++j)
-          next = collapse_column(k, Hex_complex::dart(ca.chords[c].ends[0].first, 8 * ca.chords[c].ends[0].second + j));
-    if (!next) break;
-    CHECK(self_intersection_columns(next->complex.map()) < self_intersection_columns(k.map()));
-    taken.push_back(next->ladder);
-    stages.push_back(std::move(next->complex));
-  }
-  // Each ladder names darts of the stage it was taken from; carried over to
-  // the recomposed complex through the isomorphism of the two.
-  Hex_complex k = stages.back();
-  std::vector<Dart> to_k(k.map().number_of_darts());
-  for (Dart d = 0; d < to_k.size(); ++d) to_k[d] = d;
-  for (std::size_t i = taken.size(); i-- > 0;) {
-    Ladder l = taken[i];
-    for (Dart& d : l.fin0) d = to_k[d];
-    for (Dart& d : l.fin1) d = to_k[d];
-    auto back = insert_column(k, l);
-    REQUIRE(back);
-    const auto iso = isomorphism(stages[i].map(), back->map());
-    REQUIRE(iso);
-    to_k = *iso;
-    k = std::move(*back);
-  }
-  const auto mesh = k.to_hex_mesh_bounded_by(surface_of(m).surface);
+  const Column_decomposition d = decompose_columns(Hex_complex(m));
+  for (std::size_t i = 0; i + 1 < d.stages.size(); ++i)
+    CHECK(self_intersection_columns(d.stages[i + 1].map()) < self_intersection_columns(d.stages[i].map()));
+  const auto back = recompose_columns(d);
+  REQUIRE(back);
+  CHECK(isomorphic(*back, Hex_complex(m)));
+  const auto mesh = back->to_hex_mesh_bounded_by(surface_of(m).surface);
   REQUIRE(mesh);
   CHECK(certify(*mesh).valid());
-  return taken.size();
+  return d.ladders.size();
 }
 
 TEST_CASE("one column after another: self-intersections taken out in turn, and put back in reverse order") {

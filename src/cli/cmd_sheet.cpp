@@ -1,6 +1,12 @@
 // hexcomb sheet collapse MESH --sheet K -o OUT [--json]
 // hexcomb sheet insert MESH --hexes FILE [--along-boundary] -o OUT [--json]
 // hexcomb sheet spanning SURFACE [--triple-points T] [--bare-curves K] [--json]
+// hexcomb sheet columns MESH [--json]
+//
+// `columns` lists the columns along which each sheet meets itself, which of
+// them collapse along which diagonal of their first end quad, and what
+// taking them out one after another and putting them back gives
+// (volume/complex_columns.hpp).  Nothing is written.
 //
 // `spanning` lists every interior surface spanning the single chord of a quad
 // sphere with T triple points and K self-intersection curves without one
@@ -21,6 +27,8 @@
 #include "hexcomb/io/line_reader.hpp"
 #include "hexcomb/strategy/spanning_surfaces.hpp"
 #include "hexcomb/surface/chords.hpp"
+#include "hexcomb/volume/complex_columns.hpp"
+#include "hexcomb/volume/hex_chords.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/sheet_inflation.hpp"
 #include "hexcomb/volume/sheets.hpp"
@@ -234,8 +242,91 @@ int run_spanning(Spanning_cli_options& o) {
   return exit_ok;
 }
 
+int run_columns(const Sheet_cli_options& o) {
+  const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
+  const Hex_mesh& m = file.mesh;
+  const Hex_complex k(m);
+  const Sheet_analysis sa = sheets(m);
+  const Hex_chord_analysis ca = hex_chords(m);
+  const auto node = [&](Vertex_id v) { return v < file.node_ids.size() ? file.node_ids[v] : static_cast<std::int64_t>(v); };
+  nlohmann::json list = nlohmann::json::array();
+  std::size_t meeting_itself = 0, columns = 0;
+  std::string text;
+  for (std::size_t i = 0; i < sa.sheets.size(); ++i) {
+    const Sheet& sheet = sa.sheets[i];
+    if (sheet.self_intersection_chords.empty()) continue;
+    ++meeting_itself;
+    nlohmann::json cols = nlohmann::json::array();
+    text += fmt::format("sheet {}: {}, Euler characteristic {}, {} boundary chords, meets itself along {} columns\n", i,
+                        sheet.orientable ? "orientable" : "non-orientable", sheet.euler_characteristic,
+                        sheet.boundary_chords.size(), sheet.self_intersection_chords.size());
+    for (std::size_t c : sheet.self_intersection_chords) {
+      ++columns;
+      const Hex_chord& chord = ca.chords[c];
+      nlohmann::json ends = nlohmann::json::array(), glued = nlohmann::json::array();
+      std::string line = fmt::format("  column of {} hexes", chord.hexes.size());
+      std::string why;  // why the last diagonal tried does not collapse
+      if (chord.closed) {
+        line += ", closed";
+      } else {
+        for (auto [h, f] : chord.ends) {
+          nlohmann::json q = nlohmann::json::array();
+          for (Vertex_id v : m.face(h, f)) q.push_back(node(v));
+          ends.push_back(q);
+        }
+        line += fmt::format(", from quad {} to quad {}", ends[0].dump(), ends[1].dump());
+        // Each diagonal of the first end quad, from the dart at each corner.
+        const auto [h, f] = chord.ends[0];
+        for (int corner = 0; corner < 2; ++corner)
+          for (int j = 0; j < 8; ++j) {
+            const Dart d = Hex_complex::dart(h, 8 * f + j);
+            const Quad q = m.face(h, f);
+            if (m.vertex(d) != q[static_cast<std::size_t>(corner)] || !collapse_column(k, d, &why)) continue;
+            glued.push_back({node(q[static_cast<std::size_t>(corner)]), node(q[static_cast<std::size_t>(corner + 2)])});
+            line += fmt::format(", collapses gluing {} and {}", node(q[static_cast<std::size_t>(corner)]),
+                                node(q[static_cast<std::size_t>(corner + 2)]));
+            break;
+          }
+        if (glued.empty()) line += ", collapses along neither diagonal: " + why;
+      }
+      text += line + "\n";
+      nlohmann::json col{{"hexes", chord.hexes.size()}, {"closed", chord.closed}, {"end_quads", ends}, {"collapses_gluing", glued}};
+      if (!chord.closed && glued.empty()) col["why_not"] = why;
+      cols.push_back(col);
+    }
+    list.push_back({{"sheet", i}, {"orientable", sheet.orientable}, {"euler_characteristic", sheet.euler_characteristic},
+                    {"boundary_chords", sheet.boundary_chords.size()}, {"columns", cols}});
+  }
+  const Column_decomposition d = decompose_columns(k);
+  std::size_t left = 0;
+  for (const Sheet& x : sheets(d.stages.back().map()).sheets) left += x.self_intersection_chords.size();
+  const std::optional<Hex_complex> back = recompose_columns(d);
+  const bool recomposed = back && isomorphic(*back, k);
+  if (common().json) {
+    std::cout << nlohmann::json{{"input", o.mesh_path},
+                                {"hexes", m.hex_count()},
+                                {"sheets", sa.sheets.size()},
+                                {"self_intersecting_sheets", list},
+                                {"decomposition",
+                                 {{"columns_taken_out", d.ladders.size()},
+                                  {"hexes_left", d.stages.back().hex_count()},
+                                  {"columns_left", left},
+                                  {"recomposed", recomposed}}}}
+                     .dump(2)
+              << "\n";
+  } else {
+    fmt::print("{}: {} hexes, {} sheets, {} meeting themselves along {} columns\n{}", o.mesh_path, m.hex_count(),
+               sa.sheets.size(), meeting_itself, columns, text);
+    fmt::print("columns taken out one after another: {}, leaving {} hexes and {} columns; put back: {}\n",
+               d.ladders.size(), d.stages.back().hex_count(), left, recomposed ? "the same mesh" : "NOT the same mesh");
+  }
+  return recomposed ? exit_ok : exit_check_failed;
+}
+
 const bool registered = register_command([](CLI::App& app, Action& action) {
-  auto* group = app.add_subcommand("sheet", "Edit sheets: collapse one, or insert one along the interface of a set of hexes");
+  auto* group = app.add_subcommand(
+      "sheet", "Edit sheets: collapse one, insert one along the interface of a set of hexes; list spanning surfaces "
+               "and self-intersection columns");
   group->require_subcommand(1);
   {
     auto o = std::make_shared<Sheet_cli_options>();
@@ -270,6 +361,14 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
         ->capture_default_str()->check(non_negative());
     sub->add_flag("--json", common().json, "Print one JSON object on stdout");
     sub->callback([o, &action] { action = [o] { return run_spanning(*o); }; });
+  }
+  {
+    auto o = std::make_shared<Sheet_cli_options>();
+    auto* sub = group->add_subcommand(
+        "columns", "List the columns along which sheets meet themselves; take them out one after another and put them back");
+    sub->add_option("MESH", o->mesh_path, "Hex mesh (.vtk .msh .nas/.bdf/.dat .mesh, optionally .gz)")->required();
+    sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+    sub->callback([o, &action] { action = [o] { return run_columns(*o); }; });
   }
 });
 

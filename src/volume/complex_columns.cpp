@@ -1,6 +1,11 @@
 #include "hexcomb/volume/complex_columns.hpp"
 
+#include "hexcomb/kernel/gmap_isomorphism.hpp"
+#include "hexcomb/volume/hex_chords.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
+#include "hexcomb/volume/sheets.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 
@@ -40,15 +45,19 @@ bool same_face(Dart a, Dart b) {
 
 }  // namespace
 
-std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart start) {
+std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart start, std::string* why) {
+  const auto refuse = [&](std::string reason) -> std::optional<Column_collapse> {
+    if (why) *why = std::move(reason);
+    return std::nullopt;
+  };
   const Gmap<3>& g = complex.map();
-  if (start >= g.number_of_darts() || !g.is_free(start, 3)) return std::nullopt;
+  if (start >= g.number_of_darts() || !g.is_free(start, 3)) return refuse("the start dart is not on the boundary");
   const std::size_t n = complex.hex_count();
   std::vector<bool> in_column(n, false);
   std::vector<Column_sides> column;
   for (Dart s = start;;) {
     const std::size_t h = Hex_mesh::hex_of(s);
-    if (in_column[h]) return std::nullopt;
+    if (in_column[h]) return refuse(fmt::format("the column passes hex {} twice", h));
     in_column[h] = true;
     column.push_back(sides_from(g, s));
     const Dart up = opposite(s);
@@ -56,8 +65,12 @@ std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart 
     s = g.alpha(up, 3);
   }
   for (const Column_sides& c : column)
-    for (Dart d : {c.ab, c.cb, c.da, c.cd})
-      if (g.is_free(d, 3) || in_column[Hex_mesh::hex_of(g.alpha(d, 3))]) return std::nullopt;
+    for (Dart d : {c.ab, c.cb, c.da, c.cd}) {
+      if (g.is_free(d, 3))
+        return refuse(fmt::format("a side face of column hex {} is on the boundary", Hex_mesh::hex_of(d)));
+      if (in_column[Hex_mesh::hex_of(g.alpha(d, 3))])
+        return refuse(fmt::format("a side face of column hex {} is glued to the column", Hex_mesh::hex_of(d)));
+    }
 
   std::vector<std::size_t> index(n, 0);
   Column_collapse out;
@@ -69,7 +82,7 @@ std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart 
     for (int k = 0; k < ref::darts; k += 8) {
       const Dart d = Hex_complex::dart(h, k), e = g.alpha(d, 3);
       if (e == d || in_column[Hex_mesh::hex_of(e)] || !out.complex.map().is_free(renamed(d), 3)) continue;
-      if (!out.complex.glue(renamed(d), renamed(e))) return std::nullopt;
+      if (!out.complex.glue(renamed(d), renamed(e))) return refuse("a kept face does not glue back");
     }
   }
   // Faces ab and cb become one face, the neighbours across them glued with
@@ -77,7 +90,8 @@ std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart 
   for (const Column_sides& c : column)
     for (auto [p, q] : {std::pair{c.ab, c.cb}, std::pair{c.da, c.cd}}) {
       const Dart x = g.alpha(p, 3), y = g.alpha(q, 3);
-      if (same_face(x, y) || !out.complex.glue(renamed(x), renamed(y))) return std::nullopt;
+      if (same_face(x, y) || !out.complex.glue(renamed(x), renamed(y)))
+        return refuse(fmt::format("a fin of column hex {} would be glued to itself", Hex_mesh::hex_of(p)));
     }
   for (const Column_sides& c : column) {
     out.ladder.fin0.push_back(renamed(g.alpha(c.ab, 3)));
@@ -117,6 +131,43 @@ std::optional<Hex_complex> insert_column(const Hex_complex& complex, const Ladde
     if (i + 1 < m && !out.glue(Hex_complex::dart(h, top), Hex_complex::dart(hexes[i + 1], bottom))) return std::nullopt;
   }
   return out;
+}
+
+Column_decomposition decompose_columns(const Hex_complex& complex) {
+  Column_decomposition out;
+  out.stages.push_back(complex);
+  while (true) {
+    const Hex_complex& k = out.stages.back();
+    const Hex_chord_analysis chords = hex_chords(k.map());
+    std::optional<Column_collapse> next;
+    for (const Sheet& sheet : sheets(k.map()).sheets)
+      for (std::size_t c : sheet.self_intersection_chords) {
+        const Hex_chord& chord = chords.chords[c];
+        for (int j = 0; j < 8 && !next && !chord.closed; ++j)
+          next = collapse_column(k, Hex_complex::dart(chord.ends[0].first, 8 * chord.ends[0].second + j));
+      }
+    if (!next) return out;
+    out.ladders.push_back(std::move(next->ladder));
+    out.stages.push_back(std::move(next->complex));
+  }
+}
+
+std::optional<Hex_complex> recompose_columns(const Column_decomposition& d) {
+  Hex_complex k = d.stages.back();
+  std::vector<Dart> to_k(k.map().number_of_darts());
+  for (Dart x = 0; x < to_k.size(); ++x) to_k[x] = x;
+  for (std::size_t i = d.ladders.size(); i-- > 0;) {
+    Ladder l = d.ladders[i];
+    for (Dart& x : l.fin0) x = to_k[x];
+    for (Dart& x : l.fin1) x = to_k[x];
+    std::optional<Hex_complex> back = insert_column(k, l);
+    if (!back) return std::nullopt;
+    std::optional<std::vector<Dart>> iso = isomorphism(d.stages[i].map(), back->map());
+    if (!iso) return std::nullopt;
+    to_k = std::move(*iso);
+    k = std::move(*back);
+  }
+  return k;
 }
 
 namespace {

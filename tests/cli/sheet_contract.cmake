@@ -49,3 +49,14 @@ expect(0 "\"gluings_tried\"" sheet spanning ${F08} --bare-curves 0 --json)
 expect(1 "3 chords" sheet spanning ${CORPUS}/named/cube.txt)
 expect(1 "cannot hold 1 triple points and 0 bare curves" sheet spanning ${F08} --triple-points 1 --bare-curves 0)
 expect(2 "" sheet spanning ${F08} --triple-points 3)
+
+# hexcomb sheet columns: the recipe's 38-hex pyramid mesh.  Its 24-chord's
+# sheet meets itself along 4 columns: two pass a triple point (a hex twice),
+# one runs along the boundary, one collapses; taken out and put back, the
+# same mesh (exit 0).  Table 1's four all pass a triple point or run along
+# the boundary.
+expect(0 "columns taken out one after another: 1, leaving 34 hexes and 3 columns; put back: the same mesh"
+       sheet columns ${CORPUS}/arrangement/schneiders_pyramid_recipe_38.vtk)
+expect(0 "the column passes hex 0 twice" sheet columns ${CORPUS}/arrangement/schneiders_pyramid_recipe_38.vtk)
+expect(0 "\"columns_taken_out\": 0" sheet columns ${CORPUS}/arrangement/suzuki2005_table1_20hex.nas --json)
+expect(3 "" sheet columns ${WORK}/junk.txt)

@@ -27,6 +27,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace hexcomb {
@@ -41,19 +42,36 @@ struct Ladder {
 // The column starting at boundary dart `start` (alpha_3-free): its first hex
 // is start's, entered through start's face; corner a is start's vertex, b
 // the other end of its edge.  The column goes through opposite faces until it
-// reaches the boundary again.  Nothing when it passes a hex twice, when a
-// side face of a column hex is on the boundary or glued to the column, or
-// when a fin would be glued to itself.
+// reaches the boundary again.  Nothing, and the reason in `why` when given,
+// when it passes a hex twice, when a side face of a column hex is on the
+// boundary or glued to the column, or when a fin would be glued to itself.
 struct Column_collapse {
   Hex_complex complex;  // the other hexes, in their order
   Ladder ladder;        // where insert_column() puts the column back
 };
-std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart start);
+std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart start, std::string* why = nullptr);
 
 // The column along the ladder, hex i between the two halves of fin 0's and
 // fin 1's face i; the new hexes come last, in the ladder's order.  Nothing
 // when a fin dart is on the boundary.
 std::optional<Hex_complex> insert_column(const Hex_complex& complex, const Ladder& ladder);
+
+// A surface's self-intersection curves taken out one after another (§5's
+// composition read backwards): while some sheet meets itself along an open
+// column that collapses (from the darts of its first end face in order),
+// that column is collapsed.  stages[0] is the input, stages[i + 1] the
+// complex after collapsing ladders[i]'s column.
+struct Column_decomposition {
+  std::vector<Hex_complex> stages;
+  std::vector<Ladder> ladders;
+};
+Column_decomposition decompose_columns(const Hex_complex& complex);
+
+// The columns put back, last collapsed first, each ladder's darts carried
+// over to the complex rebuilt so far through its isomorphism with the stage
+// the ladder was taken from.  Gives a complex isomorphic to stages[0];
+// nothing when a stage does not come back.
+std::optional<Hex_complex> recompose_columns(const Column_decomposition& d);
 
 // Where ladders start and end.  start: the boundary darts at the start
 // vertex on its two first rungs, on boundary quads of side 0.  end_rungs:
