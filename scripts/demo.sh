@@ -3,9 +3,10 @@
 # Schneiders' pyramid: its topology and hexability, its chords (dual cycles)
 # and self-intersection types, a certified hex mesh bounded exactly by it
 # (hexcomb mesh: the search finds 48 hexes), the guaranteed linear
-# construction of the same surface (80 hexes per quad), the paper's 20-hex
-# arrangement (Table 1) repaired by cylinder insertion (pillowing), and the
-# certificate of each.
+# construction of the same surface (80 hexes per quad), the paper's method
+# (the arrangement strategy: its 24-chord's surface composed by a pair of
+# base points of identical type), the paper's 20-hex arrangement (Table 1)
+# repaired by cylinder insertion (pillowing), and the certificate of each.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -16,6 +17,8 @@ pyramid=corpus/named/schneiders_pyramid.obj
 ./build/hexcomb check build/schneiders_pyramid.vtk
 ./build/hexcomb mesh "$pyramid" --strategy construct -o build/schneiders_pyramid_construct.vtk
 ./build/hexcomb check build/schneiders_pyramid_construct.vtk
+./build/hexcomb mesh "$pyramid" --strategy arrangement -o build/schneiders_pyramid_arrangement.vtk
+./build/hexcomb check build/schneiders_pyramid_arrangement.vtk
 ./build/hexcomb repair corpus/named/suzuki2005_table1_20hex.nas --boundary corpus/named/suzuki2005_table1_boundary.txt \
   -o build/schneiders_pyramid_table1.vtk
 ./build/hexcomb check build/schneiders_pyramid_table1.vtk

@@ -18,7 +18,6 @@
 #include "hexcomb/volume/complex_columns.hpp"
 #include "hexcomb/volume/hex_chords.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
-#include "hexcomb/volume/reference_hex.hpp"
 #include "hexcomb/volume/sheets.hpp"
 
 #include <algorithm>
@@ -144,7 +143,7 @@ Round_trips round_trips(const Hex_mesh& m) {
         // Q's glued corner: where the column's line from the start's corner ends.
         Dart top = start;
         while (true) {
-          const Dart up = Hex_complex::dart(Hex_mesh::hex_of(top), reference_hex::opposite(Hex_mesh::local_dart(top)));
+          const Dart up = Hex_complex::opposite(top);
           if (m.map().is_free(up, 3)) {
             top = up;
             break;

@@ -37,8 +37,6 @@ Column_sides sides_from(const Gmap<3>& g, Dart s) {
   return {g.alpha(s, 2, 1), g.alpha(c, 2, 1), g.alpha(s, 1, 2, 1), g.alpha(c, 1, 2, 1)};
 }
 
-Dart opposite(Dart d) { return Hex_complex::dart(Hex_mesh::hex_of(d), ref::opposite(Hex_mesh::local_dart(d))); }
-
 bool same_face(Dart a, Dart b) {
   return Hex_mesh::hex_of(a) == Hex_mesh::hex_of(b) && Hex_mesh::face_of(a) == Hex_mesh::face_of(b);
 }
@@ -60,7 +58,7 @@ std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart 
     if (in_column[h]) return refuse(fmt::format("the column passes hex {} twice", h));
     in_column[h] = true;
     column.push_back(sides_from(g, s));
-    const Dart up = opposite(s);
+    const Dart up = Hex_complex::opposite(s);
     if (g.is_free(up, 3)) break;
     s = g.alpha(up, 3);
   }

@@ -14,8 +14,6 @@ namespace ref = reference_hex;
 
 int direction(Dart d) { return ref::direction_of(Hex_mesh::local_dart(d)); }
 
-Dart opposite(Dart d) { return Hex_complex::dart(Hex_mesh::hex_of(d), ref::opposite(Hex_mesh::local_dart(d))); }
-
 }  // namespace
 
 std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Sheet_analysis& analysis,
@@ -44,7 +42,7 @@ std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Shee
     if (p == d) return null_dart;
     while (flattened[Hex_mesh::hex_of(p)] != kept) {
       if (++crossed > n) return null_dart;
-      const Dart q = opposite(p);
+      const Dart q = Hex_complex::opposite(p);
       p = g.alpha(q, 3);
       if (p == q) return null_dart;
     }
@@ -278,8 +276,8 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
       b = r.alpha(r.alpha(p.to, 3), 2);
     } else {
       Dart c = r.alpha(p.from, 3);
-      for (std::size_t j = 1; j < p.step; ++j) c = r.alpha(opposite(c), 3);
-      const Dart t = opposite(c);
+      for (std::size_t j = 1; j < p.step; ++j) c = r.alpha(Hex_complex::opposite(c), 3);
+      const Dart t = Hex_complex::opposite(c);
       a = r.alpha(t, 2);
       b = r.alpha(r.alpha(t, 3), 2);
     }

@@ -24,6 +24,8 @@ constexpr Alpha_set alphas(std::initializer_list<int> is) {
 
 }  // namespace
 
+Dart Hex_complex::opposite(Dart d) { return dart(Hex_mesh::hex_of(d), ref::opposite(Hex_mesh::local_dart(d))); }
+
 std::size_t Hex_complex::add_hex() {
   const std::size_t h = hex_count();
   map_.create_darts(ref::darts);

@@ -29,6 +29,9 @@ class Hex_complex {
   const Gmap<3>& map() const { return map_; }
   std::size_t hex_count() const { return map_.number_of_darts() / 48; }
   static Dart dart(std::size_t h, int k) { return Hex_mesh::dart(h, k); }
+  // The dart of the opposite face above d in d's hex (reference_hex::opposite):
+  // the step of a column through a hex.
+  static Dart opposite(Dart d);
 
   // A new hex, glued to nothing; returns its index.
   std::size_t add_hex();
