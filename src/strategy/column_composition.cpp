@@ -141,6 +141,7 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
             lo.max_length = options.max_ladder_length;
             lo.max_ladders = options.max_ladders;
             for (const Ladder& ladder : ladders(complex, *ends, lo)) {
+              if (elapsed() > options.time_limit_seconds) break;
               ++out.ladders;
               const auto opened = insert_column(complex, ladder);
               if (!opened || opened->manifold_problem()) continue;
