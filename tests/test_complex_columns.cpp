@@ -306,6 +306,29 @@ TEST_CASE("Schneiders' pyramid composed by a pair of base points of identical ty
         r.step->inner_hexes + r.step->cylinder_hexes + r.step->column_hexes + r.step->recovery_hexes);
   MESSAGE(r.mesh->hex_count(), " hexes: ", r.step->inner_hexes, " + cylinder ", r.step->cylinder_hexes, " + column ",
           r.step->column_hexes, " + recovery ", r.step->recovery_hexes);
+  // The paper's claim on the result: the 24-chord's sheet is orientable (the
+  // base points are of identical type) and meets itself along a column from
+  // P to Q, the basic self-intersection curve.
+  const auto sorted_quad = [](Quad q) {
+    std::sort(q.begin(), q.end());
+    return q;
+  };
+  const Quad p = sorted_quad(pyr.quads()[r.step->p]), q = sorted_quad(pyr.quads()[r.step->q]);
+  const Sheet_analysis sa = sheets(*r.mesh);
+  const Hex_chord_analysis ca = hex_chords(*r.mesh);
+  bool joined = false;
+  for (const Sheet& sheet : sa.sheets) {
+    if (sheet.closed || sheet.self_intersection_chords.empty()) continue;
+    CHECK(sheet.orientable);
+    for (std::size_t c : sheet.self_intersection_chords) {
+      const Hex_chord& chord = ca.chords[c];
+      if (chord.closed) continue;
+      const Quad a = sorted_quad(r.mesh->face(chord.ends[0].first, chord.ends[0].second));
+      const Quad b = sorted_quad(r.mesh->face(chord.ends[1].first, chord.ends[1].second));
+      joined = joined || (a == p && b == q) || (a == q && b == p);
+    }
+  }
+  CHECK(joined);
   // The arrangement strategy falls back on it: the paper's example now
   // meshes by the paper's method.
   const Arrangement_result a = arrange_surfaces(pyr);

@@ -87,6 +87,33 @@ std::optional<Ladder_ends> column_ends(const Hex_mesh& mesh, const Hex_complex& 
   return ends;
 }
 
+// A boundary dart of the wrapped mesh away from the glued corners and the
+// input's dart it stands for, so that the result is mapped onto the input
+// the way the smoothing says (not through a symmetry of the input).
+std::optional<Hex_complex::Anchor> anchor_of(const Hex_mesh& mesh, const Quad_surface& s, const Smoothing& sm,
+                                             Vertex_id glued_p, Vertex_id glued_q) {
+  std::vector<Vertex_id> input(sm.surface.vertex_count(), static_cast<Vertex_id>(-1));
+  for (Vertex_id v = 0; v < s.vertex_count(); ++v)
+    if (sm.id[v] != glued_p && sm.id[v] != glued_q) input[sm.id[v]] = v;
+  std::map<Quad, std::size_t> quad_of;
+  for (std::size_t k = 0; k < sm.surface.quad_count(); ++k) quad_of[sorted(sm.surface.quads()[k])] = k;
+  const Gmap<3>& g = mesh.map();
+  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+    if (!g.is_free(d, 3)) continue;
+    const Vertex_id v = mesh.vertex(d), u = mesh.vertex(g.alpha(d, 0));
+    if (v == glued_p || v == glued_q || u == glued_p || u == glued_q) continue;
+    const auto it = quad_of.find(sorted(mesh.face(Hex_mesh::hex_of(d), Hex_mesh::face_of(d))));
+    if (it == quad_of.end()) return std::nullopt;
+    const std::size_t q = sm.kept[it->second];
+    for (int k = 0; k < 8; ++k) {
+      const Dart e = Quad_surface::dart(q, k);
+      if (s.vertex(e) == input[v] && s.vertex(s.map().alpha(e, 0)) == input[u]) return Hex_complex::Anchor{d, e};
+    }
+    return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Composition_result compose_by_base_points(const Quad_surface& surface, const Composition_options& options) {
@@ -132,6 +159,9 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
           const Hex_complex complex(wrapped);
           const Quad& p = surface.quads()[t.p];
           const Quad& q = surface.quads()[t.q];
+          const auto anchor = anchor_of(wrapped, surface, *sm, sm->id[p[static_cast<std::size_t>(pc)]],
+                                        sm->id[q[static_cast<std::size_t>(qc)]]);
+          if (!anchor) continue;
           // Corner a of the column is either glued corner of P.
           for (int side = 0; side < 2; ++side) {
             const Vertex_id a = p[static_cast<std::size_t>(pc + 2 * side)];
@@ -145,7 +175,7 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
               ++out.ladders;
               const auto opened = insert_column(complex, ladder);
               if (!opened || opened->manifold_problem()) continue;
-              const auto mesh = opened->to_hex_mesh_bounded_by(surface);
+              const auto mesh = opened->to_hex_mesh_bounded_by(surface, anchor);
               if (!mesh) continue;
               ++out.columns;
               Composition_step step{c,

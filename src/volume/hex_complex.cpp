@@ -1,7 +1,6 @@
 #include "hexcomb/volume/hex_complex.hpp"
 
 #include "hexcomb/kernel/gmap_isomorphism.hpp"
-#include "hexcomb/surface/surface_problem.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 #include "orbit_labels.hpp"
 
@@ -154,50 +153,53 @@ std::optional<Dart> Hex_complex::face_glued_to_own_hex() const {
   return std::nullopt;
 }
 
-std::optional<Hex_mesh> Hex_complex::to_hex_mesh_bounded_by(const Quad_surface& surface) const {
+std::optional<Hex_mesh> Hex_complex::to_hex_mesh_bounded_by(const Quad_surface& surface,
+                                                             std::optional<Anchor> anchor) const {
   const std::optional<Hex_mesh> mesh = to_hex_mesh();
   if (!mesh) return std::nullopt;
-  // The boundary in compact ids, as a surface to match.
-  constexpr Vertex_id none = static_cast<Vertex_id>(-1);
-  std::vector<Vertex_id> compact(mesh->vertex_count(), none), original;
-  Quad_soup soup;
-  for (Quad q : mesh->boundary().quads) {
-    for (Vertex_id& v : q) {
-      if (compact[v] == none) {
-        compact[v] = static_cast<Vertex_id>(original.size());
-        original.push_back(v);
-      }
-      v = compact[v];
-    }
-    soup.quads.push_back(q);
+  const Boundary b = boundary();
+  const std::size_t n = b.map.number_of_darts();
+  if (n != surface.map().number_of_darts() || n == 0) return std::nullopt;
+  // The isomorphism: boundary dart 0 onto each surface dart in turn, until
+  // one works (and, with an anchor, lands the anchor where asked).
+  std::optional<Dart> anchored;
+  if (anchor) {
+    const auto it = std::find(b.of_dart.begin(), b.of_dart.end(), anchor->complex_dart);
+    if (it == b.of_dart.end()) return std::nullopt;
+    anchored = static_cast<Dart>(it - b.of_dart.begin());
   }
-  soup.vertex_count = original.size();
-  if (soup.quads.size() != surface.quad_count() || soup.vertex_count != surface.vertex_count()) return std::nullopt;
-  std::optional<Quad_surface> boundary;
-  try {
-    boundary = Quad_surface::from_soup(soup);
-  } catch (const Surface_error&) {
-    return std::nullopt;
+  std::optional<std::vector<Dart>> iso;
+  for (Dart s = 0; s < n && !iso; ++s) {
+    iso = detail::isomorphism_from(b.map, surface.map(), s);
+    if (iso && anchored && (*iso)[*anchored] != anchor->surface_dart) iso.reset();
   }
-  const auto iso = isomorphism(boundary->map(), surface.map());
   if (!iso) return std::nullopt;
+  // Mesh vertex ids are the complex's vertex orbits (to_hex_mesh()).
+  constexpr Vertex_id none = static_cast<Vertex_id>(-1);
+  const std::vector<std::uint32_t> vertex = map_.orbit_labels(cell_alphas<3>(0)).first;
   std::vector<Vertex_id> id(mesh->vertex_count(), none);
-  for (Dart d = 0; d < boundary->map().number_of_darts(); ++d)
-    id[original[boundary->vertex(d)]] = surface.vertex((*iso)[d]);
+  for (Dart k = 0; k < n; ++k) {
+    Vertex_id& v = id[vertex[b.of_dart[k]]];
+    const Vertex_id want = surface.vertex((*iso)[k]);
+    if (v != none && v != want) return std::nullopt;
+    v = want;
+  }
   auto next = static_cast<Vertex_id>(surface.vertex_count());
   for (Vertex_id& v : id)
     if (v == none) v = next++;
-  // The isomorphism may mirror: then quad 0 of the boundary runs against its image.
-  const Quad& q = soup.quads[0];
-  const Dart d0 = Quad_surface::dart(0, 0);
-  const Dart m0 = (*iso)[d0];
-  const Quad& image = surface.quads()[Quad_surface::quad_of(m0)];
-  const auto at = static_cast<std::size_t>(std::find(image.begin(), image.end(), id[original[q[0]]]) - image.begin());
-  const bool mirrored = image[(at + 1) % 4] != id[original[q[1]]];
   std::vector<Hex> hexes = mesh->hexes();
-  for (Hex& h : hexes) {
+  for (Hex& h : hexes)
     for (Vertex_id& v : h) v = id[v];
-    if (mirrored) h = inverted(h);
+  // The isomorphism may mirror: then the boundary runs against the surface.
+  const Quad_soup faces = Hex_mesh::from_hexes(hexes, next).boundary();
+  if (faces.quads.empty()) return std::nullopt;
+  const Quad& f = faces.quads[0];
+  for (const Quad& q : surface.quads()) {
+    const auto at = static_cast<std::size_t>(std::find(q.begin(), q.end(), f[0]) - q.begin());
+    if (at == 4 || !std::is_permutation(q.begin(), q.end(), f.begin())) continue;
+    if (q[(at + 1) % 4] != f[1])
+      for (Hex& h : hexes) h = inverted(h);
+    break;
   }
   return Hex_mesh::from_hexes(std::move(hexes), next);
 }

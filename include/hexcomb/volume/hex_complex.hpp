@@ -77,12 +77,19 @@ class Hex_complex {
     std::string why;
   };
   std::optional<Hex_mesh> to_hex_mesh(Mesh_problem* problem = nullptr) const;
-  // The mesh in the vertex ids of a surface its boundary is isomorphic to
-  // (through any isomorphism: every one gives a mesh bounded by the surface
-  // exactly), its hexes turned to the surface's orientation and interior
-  // vertices numbered after the surface's.  Nothing when there is no mesh
-  // or the boundaries are not isomorphic.
-  std::optional<Hex_mesh> to_hex_mesh_bounded_by(const Quad_surface& surface) const;
+  // The mesh in the vertex ids of a surface its boundary is isomorphic to,
+  // its hexes turned to the surface's orientation and interior vertices
+  // numbered after the surface's.  Any isomorphism gives a mesh bounded by
+  // the surface exactly; with an anchor (a boundary dart of the complex and
+  // the surface dart it is to land on) it is the one that maps them.
+  // Nothing when there is no mesh, the boundaries are not isomorphic (so),
+  // or two surface vertices would be one vertex of the complex.
+  struct Anchor {
+    Dart complex_dart;
+    Dart surface_dart;
+  };
+  std::optional<Hex_mesh> to_hex_mesh_bounded_by(const Quad_surface& surface,
+                                                 std::optional<Anchor> anchor = std::nullopt) const;
   // A dart of a face glued to another face of its own hex (a self-loop of
   // the dual graph), if there is one.
   std::optional<Dart> face_glued_to_own_hex() const;
