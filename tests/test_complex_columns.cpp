@@ -319,7 +319,9 @@ TEST_CASE("Schneiders' pyramid composed by a pair of base points of identical ty
   bool joined = false;
   for (const Sheet& sheet : sa.sheets) {
     if (sheet.closed || sheet.self_intersection_chords.empty()) continue;
-    CHECK(sheet.orientable);
+    // A disk meeting itself along 4 columns, as Table 1's 24-chord sheet.
+    CHECK(sheet.is_disk());
+    CHECK(sheet.self_intersection_chords.size() == 4);
     for (std::size_t c : sheet.self_intersection_chords) {
       const Hex_chord& chord = ca.chords[c];
       if (chord.closed) continue;
