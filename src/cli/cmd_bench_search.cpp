@@ -1,10 +1,14 @@
-// hexcomb bench search FILE... [--time-limit S] [--max-hexes N] [--first K]:
-// runs the hex-insertion search on every even 3-connected surface of the
-// files, certifies each result, and prints one JSON object with the figures
-// per quad count (solved, min/median/max hexes, median/max seconds, nodes).
+// hexcomb bench search FILE... [--time-limit S] [--max-hexes N] [--first K]
+//                             [--strategy search|arrangement]:
+// runs the hex-insertion search (or the arrangement strategy) on every even
+// 3-connected surface of the files, certifies each result, and prints one
+// JSON object with the figures per quad count (solved, min/median/max hexes,
+// median/max seconds, nodes; for the arrangement, how many meshes came from
+// composition by base points).
 #include "command.hpp"
 
 #include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/strategy/arrangement.hpp"
 #include "hexcomb/strategy/mesh_database.hpp"
 #include "hexcomb/strategy/search.hpp"
 #include "hexcomb/volume/certificate.hpp"
@@ -25,6 +29,8 @@ namespace {
 struct Bench_search_options {
   std::vector<std::string> paths;
   Search_options search;
+  std::string strategy = "search";
+  bool arrangement = false;  // the arrangement strategy instead of the search
   std::size_t first = 0;  // 0 = every surface of each file
   bool details = false;
 };
@@ -39,7 +45,26 @@ struct Run {
   std::uint64_t nodes = 0;
   std::size_t depth = 0;
   std::string limit;
+  bool composed = false;  // arrangement: by composition by base points
 };
+
+// The arrangement strategy as a search-like result: its reason as the limit.
+Search_result arranged(const Quad_surface& s, const Search_options& o, bool& composed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Arrangement_options ao;
+  ao.time_limit_seconds = o.time_limit_seconds;
+  Arrangement_result a = arrange_surfaces(s, ao);
+  Search_result r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.status = a.ok() ? Search_result::Status::solved : Search_result::Status::limit_reached;
+  r.hexes = std::move(a.hexes);
+  r.vertex_count = a.vertex_count;
+  r.limit_reason = a.reason;
+  composed = a.ok() && std::any_of(a.insertions.begin(), a.insertions.end(), [](const Surface_insertion& i) {
+               return i.kind == Surface_insertion::Kind::column;
+             });
+  return r;
+}
 
 template <class T>
 T median(std::vector<T> v) {
@@ -61,8 +86,8 @@ int run(const Bench_search_options& o) {
       if (!hexability_problems(s).empty()) continue;
       if (o.first && taken >= o.first) break;
       ++taken;
-      const Search_result r = search_hexes(s, o.search);
       Run run;
+      const Search_result r = o.arrangement ? arranged(s, o.search, run.composed) : search_hexes(s, o.search);
       run.name = soups[k].name.empty() ? fmt::format("{}#{}", path, k) : soups[k].name;
       run.quads = s.quad_count();
       run.solved = r.status == Search_result::Status::solved;
@@ -78,7 +103,8 @@ int run(const Bench_search_options& o) {
         run.hexes = r.hexes.size();
       }
       if (tty)
-        fmt::print(stderr, "bench search: {} ({} quads): {} in {:.2f} s, {} nodes\n", run.name, run.quads,
+        fmt::print(stderr, "bench {}: {} ({} quads): {} in {:.2f} s, {} nodes\n", o.arrangement ? "arrangement" : "search",
+                   run.name, run.quads,
                    run.solved ? fmt::format("{} hexes{}", run.hexes, run.certified ? "" : " NOT CERTIFIED")
                               : fmt::format("not solved ({}, budgets up to {} exhausted)", run.limit, run.depth),
                    run.seconds, run.nodes);
@@ -93,8 +119,9 @@ int run(const Bench_search_options& o) {
     std::vector<std::size_t> hexes;
     std::vector<double> seconds, solved_seconds;
     std::vector<std::uint64_t> nodes;
-    std::size_t certified = 0;
+    std::size_t certified = 0, composed = 0;
     for (const Run* r : list) {
+      if (r->composed) ++composed;
       seconds.push_back(r->seconds);
       nodes.push_back(r->nodes);
       if (r->solved) {
@@ -111,6 +138,7 @@ int run(const Bench_search_options& o) {
                      {"median_seconds", median(seconds)},
                      {"max_seconds", *std::max_element(seconds.begin(), seconds.end())},
                      {"median_nodes", median(nodes)}};
+    if (o.arrangement) j["by_composition"] = composed;
     if (!hexes.empty()) {
       j["min_hexes"] = *std::min_element(hexes.begin(), hexes.end());
       j["median_hexes"] = median(hexes);
@@ -119,7 +147,7 @@ int run(const Bench_search_options& o) {
     }
     sizes.push_back(j);
   }
-  nlohmann::json out{{"benchmark", "search"},
+  nlohmann::json out{{"benchmark", o.arrangement ? "arrangement" : "search"},
                      {"time_limit_seconds", o.search.time_limit_seconds},
                      {"max_hexes", o.search.max_hexes},
                      {"database", {{"max_hexes", db.max_hexes()},
@@ -135,6 +163,7 @@ int run(const Bench_search_options& o) {
       if (r.solved) {
         j["hexes"] = r.hexes;
         j["certified"] = r.certified;
+        if (o.arrangement) j["by_composition"] = r.composed;
       } else {
         j["limit"] = r.limit;
         j["budget_exhausted"] = r.depth;
@@ -150,7 +179,8 @@ int run(const Bench_search_options& o) {
 const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Bench_search_options>();
   o->search.time_limit_seconds = 10;
-  auto* sub = bench_command(app)->add_subcommand("search", "Hex-insertion search on every hexable surface of the files");
+  auto* sub = bench_command(app)->add_subcommand(
+      "search", "Hex-insertion search (or --strategy arrangement) on every hexable surface of the files");
   sub->add_option("FILES", o->paths, "Surface files (multi-mesh corpus files allowed)")->required();
   sub->add_option("--time-limit", o->search.time_limit_seconds, "Seconds per surface")->capture_default_str()->check(non_negative());
   sub->add_option("--max-hexes", o->search.max_hexes, "Largest mesh looked for")->capture_default_str()->check(non_negative());
@@ -160,7 +190,13 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   sub->add_flag("--fewest-hexes", o->search.fewest_hexes, "Iterative deepening on the total hex count (smallest meshes)");
   sub->add_option("--first", o->first, "Only the first K hexable surfaces of each file (0 = all)")->capture_default_str()->check(non_negative());
   sub->add_flag("--details", o->details, "List every surface's result");
-  sub->callback([o, &action] { action = [o] { return run(*o); }; });
+  sub->add_option("--strategy", o->strategy, "search, or arrangement (collapse orders, then composition by base points)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"search", "arrangement"}));
+  sub->callback([o, &action] {
+    o->arrangement = o->strategy == "arrangement";
+    action = [o] { return run(*o); };
+  });
 });
 
 }  // namespace

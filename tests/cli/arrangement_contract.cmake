@@ -19,3 +19,8 @@ expect(5 "no chord of a 8-quad surface collapses" mesh ${N}/schneiders_pyramid.t
 if(EXISTS ${WORK}/pyramid_no.vtk)
   message(FATAL_ERROR "a failed arrangement wrote its output")
 endif()
+# hexcomb bench search --strategy arrangement: the same figures for the
+# arrangement strategy, with how many meshes came from composition.
+expect(0 "\"by_composition\": 1" bench search --strategy arrangement ${N}/schneiders_pyramid.txt)
+expect(0 "\"benchmark\": \"arrangement\"" bench search --strategy arrangement ${N}/cube_2x2x2.txt)
+expect(2 "" bench search --strategy sideways ${N}/cube.txt)
