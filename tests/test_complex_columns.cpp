@@ -331,6 +331,9 @@ TEST_CASE("Schneiders' pyramid composed by a pair of base points of identical ty
     }
   }
   CHECK(joined);
+  CHECK(r.step->orientable);
+  CHECK(r.step->euler_characteristic == 1);
+  CHECK(r.step->self_intersection_columns == 4);
   // The arrangement strategy falls back on it: the paper's example now
   // meshes by the paper's method.
   const Arrangement_result a = arrange_surfaces(pyr);

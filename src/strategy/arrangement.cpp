@@ -382,8 +382,10 @@ Arrangement_result arrange_surfaces(const Quad_surface& surface, const Arrangeme
   rec.column_hexes = step.column_hexes;
   rec.inner_hexes = step.inner_hexes;
   rec.cylinder_hexes = step.cylinder_hexes;
-  rec.orientable = step.type == Point_type::identical;
-  rec.closed_sheets = 1;
+  rec.orientable = step.orientable;
+  rec.euler_characteristic = step.euler_characteristic;
+  rec.self_intersection_columns = step.self_intersection_columns;
+  rec.closed_sheets = step.cylinders;
   rec.recovery_pillows = step.recovery_pillows;
   rec.recovery_hexes = step.recovery_hexes;
   result.status = Arrangement_result::Status::meshed;

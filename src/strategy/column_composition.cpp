@@ -6,6 +6,8 @@
 #include "hexcomb/surface/surface_problem.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/complex_columns.hpp"
+#include "hexcomb/volume/hex_chords.hpp"
+#include "hexcomb/volume/sheets.hpp"
 
 #include <fmt/format.h>
 
@@ -114,6 +116,26 @@ std::optional<Hex_complex::Anchor> anchor_of(const Hex_mesh& mesh, const Quad_su
   return std::nullopt;
 }
 
+// The sheet of the result that meets itself along a column from quad p to
+// quad q, into the step.
+void describe_sheet(const Hex_mesh& mesh, const Quad_surface& s, Composition_step& step) {
+  const Quad p = sorted(s.quads()[step.p]), q = sorted(s.quads()[step.q]);
+  const Sheet_analysis sa = sheets(mesh);
+  const Hex_chord_analysis ca = hex_chords(mesh);
+  for (const Sheet& sheet : sa.sheets)
+    for (std::size_t c : sheet.self_intersection_chords) {
+      const Hex_chord& chord = ca.chords[c];
+      if (chord.closed) continue;
+      const Quad a = sorted(mesh.face(chord.ends[0].first, chord.ends[0].second));
+      const Quad b = sorted(mesh.face(chord.ends[1].first, chord.ends[1].second));
+      if (!((a == p && b == q) || (a == q && b == p))) continue;
+      step.orientable = sheet.orientable;
+      step.euler_characteristic = sheet.euler_characteristic;
+      step.self_intersection_columns = sheet.self_intersection_chords.size();
+      return;
+    }
+}
+
 }  // namespace
 
 Composition_result compose_by_base_points(const Quad_surface& surface, const Composition_options& options) {
@@ -153,63 +175,70 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
           const Search_result r = search_hexes(sm->surface, inner);
           if (r.status != Search_result::Status::solved) continue;
           const Hex_mesh bare = Hex_mesh::from_hexes(r.hexes, r.vertex_count);
-          std::vector<std::size_t> all(bare.hex_count());
-          std::iota(all.begin(), all.end(), std::size_t{0});
-          const Hex_mesh wrapped = pillow(bare, all);
-          const Hex_complex complex(wrapped);
           const Quad& p = surface.quads()[t.p];
           const Quad& q = surface.quads()[t.q];
-          const auto anchor = anchor_of(wrapped, surface, *sm, sm->id[p[static_cast<std::size_t>(pc)]],
-                                        sm->id[q[static_cast<std::size_t>(qc)]]);
-          if (!anchor) continue;
-          // Corner a of the column is either glued corner of P.
-          for (int side = 0; side < 2; ++side) {
-            const Vertex_id a = p[static_cast<std::size_t>(pc + 2 * side)];
-            const auto ends = column_ends(wrapped, complex, surface, *sm, p, pc, a, q, qc);
-            if (!ends) continue;
-            Ladder_options lo;
-            lo.max_length = options.max_ladder_length;
-            lo.max_ladders = options.max_ladders;
-            for (const Ladder& ladder : ladders(complex, *ends, lo)) {
-              if (elapsed() > options.time_limit_seconds) break;
-              ++out.ladders;
-              const auto opened = insert_column(complex, ladder);
-              if (!opened || opened->manifold_problem()) continue;
-              const auto mesh = opened->to_hex_mesh_bounded_by(surface, anchor);
-              if (!mesh) continue;
-              ++out.columns;
-              Composition_step step{c,
-                                    t.p,
-                                    t.q,
-                                    t.type,
-                                    analysis.chords.length(c),
-                                    analysis.chords.self_intersections(c).size(),
-                                    sm->surface.quad_count(),
-                                    bare.hex_count(),
-                                    wrapped.hex_count() - bare.hex_count(),
-                                    ladder.length(),
-                                    0,
-                                    0};
-              std::optional<Hex_mesh> certified;
-              if (certify(*mesh, &target, 1).valid()) {
-                certified = *mesh;
-              } else {
-                Repair_options ro = options.recovery;
-                ro.time_limit_seconds = std::min(ro.time_limit_seconds, options.time_limit_seconds - elapsed());
-                Repair_result rr = repair(*mesh, &target, ro);
-                if (!rr.ok()) continue;
-                step.recovery_pillows = rr.steps.size();
-                step.recovery_hexes = rr.mesh->hex_count() - mesh->hex_count();
-                certified = std::move(rr.mesh);
-              }
-              if (!out.mesh || certified->hex_count() < out.mesh->hex_count()) {
-                out.mesh = std::move(certified);
-                out.step = step;
+          const Vertex_id glued_p = sm->id[p[static_cast<std::size_t>(pc)]];
+          const Vertex_id glued_q = sm->id[q[static_cast<std::size_t>(qc)]];
+          // Cylinders one inside the other: each gives the glued corners a
+          // layer of room, and the ladders found differ.
+          Hex_mesh wrapped = bare;
+          for (std::size_t layers = 1; layers <= options.cylinders; ++layers) {
+            std::vector<std::size_t> all(wrapped.hex_count());
+            std::iota(all.begin(), all.end(), std::size_t{0});
+            wrapped = pillow(wrapped, all);
+            const Hex_complex complex(wrapped);
+            const auto anchor = anchor_of(wrapped, surface, *sm, glued_p, glued_q);
+            if (!anchor) break;
+            // Corner a of the column is either glued corner of P.
+            for (int side = 0; side < 2; ++side) {
+              const Vertex_id a = p[static_cast<std::size_t>(pc + 2 * side)];
+              const auto ends = column_ends(wrapped, complex, surface, *sm, p, pc, a, q, qc);
+              if (!ends) continue;
+              Ladder_options lo;
+              lo.max_length = options.max_ladder_length;
+              lo.max_ladders = options.max_ladders;
+              for (const Ladder& ladder : ladders(complex, *ends, lo)) {
+                if (elapsed() > options.time_limit_seconds) break;
+                ++out.ladders;
+                const auto opened = insert_column(complex, ladder);
+                if (!opened || opened->manifold_problem()) continue;
+                const auto mesh = opened->to_hex_mesh_bounded_by(surface, anchor);
+                if (!mesh) continue;
+                ++out.columns;
+                Composition_step step;
+                step.chord = c;
+                step.p = t.p;
+                step.q = t.q;
+                step.type = t.type;
+                step.chord_length = analysis.chords.length(c);
+                step.chord_self_intersections = analysis.chords.self_intersections(c).size();
+                step.inner_quads = sm->surface.quad_count();
+                step.inner_hexes = bare.hex_count();
+                step.cylinders = layers;
+                step.cylinder_hexes = wrapped.hex_count() - bare.hex_count();
+                step.column_hexes = ladder.length();
+                std::optional<Hex_mesh> certified;
+                if (certify(*mesh, &target, 1).valid()) {
+                  certified = *mesh;
+                } else {
+                  Repair_options ro = options.recovery;
+                  ro.time_limit_seconds = std::min(ro.time_limit_seconds, options.time_limit_seconds - elapsed());
+                  Repair_result rr = repair(*mesh, &target, ro);
+                  if (!rr.ok()) continue;
+                  step.recovery_pillows = rr.steps.size();
+                  step.recovery_hexes = rr.mesh->hex_count() - mesh->hex_count();
+                  certified = std::move(rr.mesh);
+                }
+                if (!out.mesh || certified->hex_count() < out.mesh->hex_count()) {
+                  out.mesh = std::move(certified);
+                  out.step = step;
+                }
               }
             }
           }
         }
   }
+  if (out.ok()) describe_sheet(*out.mesh, surface, *out.step);
   if (!out.ok())
     out.reason = triples == 0 ? "no chord has a triple-circuit"
                               : fmt::format("{} triple-circuits: {} smoothings bound a mesh, {} ladders, {} columns "

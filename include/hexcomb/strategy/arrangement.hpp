@@ -25,9 +25,10 @@
 //
 // Composition.  When no order of collapses reaches the cube, a chord's
 // surface gets the self-intersection curve of one triple-circuit instead
-// (column_composition.hpp): its two base points smoothed, the smaller sphere
-// meshed by the search inside one closed cylinder, and a column opened from
-// one base point to the other.  This is how Schneiders' pyramid is meshed.
+// (column_composition.hpp): its two base points smoothed, the smaller
+// sphere meshed by the search inside one or two closed cylinders, and a
+// column opened from one base point to the other.  This is how Schneiders'
+// pyramid is meshed.
 //
 // Limit.  Every intermediate state is a hex mesh of the collapsed surface,
 // so a surface is reached only if some order of collapses leaves closed
@@ -81,7 +82,7 @@ struct Surface_insertion {
   bool orientable = true;
   long euler_characteristic = 1;
   std::size_t self_intersection_columns = 0;
-  std::size_t closed_sheets = 0;             // column: the cylinder
+  std::size_t closed_sheets = 0;             // column: the cylinders
   std::size_t recovery_pillows = 0;
   std::size_t recovery_hexes = 0;
 };

@@ -7,9 +7,9 @@
 // first, the paper's orientable choice), the quads P and Q collapse along a
 // diagonal each (diagonal_collapse.hpp): the chord's crossings there are
 // smoothed and its loops cut off, leaving a smaller sphere S'.  A mesh of S'
-// is found (the search), wrapped in one closed cylinder (a pillow of all its
-// hexes, which gives the glued corners of P and Q interior room), and a
-// column of hexes is opened from P to Q along a ladder (complex_columns.hpp).
+// is found (the search), wrapped in one or two closed cylinders (pillows of
+// all its hexes, which give the glued corners of P and Q interior room), and
+// a column of hexes is opened from P to Q along a ladder (complex_columns.hpp).
 // The column is the basic self-intersection curve: the two smoothed sheets
 // cross along it again.  Convexity lost on the way is recovered by cylinders
 // (repair.hpp), and only certified meshes bounded by the surface come out.
@@ -31,7 +31,8 @@ struct Composition_options {
   double time_limit_seconds = 10.0;
   std::size_t max_quads = 200;         // larger surfaces are not tried (chord analysis, ladders)
   std::size_t max_ladder_length = 8;   // column hexes
-  std::size_t max_ladders = 64;        // per smoothing and side
+  std::size_t max_ladders = 64;        // per smoothing, cylinder count and side
+  std::size_t cylinders = 2;           // tried with 1 up to this many cylinders
   Search_options inner;                // the mesh of the smoothed surface
   Repair_options recovery;             // after the column
   Composition_options() {
@@ -49,10 +50,16 @@ struct Composition_step {
   std::size_t chord_self_intersections = 0;
   std::size_t inner_quads = 0;   // of the smoothed surface
   std::size_t inner_hexes = 0;   // its mesh
+  std::size_t cylinders = 0;     // closed cylinders around it
   std::size_t cylinder_hexes = 0;
   std::size_t column_hexes = 0;
   std::size_t recovery_pillows = 0;
   std::size_t recovery_hexes = 0;
+  // The chord's sheet in the result: the one meeting itself along the
+  // column from P to Q.
+  bool orientable = true;
+  long euler_characteristic = 0;
+  std::size_t self_intersection_columns = 0;
 };
 
 struct Composition_result {
