@@ -14,10 +14,10 @@
 //
 // Putting a column back needs that path and the two fins: a ladder.  Along a
 // path of edges e1 ... em between two boundary vertices, fin k has one
-// interior face at each path edge, consecutive faces
-// sharing an edge at the path vertex between them (a rung), the first and
-// last rungs on the boundary.  Each fin face is split into two and column hex
-// i goes in between.  Complexes may be anything glued face to face, so the
+// interior face at each path edge, consecutive faces sharing an edge at the
+// path vertex between them (a rung), the first and last rungs on the
+// boundary.  Each fin face is split into two and column hex i goes in
+// between.  Complexes may be anything glued face to face, so the
 // operations are plain regluing of darts; whether the result is a mesh is for
 // Hex_complex::to_hex_mesh() to say.
 #pragma once
