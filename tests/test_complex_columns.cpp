@@ -300,6 +300,7 @@ TEST_CASE("Schneiders' pyramid composed by a pair of base points of identical ty
   CHECK(certify(*r.mesh, &target).valid());
   REQUIRE(r.step);
   CHECK(r.step->type == Point_type::identical);
+  CHECK(r.step->triple_circuit);
   CHECK(r.step->chord_length == 24);
   CHECK(r.step->inner_quads == 14);
   CHECK(r.mesh->hex_count() ==
@@ -365,4 +366,33 @@ TEST_CASE("smoothing the pyramid's 24-chord at a pair of base points cuts its lo
   // A corner glued to itself is refused.
   const Diagonal twice[2] = {{0, 0}, {0, 0}};
   CHECK_FALSE(collapse_diagonals(pyr, twice));
+}
+
+TEST_CASE("composition reaches small spheres no order of chord collapses does, through any pair of self-crossings") {
+  // q3c_F12: 11 even 3-connected spheres of 12 quads.  Collapse orders
+  // alone mesh 2; composition adds one more (plantri-q-F12-000003), whose
+  // column joins two self-crossings that are not a triple-circuit's base points.
+  std::size_t by_collapses = 0, composed = 0;
+  for (const Quad_soup& soup : io::read_surfaces(test::corpus("quadrangulations/q3c_F12.txt"))) {
+    const Quad_surface s = Quad_surface::from_soup(soup);
+    Arrangement_options collapses_only;
+    collapses_only.compose = false;
+    if (arrange_surfaces(s, collapses_only).ok()) {
+      ++by_collapses;
+      continue;
+    }
+    const Composition_result r = compose_by_base_points(s);
+    if (!r.ok()) continue;
+    CAPTURE(soup.name);
+    ++composed;
+    Quad_soup target;
+    target.vertex_count = s.vertex_count();
+    target.quads = s.quads();
+    CHECK(certify(*r.mesh, &target).valid());
+    CHECK(soup.name == "plantri-q-F12-000003");
+    CHECK_FALSE(r.step->triple_circuit);
+    CHECK(r.step->self_intersection_columns >= 1);
+  }
+  CHECK(by_collapses == 2);
+  CHECK(composed == 1);
 }

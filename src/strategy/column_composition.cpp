@@ -27,6 +27,33 @@ Quad sorted(Quad q) {
   return q;
 }
 
+// A pair of a chord's self-intersecting points to join by a column: the
+// base points of its triple-circuits first (identical type first, the
+// paper's orientable choice), then every other pair (identical type first).
+struct Base_pair {
+  std::size_t p = 0, q = 0;
+  Point_type type = Point_type::identical;
+  bool triple_circuit = false;
+};
+
+std::vector<Base_pair> base_pairs(const Chord_report& report) {
+  std::vector<Base_pair> out;
+  for (const Triple_circuit& t : triple_circuits(report.circuits.curve)) out.push_back({t.p, t.q, t.type, true});
+  const auto identical = [](const Base_pair& b) { return b.type == Point_type::identical; };
+  std::stable_partition(out.begin(), out.end(), identical);
+  const std::size_t triples = out.size();
+  for (std::size_t i = 0; i < report.points.size(); ++i)
+    for (std::size_t j = i + 1; j < report.points.size(); ++j) {
+      const std::size_t p = report.points[i].quad, q = report.points[j].quad;
+      if (std::none_of(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(triples), [&](const Base_pair& b) {
+            return (b.p == p && b.q == q) || (b.p == q && b.q == p);
+          }))
+        out.push_back({p, q, point_type(report.points[i], report.points[j]), false});
+    }
+  std::stable_partition(out.begin() + static_cast<std::ptrdiff_t>(triples), out.end(), identical);
+  return out;
+}
+
 // The smoothed surface S' and how its ids and quads stand for the input's.
 struct Smoothing {
   Quad_surface surface;
@@ -154,12 +181,11 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
   Quad_soup target;
   target.vertex_count = surface.vertex_count();
   target.quads = surface.quads();
-  std::size_t triples = 0;
+  std::size_t pairs_tried = 0;
   for (std::size_t c = 0; c < analysis.reports.size(); ++c) {
-    std::vector<Triple_circuit> ts = triple_circuits(analysis.reports[c].circuits.curve);
-    std::stable_partition(ts.begin(), ts.end(), [](const Triple_circuit& t) { return t.orientable(); });
-    triples += ts.size();
-    for (const Triple_circuit& t : ts)
+    const std::vector<Base_pair> pairs = base_pairs(analysis.reports[c]);
+    pairs_tried += pairs.size();
+    for (const Base_pair& t : pairs)
       for (int pc = 0; pc < 2; ++pc)
         for (int qc = 0; qc < 2; ++qc) {
           if (elapsed() > options.time_limit_seconds) {
@@ -210,6 +236,7 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
                 step.p = t.p;
                 step.q = t.q;
                 step.type = t.type;
+                step.triple_circuit = t.triple_circuit;
                 step.chord_length = analysis.chords.length(c);
                 step.chord_self_intersections = analysis.chords.self_intersections(c).size();
                 step.inner_quads = sm->surface.quad_count();
@@ -240,10 +267,10 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
   }
   if (out.ok()) describe_sheet(*out.mesh, surface, *out.step);
   if (!out.ok())
-    out.reason = triples == 0 ? "no chord has a triple-circuit"
-                              : fmt::format("{} triple-circuits: {} smoothings bound a mesh, {} ladders, {} columns "
-                                            "bounded by the surface, none certified",
-                                            triples, out.smoothings, out.ladders, out.columns);
+    out.reason = pairs_tried == 0 ? "no chord crosses itself twice"
+                                  : fmt::format("{} pairs of base points: {} smoothings bound a mesh, {} ladders, {} "
+                                                "columns bounded by the surface, none certified",
+                                                pairs_tried, out.smoothings, out.ladders, out.columns);
   return out;
 }
 

@@ -24,7 +24,7 @@ TEST_CASE("arrangement vs search on the even q3c corpus up to 14 quads, and the 
   std::size_t sheets = 0, in_scope = 0, two_points = 0, paired = 0;
   std::size_t paired_all_identical = 0, paired_orientable = 0, paired_orientable_with_distinct = 0;
   std::size_t identical = 0, distinct = 0;
-  std::size_t cuts = 0, layers = 0, self_intersecting_cuts = 0, recovered = 0;
+  std::size_t cuts = 0, layers = 0, columns = 0, self_intersecting_cuts = 0, recovered = 0;
   std::vector<std::string> counterexamples;
   const auto claim = [&](const Hex_mesh& m, const std::string& what) {
     const Sheet_claim_report r = check_sheet_claim(m);
@@ -62,7 +62,11 @@ TEST_CASE("arrangement vs search on the even q3c corpus up to 14 quads, and the 
         b.quads = s.quads();
         CHECK(certify(*am, &b).valid());
         for (const Surface_insertion& i : a.insertions) {
-          (i.kind == Surface_insertion::Kind::cut ? cuts : layers)++;
+          switch (i.kind) {
+            case Surface_insertion::Kind::cut: ++cuts; break;
+            case Surface_insertion::Kind::layer: ++layers; break;
+            case Surface_insertion::Kind::column: ++columns; break;
+          }
           if (i.kind == Surface_insertion::Kind::cut && i.column_hexes > 0) ++self_intersecting_cuts;
           if (i.recovery_pillows > 0) ++recovered;
         }
@@ -98,9 +102,9 @@ TEST_CASE("arrangement vs search on the even q3c corpus up to 14 quads, and the 
   MESSAGE(fmt::format("{} even q3c surfaces up to 14 quads: arrangement meshed {}, search {}; on the {} both meshed: "
                       "{} hexes by arrangement, {} by search",
                       surfaces, by_arrangement, by_search, both, hexes_arrangement_on_both, hexes_search_on_both));
-  MESSAGE(fmt::format("surfaces inserted by the arrangement: {} as cuts ({} self-intersecting), {} as layers ({} "
-                      "followed by recovery pillows)",
-                      cuts, self_intersecting_cuts, layers, recovered));
+  MESSAGE(fmt::format("surfaces inserted by the arrangement: {} as cuts ({} self-intersecting), {} as layers, {} as "
+                      "columns by composition ({} of all followed by recovery pillows)",
+                      cuts, self_intersecting_cuts, layers, columns, recovered));
   MESSAGE(fmt::format("sheet claim: {} sheets checked, {} bounded by one chord with two self-intersecting points, {} "
                       "joined by one column (in scope); {} with 4+ points all joined in pairs by columns; {} counterexamples",
                       sheets, two_points, in_scope, paired, counterexamples.size()));

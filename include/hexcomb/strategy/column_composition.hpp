@@ -3,16 +3,18 @@
 // triple-circuit's basic surface, on top of an arrangement of the surface
 // with that pair of self-crossings smoothed.
 //
-// For a triple-circuit of a chord with base points P and Q (identical type
-// first, the paper's orientable choice), the quads P and Q collapse along a
-// diagonal each (diagonal_collapse.hpp): the chord's crossings there are
-// smoothed and its loops cut off, leaving a smaller sphere S'.  A mesh of S'
-// is found (the search), wrapped in one or two closed cylinders (pillows of
-// all its hexes, which give the glued corners of P and Q interior room), and
-// a column of hexes is opened from P to Q along a ladder (complex_columns.hpp).
-// The column is the basic self-intersection curve: the two smoothed sheets
-// cross along it again.  Convexity lost on the way is recovered by cylinders
-// (repair.hpp), and only certified meshes bounded by the surface come out.
+// The pairs: the base points P and Q of the chord's triple-circuits first
+// (identical type first, the paper's orientable choice), then any other two
+// of its self-intersecting points, which a self-intersection curve may join
+// as well.  The quads P and Q collapse along a diagonal each
+// (diagonal_collapse.hpp): the chord's crossings there are smoothed, leaving
+// a smaller sphere S'.  A mesh of S' is found (the search), wrapped in one or
+// two closed cylinders (pillows of all its hexes, which give the glued
+// corners of P and Q interior room), and a column of hexes is opened from P
+// to Q along a ladder (complex_columns.hpp).  The column is the
+// self-intersection curve: the two smoothed sheets cross along it again.
+// Convexity lost on the way is recovered by cylinders (repair.hpp), and only
+// certified meshes bounded by the surface come out.
 #pragma once
 
 #include "hexcomb/repair/repair.hpp"
@@ -46,6 +48,7 @@ struct Composition_step {
   std::size_t chord = 0;
   std::size_t p = 0, q = 0;  // base point quads
   Point_type type = Point_type::identical;
+  bool triple_circuit = true;  // the base points of a triple-circuit, or another pair of the chord's points
   std::size_t chord_length = 0;
   std::size_t chord_self_intersections = 0;
   std::size_t inner_quads = 0;   // of the smoothed surface
@@ -72,8 +75,10 @@ struct Composition_result {
   bool ok() const { return mesh.has_value(); }
 };
 
-// The smallest certified mesh over the triple-circuits of every chord, both
-// diagonals at each base point and the ladders found, within the limits.
+// The smallest certified mesh over the pairs of base points of every chord
+// (its triple-circuits first, then any two of its self-intersecting points),
+// both diagonals at each, one and two cylinders, and the ladders found,
+// within the limits.
 Composition_result compose_by_base_points(const Quad_surface& surface, const Composition_options& options = {});
 
 }  // namespace hexcomb
