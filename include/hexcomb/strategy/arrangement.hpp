@@ -24,11 +24,11 @@
 //     out of budget.
 //
 // Composition.  When no order of collapses reaches the cube, a chord's
-// surface gets the self-intersection curve of one triple-circuit instead
-// (column_composition.hpp): its two base points smoothed, the smaller
-// sphere meshed by the search inside one or two closed cylinders, and a
-// column opened from one base point to the other.  This is how Schneiders'
-// pyramid is meshed.
+// surface gets a self-intersection curve between two of its self-crossings
+// instead, a triple-circuit's base points first (column_composition.hpp):
+// the two smoothed, the smaller sphere meshed by the search inside one or
+// two closed cylinders, and a column opened from one to the other.  This is
+// how Schneiders' pyramid is meshed, and 13 of the 74 small spheres.
 //
 // Limit.  Every intermediate state is a hex mesh of the collapsed surface,
 // so a surface is reached only if some order of collapses leaves closed
