@@ -277,10 +277,10 @@ int run_columns(const Sheet_cli_options& o) {
         line += fmt::format(", from quad {} to quad {}", ends[0].dump(), ends[1].dump());
         // Each diagonal of the first end quad, from the dart at each corner.
         const auto [h, f] = chord.ends[0];
+        const Quad q = m.face(h, f);
         for (int corner = 0; corner < 2; ++corner)
           for (int j = 0; j < 8; ++j) {
             const Dart d = Hex_complex::dart(h, 8 * f + j);
-            const Quad q = m.face(h, f);
             if (m.vertex(d) != q[static_cast<std::size_t>(corner)] || !collapse_column(k, d, &why)) continue;
             glued.push_back({node(q[static_cast<std::size_t>(corner)]), node(q[static_cast<std::size_t>(corner + 2)])});
             line += fmt::format(", collapses gluing {} and {}", node(q[static_cast<std::size_t>(corner)]),

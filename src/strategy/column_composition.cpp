@@ -57,8 +57,16 @@ std::vector<Base_pair> base_pairs(const Chord_report& report) {
 // The smoothed surface S' and how its ids and quads stand for the input's.
 struct Smoothing {
   Quad_surface surface;
-  std::vector<Vertex_id> id;     // per input vertex, its id in S'
-  std::vector<std::size_t> kept;  // per quad of S', the input quad
+  std::vector<Vertex_id> id;           // per input vertex, its id in S'
+  std::vector<std::size_t> kept;       // per quad of S', the input quad
+  std::map<Quad, std::size_t> quad_of;  // sorted corners of a quad of S' -> its index
+
+  // The input quad a boundary face of a mesh of S' stands for.
+  std::optional<std::size_t> input_quad(const Hex_mesh& mesh, Dart d) const {
+    const auto it = quad_of.find(sorted(mesh.face(Hex_mesh::hex_of(d), Hex_mesh::face_of(d))));
+    if (it == quad_of.end()) return std::nullopt;
+    return kept[it->second];
+  }
 };
 
 std::optional<Smoothing> smooth(const Quad_surface& s, std::span<const Diagonal> diagonals) {
@@ -72,7 +80,8 @@ std::optional<Smoothing> smooth(const Quad_surface& s, std::span<const Diagonal>
     return std::nullopt;
   }
   if (!hexability_problems(*smaller).empty()) return std::nullopt;
-  Smoothing out{std::move(*smaller), std::vector<Vertex_id>(s.vertex_count()), glued->kept};
+  Smoothing out{std::move(*smaller), std::vector<Vertex_id>(s.vertex_count()), glued->kept, {}};
+  for (std::size_t k = 0; k < out.surface.quad_count(); ++k) out.quad_of[sorted(out.surface.quads()[k])] = k;
   std::vector<Vertex_id> compact_of(s.vertex_count(), 0);
   for (std::size_t k = 0; k < c.original.size(); ++k) compact_of[c.original[k]] = static_cast<Vertex_id>(k);
   for (Vertex_id v = 0; v < s.vertex_count(); ++v) out.id[v] = compact_of[glued->rep[v]];
@@ -83,15 +92,12 @@ std::optional<Smoothing> smooth(const Quad_surface& s, std::span<const Diagonal>
 // smoothed surface): at P's glued corner, the boundary darts on the rungs to
 // P's other two corners that lie on quads around corner `a` of P in the
 // input; at Q's glued corner, the boundary edges to Q's other two corners.
-std::optional<Ladder_ends> column_ends(const Hex_mesh& mesh, const Hex_complex& complex, const Quad_surface& s,
+std::optional<Ladder_ends> column_ends(const Hex_mesh& mesh, const Hex_complex::Cells& edges, const Quad_surface& s,
                                        const Smoothing& sm, const Quad& p, int p_corner, Vertex_id a, const Quad& q,
                                        int q_corner) {
-  std::map<Quad, std::size_t> quad_of;
-  for (std::size_t k = 0; k < sm.surface.quad_count(); ++k) quad_of[sorted(sm.surface.quads()[k])] = k;
   const auto corner = [&](const Quad& x, int k) { return sm.id[x[static_cast<std::size_t>(k % 4)]]; };
   const Vertex_id pv = corner(p, p_corner), pb = corner(p, p_corner + 1), pd = corner(p, p_corner + 3);
   const Vertex_id qv = corner(q, q_corner), qb = corner(q, q_corner + 1), qd = corner(q, q_corner + 3);
-  const Hex_complex::Cells edges = complex.edges();
   Ladder_ends ends;
   bool start[2] = {false, false};
   std::vector<std::uint32_t> end_rungs;
@@ -103,9 +109,9 @@ std::optional<Ladder_ends> column_ends(const Hex_mesh& mesh, const Hex_complex& 
         std::find(end_rungs.begin(), end_rungs.end(), edges.of_dart[d]) == end_rungs.end())
       end_rungs.push_back(edges.of_dart[d]);
     if (u != pv || (v != pb && v != pd)) continue;
-    const auto it = quad_of.find(sorted(mesh.face(Hex_mesh::hex_of(d), Hex_mesh::face_of(d))));
-    if (it == quad_of.end()) return std::nullopt;
-    const Quad& input = s.quads()[sm.kept[it->second]];
+    const std::optional<std::size_t> at = sm.input_quad(mesh, d);
+    if (!at) return std::nullopt;
+    const Quad& input = s.quads()[*at];
     if (std::find(input.begin(), input.end(), a) == input.end()) continue;
     const int k = v == pb ? 0 : 1;
     ends.start[static_cast<std::size_t>(k)] = d;
@@ -124,23 +130,32 @@ std::optional<Hex_complex::Anchor> anchor_of(const Hex_mesh& mesh, const Quad_su
   std::vector<Vertex_id> input(sm.surface.vertex_count(), static_cast<Vertex_id>(-1));
   for (Vertex_id v = 0; v < s.vertex_count(); ++v)
     if (sm.id[v] != glued_p && sm.id[v] != glued_q) input[sm.id[v]] = v;
-  std::map<Quad, std::size_t> quad_of;
-  for (std::size_t k = 0; k < sm.surface.quad_count(); ++k) quad_of[sorted(sm.surface.quads()[k])] = k;
   const Gmap<3>& g = mesh.map();
   for (Dart d = 0; d < g.number_of_darts(); ++d) {
     if (!g.is_free(d, 3)) continue;
     const Vertex_id v = mesh.vertex(d), u = mesh.vertex(g.alpha(d, 0));
     if (v == glued_p || v == glued_q || u == glued_p || u == glued_q) continue;
-    const auto it = quad_of.find(sorted(mesh.face(Hex_mesh::hex_of(d), Hex_mesh::face_of(d))));
-    if (it == quad_of.end()) return std::nullopt;
-    const std::size_t q = sm.kept[it->second];
+    const std::optional<std::size_t> q = sm.input_quad(mesh, d);
+    if (!q) return std::nullopt;
     for (int k = 0; k < 8; ++k) {
-      const Dart e = Quad_surface::dart(q, k);
+      const Dart e = Quad_surface::dart(*q, k);
       if (s.vertex(e) == input[v] && s.vertex(s.map().alpha(e, 0)) == input[u]) return Hex_complex::Anchor{d, e};
     }
     return std::nullopt;
   }
   return std::nullopt;
+}
+
+// The mesh certified against the target, or recovered by cylinders (the
+// recovery counted into the step); nothing when recovery fails.
+std::optional<Hex_mesh> certified_or_recovered(const Hex_mesh& mesh, const Quad_soup& target,
+                                               const Repair_options& recovery, Composition_step& step) {
+  if (certify(mesh, &target, 1).valid()) return mesh;
+  Repair_result r = repair(mesh, &target, recovery);
+  if (!r.ok()) return std::nullopt;
+  step.recovery_pillows = r.steps.size();
+  step.recovery_hexes = r.mesh->hex_count() - mesh.hex_count();
+  return std::move(r.mesh);
 }
 
 // The sheet of the result that meets itself along a column from quad p to
@@ -213,12 +228,13 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
             std::iota(all.begin(), all.end(), std::size_t{0});
             wrapped = pillow(wrapped, all);
             const Hex_complex complex(wrapped);
+            const Hex_complex::Cells edges = complex.edges();
             const auto anchor = anchor_of(wrapped, surface, *sm, glued_p, glued_q);
             if (!anchor) break;
             // Corner a of the column is either glued corner of P.
             for (int side = 0; side < 2; ++side) {
               const Vertex_id a = p[static_cast<std::size_t>(pc + 2 * side)];
-              const auto ends = column_ends(wrapped, complex, surface, *sm, p, pc, a, q, qc);
+              const auto ends = column_ends(wrapped, edges, surface, *sm, p, pc, a, q, qc);
               if (!ends) continue;
               Ladder_options lo;
               lo.max_length = options.max_ladder_length;
@@ -244,18 +260,10 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
                 step.cylinders = layers;
                 step.cylinder_hexes = wrapped.hex_count() - bare.hex_count();
                 step.column_hexes = ladder.length();
-                std::optional<Hex_mesh> certified;
-                if (certify(*mesh, &target, 1).valid()) {
-                  certified = *mesh;
-                } else {
-                  Repair_options ro = options.recovery;
-                  ro.time_limit_seconds = std::min(ro.time_limit_seconds, options.time_limit_seconds - elapsed());
-                  Repair_result rr = repair(*mesh, &target, ro);
-                  if (!rr.ok()) continue;
-                  step.recovery_pillows = rr.steps.size();
-                  step.recovery_hexes = rr.mesh->hex_count() - mesh->hex_count();
-                  certified = std::move(rr.mesh);
-                }
+                Repair_options ro = options.recovery;
+                ro.time_limit_seconds = std::min(ro.time_limit_seconds, options.time_limit_seconds - elapsed());
+                std::optional<Hex_mesh> certified = certified_or_recovered(*mesh, target, ro, step);
+                if (!certified) continue;
                 if (!out.mesh || certified->hex_count() < out.mesh->hex_count()) {
                   out.mesh = std::move(certified);
                   out.step = step;

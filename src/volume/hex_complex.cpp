@@ -187,19 +187,23 @@ std::optional<Hex_mesh> Hex_complex::to_hex_mesh_bounded_by(const Quad_surface& 
   auto next = static_cast<Vertex_id>(surface.vertex_count());
   for (Vertex_id& v : id)
     if (v == none) v = next++;
-  std::vector<Hex> hexes = mesh->hexes();
-  for (Hex& h : hexes)
-    for (Vertex_id& v : h) v = id[v];
-  // The isomorphism may mirror: then the boundary runs against the surface.
-  const Quad_soup faces = Hex_mesh::from_hexes(hexes, next).boundary();
+  // The isomorphism may mirror: then the mesh's outward boundary runs
+  // against the surface.
+  const Quad_soup faces = mesh->boundary();
   if (faces.quads.empty()) return std::nullopt;
-  const Quad& f = faces.quads[0];
+  Quad f = faces.quads[0];
+  for (Vertex_id& v : f) v = id[v];
+  bool mirrored = false;
   for (const Quad& q : surface.quads()) {
     const auto at = static_cast<std::size_t>(std::find(q.begin(), q.end(), f[0]) - q.begin());
     if (at == 4 || !std::is_permutation(q.begin(), q.end(), f.begin())) continue;
-    if (q[(at + 1) % 4] != f[1])
-      for (Hex& h : hexes) h = inverted(h);
+    mirrored = q[(at + 1) % 4] != f[1];
     break;
+  }
+  std::vector<Hex> hexes = mesh->hexes();
+  for (Hex& h : hexes) {
+    for (Vertex_id& v : h) v = id[v];
+    if (mirrored) h = inverted(h);
   }
   return Hex_mesh::from_hexes(std::move(hexes), next);
 }
