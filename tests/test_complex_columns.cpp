@@ -33,15 +33,9 @@ struct Boundary_surface {
   std::vector<Vertex_id> id;
 };
 Boundary_surface surface_of(const Hex_mesh& m) {
-  Quad_soup c;
+  const Quad_soup c = compacted(m.boundary());
   std::vector<Vertex_id> id(m.vertex_count(), static_cast<Vertex_id>(-1));
-  for (Quad q : m.boundary().quads) {
-    for (Vertex_id& v : q) {
-      if (id[v] == static_cast<Vertex_id>(-1)) id[v] = static_cast<Vertex_id>(c.vertex_count++);
-      v = id[v];
-    }
-    c.quads.push_back(q);
-  }
+  for (Vertex_id v = 0; v < c.vertex_count; ++v) id[c.label(v)] = v;
   return {Quad_surface::from_soup(c), id};
 }
 

@@ -54,21 +54,7 @@ struct Boundary_problem {
 // are compacted first (a mesh boundary leaves its interior vertices unused);
 // the labels keep the mesh's ids in the messages.
 std::optional<Boundary_problem> boundary_problem(const Quad_soup& soup) {
-  std::vector<Vertex_id> id(soup.vertex_count, static_cast<Vertex_id>(-1));
-  Quad_soup compact;
-  compact.name = soup.name;
-  compact.source = soup.source;
-  for (const Quad& q : soup.quads) {
-    Quad c{};
-    for (std::size_t i = 0; i < 4; ++i) {
-      if (id[q[i]] == static_cast<Vertex_id>(-1)) {
-        id[q[i]] = static_cast<Vertex_id>(compact.vertex_count++);
-        compact.vertex_labels.push_back(q[i]);
-      }
-      c[i] = id[q[i]];
-    }
-    compact.quads.push_back(c);
-  }
+  const Quad_soup compact = compacted(soup);
   try {
     const Quad_surface surface = Quad_surface::from_soup(compact);
     const auto problems = hexability_problems(surface);

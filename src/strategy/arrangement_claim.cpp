@@ -19,19 +19,11 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis&
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   // Boundary quad of each free hex face, numbered as Hex_mesh::boundary() lists them.
   std::vector<std::size_t> boundary_quad(6 * mesh.hex_count(), none);
-  Quad_soup soup;
-  std::vector<Vertex_id> compact(mesh.vertex_count(), static_cast<Vertex_id>(-1));
+  std::size_t next = 0;
   for (std::size_t h = 0; h < mesh.hex_count(); ++h)
     for (int f = 0; f < 6; ++f)
-      if (mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3)) {
-        boundary_quad[6 * h + static_cast<std::size_t>(f)] = soup.quads.size();
-        Quad q = mesh.face(h, f);
-        for (Vertex_id& v : q) {
-          if (compact[v] == static_cast<Vertex_id>(-1)) compact[v] = static_cast<Vertex_id>(soup.vertex_count++);
-          v = compact[v];
-        }
-        soup.quads.push_back(q);
-      }
+      if (mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3)) boundary_quad[6 * h + static_cast<std::size_t>(f)] = next++;
+  const Quad_soup soup = compacted(mesh.boundary());
   const Quad_surface surface = Quad_surface::from_soup(soup);
   const Chords chords(surface);
   const Window_orders window(surface, chords, default_window_quad(chords));

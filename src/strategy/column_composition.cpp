@@ -178,11 +178,138 @@ void describe_sheet(const Hex_mesh& mesh, const Quad_surface& s, Composition_ste
     }
 }
 
+// One composition: the pairs, their smoothings, and the columns opened in
+// the meshes of the smoothed surfaces.
+class Composer {
+ public:
+  Composer(const Quad_surface& surface, const Composition_options& options)
+      : surface_(surface), options_(options), analysis_(analyze_chords(surface)) {
+    target_.vertex_count = surface.vertex_count();
+    target_.quads = surface.quads();
+  }
+
+  Composition_result run() {
+    const bool finished = try_pairs();
+    if (out_.ok()) describe_sheet(*out_.mesh, surface_, *out_.step);
+    else if (!finished) out_.reason = fmt::format("time limit of {} s reached", options_.time_limit_seconds);
+    else
+      out_.reason = pairs_ == 0 ? "no chord crosses itself twice"
+                                : fmt::format("{} pairs of base points: {} smoothings bound a mesh, {} ladders, {} "
+                                              "columns bounded by the surface, none certified",
+                                              pairs_, out_.smoothings, out_.ladders, out_.columns);
+    return std::move(out_);
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  // Every pair of every chord, both diagonals at each; false when the time
+  // ran out first.
+  bool try_pairs() {
+    for (std::size_t c = 0; c < analysis_.reports.size(); ++c) {
+      const std::vector<Base_pair> pairs = base_pairs(analysis_.reports[c]);
+      pairs_ += pairs.size();
+      for (const Base_pair& t : pairs)
+        for (int pc = 0; pc < 2; ++pc)
+          for (int qc = 0; qc < 2; ++qc) {
+            if (elapsed() > options_.time_limit_seconds) return false;
+            smoothing(c, t, pc, qc);
+          }
+    }
+    return true;
+  }
+
+  // P and Q smoothed along diagonals pc and qc, the smaller sphere meshed by
+  // the search, and a column opened in that mesh.
+  void smoothing(std::size_t c, const Base_pair& t, int pc, int qc) {
+    const Diagonal diagonals[2] = {{t.p, pc}, {t.q, qc}};
+    const std::optional<Smoothing> sm = smooth(surface_, diagonals);
+    if (!sm) return;
+    ++out_.smoothings;
+    Search_options inner = options_.inner;
+    inner.time_limit_seconds = std::min(inner.time_limit_seconds, options_.time_limit_seconds - elapsed());
+    const Search_result r = search_hexes(sm->surface, inner);
+    if (r.status == Search_result::Status::solved)
+      open_column(c, t, pc, qc, *sm, Hex_mesh::from_hexes(r.hexes, r.vertex_count));
+  }
+
+  // A column from P to Q opened in one, then two closed cylinders around
+  // `bare`, along every ladder found; the smallest certified mesh of the
+  // surface so far is kept.
+  void open_column(std::size_t c, const Base_pair& t, int pc, int qc, const Smoothing& sm, const Hex_mesh& bare) {
+    const Quad& p = surface_.quads()[t.p];
+    const Quad& q = surface_.quads()[t.q];
+    const Vertex_id glued_p = sm.id[p[static_cast<std::size_t>(pc)]];
+    const Vertex_id glued_q = sm.id[q[static_cast<std::size_t>(qc)]];
+    // Cylinders one inside the other: each gives the glued corners a layer
+    // of room, and the ladders found differ.
+    Hex_mesh wrapped = bare;
+    for (std::size_t layers = 1; layers <= options_.cylinders; ++layers) {
+      std::vector<std::size_t> all(wrapped.hex_count());
+      std::iota(all.begin(), all.end(), std::size_t{0});
+      wrapped = pillow(wrapped, all);
+      const Hex_complex complex(wrapped);
+      const Hex_complex::Cells edges = complex.edges();
+      const auto anchor = anchor_of(wrapped, surface_, sm, glued_p, glued_q);
+      if (!anchor) break;
+      Composition_step step;
+      step.chord = c;
+      step.p = t.p;
+      step.q = t.q;
+      step.type = t.type;
+      step.triple_circuit = t.triple_circuit;
+      step.chord_length = analysis_.chords.length(c);
+      step.chord_self_intersections = analysis_.chords.self_intersections(c).size();
+      step.inner_quads = sm.surface.quad_count();
+      step.inner_hexes = bare.hex_count();
+      step.cylinders = layers;
+      step.cylinder_hexes = wrapped.hex_count() - bare.hex_count();
+      // Corner a of the column is either glued corner of P.
+      for (int side = 0; side < 2; ++side) {
+        const Vertex_id a = p[static_cast<std::size_t>(pc + 2 * side)];
+        if (const auto ends = column_ends(wrapped, edges, surface_, sm, p, pc, a, q, qc))
+          open_along_ladders(complex, *ends, *anchor, step);
+      }
+    }
+  }
+
+  void open_along_ladders(const Hex_complex& complex, const Ladder_ends& ends, const Hex_complex::Anchor& anchor,
+                          Composition_step step) {
+    Ladder_options lo;
+    lo.max_length = options_.max_ladder_length;
+    lo.max_ladders = options_.max_ladders;
+    for (const Ladder& ladder : ladders(complex, ends, lo)) {
+      if (elapsed() > options_.time_limit_seconds) break;
+      ++out_.ladders;
+      const auto opened = insert_column(complex, ladder);
+      if (!opened || opened->manifold_problem()) continue;
+      const auto mesh = opened->to_hex_mesh_bounded_by(surface_, anchor);
+      if (!mesh) continue;
+      ++out_.columns;
+      step.column_hexes = ladder.length();
+      Repair_options ro = options_.recovery;
+      ro.time_limit_seconds = std::min(ro.time_limit_seconds, options_.time_limit_seconds - elapsed());
+      std::optional<Hex_mesh> certified = certified_or_recovered(*mesh, target_, ro, step);
+      if (!certified) continue;
+      if (!out_.mesh || certified->hex_count() < out_.mesh->hex_count()) {
+        out_.mesh = std::move(certified);
+        out_.step = step;
+      }
+    }
+  }
+
+  const Quad_surface& surface_;
+  const Composition_options& options_;
+  const Chord_analysis analysis_;
+  Quad_soup target_;
+  Clock::time_point start_ = Clock::now();
+  Composition_result out_;
+  std::size_t pairs_ = 0;  // pairs of self-crossings tried
+};
+
 }  // namespace
 
 Composition_result compose_by_base_points(const Quad_surface& surface, const Composition_options& options) {
-  const auto start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   Composition_result out;
   if (const auto problems = hexability_problems(surface); !problems.empty()) {
     out.reason = problems.front().message();
@@ -192,94 +319,7 @@ Composition_result compose_by_base_points(const Quad_surface& surface, const Com
     out.reason = fmt::format("more than {} quads", options.max_quads);
     return out;
   }
-  const Chord_analysis analysis = analyze_chords(surface);
-  Quad_soup target;
-  target.vertex_count = surface.vertex_count();
-  target.quads = surface.quads();
-  std::size_t pairs_tried = 0;
-  for (std::size_t c = 0; c < analysis.reports.size(); ++c) {
-    const std::vector<Base_pair> pairs = base_pairs(analysis.reports[c]);
-    pairs_tried += pairs.size();
-    for (const Base_pair& t : pairs)
-      for (int pc = 0; pc < 2; ++pc)
-        for (int qc = 0; qc < 2; ++qc) {
-          if (elapsed() > options.time_limit_seconds) {
-            if (!out.ok()) out.reason = fmt::format("time limit of {} s reached", options.time_limit_seconds);
-            return out;
-          }
-          const Diagonal diagonals[2] = {{t.p, pc}, {t.q, qc}};
-          const std::optional<Smoothing> sm = smooth(surface, diagonals);
-          if (!sm) continue;
-          ++out.smoothings;
-          Search_options inner = options.inner;
-          inner.time_limit_seconds = std::min(inner.time_limit_seconds, options.time_limit_seconds - elapsed());
-          const Search_result r = search_hexes(sm->surface, inner);
-          if (r.status != Search_result::Status::solved) continue;
-          const Hex_mesh bare = Hex_mesh::from_hexes(r.hexes, r.vertex_count);
-          const Quad& p = surface.quads()[t.p];
-          const Quad& q = surface.quads()[t.q];
-          const Vertex_id glued_p = sm->id[p[static_cast<std::size_t>(pc)]];
-          const Vertex_id glued_q = sm->id[q[static_cast<std::size_t>(qc)]];
-          // Cylinders one inside the other: each gives the glued corners a
-          // layer of room, and the ladders found differ.
-          Hex_mesh wrapped = bare;
-          for (std::size_t layers = 1; layers <= options.cylinders; ++layers) {
-            std::vector<std::size_t> all(wrapped.hex_count());
-            std::iota(all.begin(), all.end(), std::size_t{0});
-            wrapped = pillow(wrapped, all);
-            const Hex_complex complex(wrapped);
-            const Hex_complex::Cells edges = complex.edges();
-            const auto anchor = anchor_of(wrapped, surface, *sm, glued_p, glued_q);
-            if (!anchor) break;
-            // Corner a of the column is either glued corner of P.
-            for (int side = 0; side < 2; ++side) {
-              const Vertex_id a = p[static_cast<std::size_t>(pc + 2 * side)];
-              const auto ends = column_ends(wrapped, edges, surface, *sm, p, pc, a, q, qc);
-              if (!ends) continue;
-              Ladder_options lo;
-              lo.max_length = options.max_ladder_length;
-              lo.max_ladders = options.max_ladders;
-              for (const Ladder& ladder : ladders(complex, *ends, lo)) {
-                if (elapsed() > options.time_limit_seconds) break;
-                ++out.ladders;
-                const auto opened = insert_column(complex, ladder);
-                if (!opened || opened->manifold_problem()) continue;
-                const auto mesh = opened->to_hex_mesh_bounded_by(surface, anchor);
-                if (!mesh) continue;
-                ++out.columns;
-                Composition_step step;
-                step.chord = c;
-                step.p = t.p;
-                step.q = t.q;
-                step.type = t.type;
-                step.triple_circuit = t.triple_circuit;
-                step.chord_length = analysis.chords.length(c);
-                step.chord_self_intersections = analysis.chords.self_intersections(c).size();
-                step.inner_quads = sm->surface.quad_count();
-                step.inner_hexes = bare.hex_count();
-                step.cylinders = layers;
-                step.cylinder_hexes = wrapped.hex_count() - bare.hex_count();
-                step.column_hexes = ladder.length();
-                Repair_options ro = options.recovery;
-                ro.time_limit_seconds = std::min(ro.time_limit_seconds, options.time_limit_seconds - elapsed());
-                std::optional<Hex_mesh> certified = certified_or_recovered(*mesh, target, ro, step);
-                if (!certified) continue;
-                if (!out.mesh || certified->hex_count() < out.mesh->hex_count()) {
-                  out.mesh = std::move(certified);
-                  out.step = step;
-                }
-              }
-            }
-          }
-        }
-  }
-  if (out.ok()) describe_sheet(*out.mesh, surface, *out.step);
-  if (!out.ok())
-    out.reason = pairs_tried == 0 ? "no chord crosses itself twice"
-                                  : fmt::format("{} pairs of base points: {} smoothings bound a mesh, {} ladders, {} "
-                                                "columns bounded by the surface, none certified",
-                                                pairs_tried, out.smoothings, out.ladders, out.columns);
-  return out;
+  return Composer(surface, options).run();
 }
 
 }  // namespace hexcomb

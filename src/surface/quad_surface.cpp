@@ -44,6 +44,28 @@ std::string Quad_soup::where(std::size_t q) const {
   return file;
 }
 
+Quad_soup compacted(const Quad_soup& soup) {
+  constexpr Vertex_id unused = static_cast<Vertex_id>(-1);
+  std::vector<Vertex_id> id(soup.vertex_count, unused);
+  Quad_soup out;
+  out.name = soup.name;
+  out.source = soup.source;
+  out.quad_line = soup.quad_line;
+  out.quads.reserve(soup.quads.size());
+  for (Quad q : soup.quads) {
+    for (Vertex_id& v : q) {
+      if (id[v] == unused) {
+        id[v] = static_cast<Vertex_id>(out.vertex_count++);
+        out.vertex_labels.push_back(soup.label(v));
+        if (soup.has_points()) out.points.push_back(soup.points[v]);
+      }
+      v = id[v];
+    }
+    out.quads.push_back(q);
+  }
+  return out;
+}
+
 namespace {
 
 [[noreturn]] void fail(const Quad_soup& soup, Surface_rule rule, std::size_t quad, std::string detail) {

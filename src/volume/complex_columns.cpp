@@ -173,7 +173,8 @@ namespace {
 class Ladder_search {
  public:
   Ladder_search(const Hex_complex& complex, const Ladder_ends& ends, const Ladder_options& options)
-      : g_(complex.map()), edges_(complex.edges()), ends_(ends), options_(options) {
+      : g_(complex.map()), edges_(complex.edges()), faces_(complex.faces()), used_(faces_.size(), false), ends_(ends),
+        options_(options) {
   }
 
   std::vector<Ladder> run() {
@@ -219,6 +220,9 @@ class Ladder_search {
       for (const Dart f1 : fan1) {
         const Dart w = g_.alpha(f1, 1);
         if (edges_.of_dart[w] != edge || same_face(x, w) || same_face(g_.alpha(x, 3), w)) continue;
+        // Each fin face is split once: a ladder through a face twice has no column.
+        const std::uint32_t fx = faces_.of_dart[x], fw = faces_.of_dart[w];
+        if (used_[fx] || used_[fw]) continue;
         const Dart v0 = g_.alpha(x, 0, 1), v1 = g_.alpha(w, 0, 1);  // the next rungs
         if (last) {
           const std::array<std::uint32_t, 2> r{edges_.of_dart[v0], edges_.of_dart[v1]};
@@ -226,8 +230,10 @@ class Ladder_search {
         }
         ladder_.fin0.push_back(x);
         ladder_.fin1.push_back(w);
+        used_[fx] = used_[fw] = true;
         if (last) out_.push_back(ladder_);
         else extend(v0, v1, length);
+        used_[fx] = used_[fw] = false;
         ladder_.fin0.pop_back();
         ladder_.fin1.pop_back();
         if (out_.size() >= options_.max_ladders) return;
@@ -236,7 +242,8 @@ class Ladder_search {
   }
 
   const Gmap<3>& g_;
-  Hex_complex::Cells edges_;
+  Hex_complex::Cells edges_, faces_;
+  std::vector<bool> used_;  // per face: on the ladder so far
   const Ladder_ends& ends_;
   const Ladder_options& options_;
   Ladder ladder_;

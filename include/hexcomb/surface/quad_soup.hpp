@@ -31,4 +31,9 @@ struct Quad_soup {
   std::string where(std::size_t q) const;
 };
 
+// The soup with only the vertices its quads use, renumbered 0, 1, ... in
+// order of first use (a hex mesh's boundary leaves the interior ids unused);
+// points follow their vertices and vertex_labels keeps the label each had.
+Quad_soup compacted(const Quad_soup& soup);
+
 }  // namespace hexcomb
