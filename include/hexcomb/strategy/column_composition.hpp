@@ -36,6 +36,10 @@ struct Composition_options {
   std::size_t max_ladders = 64;        // per smoothing, cylinder count and side
   std::size_t cylinders = 2;           // tried with 1 up to this many cylinders
   Search_options inner;                // the mesh of the smoothed surface
+  // Then the smoothings that gave the smallest meshes (at most `polished`)
+  // again, the search improving its first mesh for this long (0: not again).
+  double polish_seconds = 0.5;
+  std::size_t polished = 1;
   Repair_options recovery;             // after the column
   Composition_options() {
     inner.time_limit_seconds = 2.0;
@@ -78,7 +82,7 @@ struct Composition_result {
 // The smallest certified mesh over the pairs of base points of every chord
 // (its triple-circuits first, then any two of its self-intersecting points),
 // both diagonals at each, one and two cylinders, and the ladders found,
-// within the limits.
+// within the limits; then the smoothings that gave one polished.
 Composition_result compose_by_base_points(const Quad_surface& surface, const Composition_options& options = {});
 
 }  // namespace hexcomb
