@@ -365,3 +365,30 @@ TEST_CASE("improving the first mesh: a smaller certified mesh, never a larger on
   CHECK(better.limit_reason.empty());
   CHECK(certifies(s, better.hexes, better.vertex_count));
 }
+
+TEST_CASE("a constrained search goes on past the meshes it does not accept") {
+  // The pyramid's first mesh is rejected: the search returns another mesh of
+  // it, certified, that passed the constraint; rejecting every mesh leaves
+  // the search without one.
+  const Quad_surface pyramid = load("named/schneiders_pyramid.txt");
+  Search_options o;
+  o.time_limit_seconds = 20;
+  const Search_result first = search_hexes(pyramid, o);
+  REQUIRE(first.status == Search_result::Status::solved);
+  std::size_t asked = 0;
+  o.accept = [&](const std::vector<Hex>& hexes, std::size_t) {
+    ++asked;
+    return hexes != first.hexes;
+  };
+  const Search_result other = search_hexes(pyramid, o);
+  REQUIRE(other.status == Search_result::Status::solved);
+  CHECK(other.hexes != first.hexes);
+  CHECK(asked >= 2);
+  CHECK(certifies(pyramid, other.hexes, other.vertex_count));
+  o.time_limit_seconds = 1;
+  asked = 0;
+  o.accept = [&](const std::vector<Hex>&, std::size_t) { return ++asked == 0; };
+  const Search_result none = search_hexes(pyramid, o);
+  CHECK(none.status != Search_result::Status::solved);
+  CHECK(asked > 1);
+}

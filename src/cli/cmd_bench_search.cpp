@@ -31,6 +31,7 @@ struct Bench_search_options {
   Search_options search;
   std::string strategy = "search";
   bool arrangement = false;  // the arrangement strategy instead of the search
+  double column_search_seconds = 0;  // arrangement: composition's constrained search
   std::size_t first = 0;  // 0 = every surface of each file
   bool details = false;
 };
@@ -49,10 +50,12 @@ struct Run {
 };
 
 // The arrangement strategy as a search-like result: its reason as the limit.
-Search_result arranged(const Quad_surface& s, const Search_options& o, bool& composed) {
+Search_result arranged(const Quad_surface& s, const Bench_search_options& o, bool& composed) {
   const auto t0 = std::chrono::steady_clock::now();
   Arrangement_options ao;
-  ao.time_limit_seconds = o.time_limit_seconds;
+  ao.time_limit_seconds = o.search.time_limit_seconds;
+  ao.composition.time_limit_seconds = o.search.time_limit_seconds;
+  ao.composition.column_search_seconds = o.column_search_seconds;
   Arrangement_result a = arrange_surfaces(s, ao);
   Search_result r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -87,7 +90,7 @@ int run(const Bench_search_options& o) {
       if (o.first && taken >= o.first) break;
       ++taken;
       Run run;
-      const Search_result r = o.arrangement ? arranged(s, o.search, run.composed) : search_hexes(s, o.search);
+      const Search_result r = o.arrangement ? arranged(s, o, run.composed) : search_hexes(s, o.search);
       run.name = soups[k].name.empty() ? fmt::format("{}#{}", path, k) : soups[k].name;
       run.quads = s.quad_count();
       run.solved = r.status == Search_result::Status::solved;
@@ -156,6 +159,7 @@ int run(const Bench_search_options& o) {
                                    {"load_seconds", db_seconds}}},
                      {"sizes", sizes},
                      {"peak_memory_bytes", peak_memory_bytes()}};
+  if (o.arrangement) out["column_search_seconds"] = o.column_search_seconds;
   if (o.details) {
     nlohmann::json d = nlohmann::json::array();
     for (const Run& r : runs) {
@@ -190,6 +194,10 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   sub->add_flag("--fewest-hexes", o->search.fewest_hexes, "Iterative deepening on the total hex count (smallest meshes)");
   sub->add_option("--first", o->first, "Only the first K hexable surfaces of each file (0 = all)")->capture_default_str()->check(non_negative());
   sub->add_flag("--details", o->details, "List every surface's result");
+  sub->add_option("--column-search", o->column_search_seconds,
+                  "Arrangement: seconds per smoothed sphere of composition's search through its meshes for one a "
+                  "column opens in (0 = first meshes only)")
+      ->capture_default_str()->check(non_negative());
   sub->add_option("--strategy", o->strategy, "search, or arrangement (collapse orders, then composition by base points)")
       ->capture_default_str()
       ->check(CLI::IsMember({"search", "arrangement"}));

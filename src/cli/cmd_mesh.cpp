@@ -118,6 +118,14 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   sub->add_flag("--no-composition", [o](std::int64_t) { o->options.arrangement.compose = false; },
                 "Arrangement: do not fall back on composition by a pair of base points (a column opened in a "
                 "mesh of the surface smoothed there)");
+  sub->add_option("--arrangement-time-limit", o->options.arrangement.time_limit_seconds,
+                  "Arrangement: seconds for collapse orders and composition together")
+      ->capture_default_str()->check(non_negative())
+      ->each([o](const std::string&) { o->options.arrangement.composition.time_limit_seconds = o->options.arrangement.time_limit_seconds; });
+  sub->add_option("--column-search", o->options.arrangement.composition.column_search_seconds,
+                  "Arrangement: when no column opens in the first mesh of any smoothed sphere, search each through its "
+                  "meshes this many seconds until one opens (0 = not)")
+      ->capture_default_str()->check(non_negative());
   sub->add_option("--node-limit", o->options.search.node_limit, "Search nodes at most (0 = no limit)")->capture_default_str()->check(non_negative());
   sub->add_option("--memory-limit", o->options.search.memory_limit_mb, "Search memory in MiB")->capture_default_str()->check(non_negative());
   sub->add_flag("--no-geometry", [o](std::int64_t) { o->options.place_vertices = false; },

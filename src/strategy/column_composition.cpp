@@ -189,7 +189,7 @@ class Composer {
   }
 
   Composition_result run() {
-    const bool finished = try_pairs() && polish();
+    const bool finished = try_pairs() && polish() && constrained();
     if (out_.ok()) describe_sheet(*out_.mesh, surface_, *out_.step);
     else if (!finished) out_.reason = fmt::format("time limit of {} s reached", options_.time_limit_seconds);
     else
@@ -201,7 +201,20 @@ class Composer {
   }
 
  private:
+  // A smoothing: chord, pair of its self-crossings, diagonal at each.
+  struct Attempt {
+    std::size_t chord;
+    Base_pair pair;
+    int pc, qc;
+    std::size_t hexes = 0;  // the smallest certified mesh its column gave
+  };
+  // How the smoothed sphere is searched: its first mesh; its first mesh
+  // improved for polish_seconds; or through its meshes until a column opens
+  // in one, for column_search_seconds.
+  enum class Inner { first, polish, constrained };
+
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  bool out_of_time() const { return elapsed() > options_.time_limit_seconds; }
 
   // Every pair of every chord, both diagonals at each; false when the time
   // ran out first.
@@ -212,8 +225,8 @@ class Composer {
       for (const Base_pair& t : pairs)
         for (int pc = 0; pc < 2; ++pc)
           for (int qc = 0; qc < 2; ++qc) {
-            if (elapsed() > options_.time_limit_seconds) return false;
-            smoothing(c, t, pc, qc);
+            if (out_of_time()) return false;
+            smoothing(Attempt{c, t, pc, qc}, Inner::first);
           }
     }
     return true;
@@ -225,39 +238,61 @@ class Composer {
   // the time ran out first.
   bool polish() {
     if (options_.polish_seconds <= 0) return true;
-    std::vector<Attempt> meshed = std::move(meshed_);
-    std::stable_sort(meshed.begin(), meshed.end(), [](const Attempt& a, const Attempt& b) { return a.hexes < b.hexes; });
-    if (meshed.size() > options_.polished) meshed.resize(options_.polished);
-    for (const Attempt& a : meshed) {
-      if (elapsed() > options_.time_limit_seconds) return false;
-      smoothing(a.chord, a.pair, a.pc, a.qc, options_.polish_seconds);
+    std::stable_sort(meshed_.begin(), meshed_.end(), [](const Attempt& a, const Attempt& b) { return a.hexes < b.hexes; });
+    if (meshed_.size() > options_.polished) meshed_.resize(options_.polished);
+    for (const Attempt& a : meshed_) {
+      if (out_of_time()) return false;
+      smoothing(a, Inner::polish);
     }
     return true;
   }
 
-  // P and Q smoothed along diagonals pc and qc, the smaller sphere meshed by
-  // the search (improving its first mesh for `improve` seconds), and a
-  // column opened in that mesh.
-  void smoothing(std::size_t c, const Base_pair& t, int pc, int qc, double improve = 0) {
-    const Diagonal diagonals[2] = {{t.p, pc}, {t.q, qc}};
+  // When no column opened: the smoothings whose first mesh had no room for
+  // one, searched through their other meshes.
+  bool constrained() {
+    if (out_.ok() || options_.column_search_seconds <= 0) return true;
+    for (const Attempt& a : roomless_) {
+      if (out_of_time()) return false;
+      smoothing(a, Inner::constrained);
+    }
+    return true;
+  }
+
+  // P and Q smoothed along the attempt's diagonals, the smaller sphere
+  // meshed by the search, and a column opened in that mesh.
+  void smoothing(Attempt a, Inner how) {
+    const Diagonal diagonals[2] = {{a.pair.p, a.pc}, {a.pair.q, a.qc}};
     const std::optional<Smoothing> sm = smooth(surface_, diagonals);
     if (!sm) return;
-    if (improve == 0) ++out_.smoothings;
+    if (how == Inner::first) ++out_.smoothings;
     Search_options inner = options_.inner;
-    inner.improve_seconds = std::max(inner.improve_seconds, improve);
-    inner.time_limit_seconds = std::min(inner.time_limit_seconds, options_.time_limit_seconds - elapsed());
-    const Search_result r = search_hexes(sm->surface, inner);
-    if (r.status != Search_result::Status::solved) return;
+    double limit = inner.time_limit_seconds;
+    if (how == Inner::polish) inner.improve_seconds = std::max(inner.improve_seconds, options_.polish_seconds);
     const std::size_t before = certified_;
     best_here_ = static_cast<std::size_t>(-1);
-    open_column(c, t, pc, qc, *sm, Hex_mesh::from_hexes(r.hexes, r.vertex_count));
-    if (improve == 0 && certified_ > before) meshed_.push_back({c, t, pc, qc, best_here_});
+    if (how == Inner::constrained) {
+      limit = options_.column_search_seconds;
+      inner.accept = [&](const std::vector<Hex>& hexes, std::size_t vertex_count) {
+        const std::size_t was = certified_;
+        open_column(a, *sm, Hex_mesh::from_hexes(hexes, vertex_count));
+        return certified_ > was;
+      };
+    }
+    inner.time_limit_seconds = std::min(limit, options_.time_limit_seconds - elapsed());
+    const Search_result r = search_hexes(sm->surface, inner);
+    if (r.status != Search_result::Status::solved || how == Inner::constrained) return;
+    open_column(a, *sm, Hex_mesh::from_hexes(r.hexes, r.vertex_count));
+    if (how != Inner::first) return;
+    a.hexes = best_here_;
+    (certified_ > before ? meshed_ : roomless_).push_back(a);
   }
 
   // A column from P to Q opened in one, then two closed cylinders around
   // `bare`, along every ladder found; the smallest certified mesh of the
   // surface so far is kept.
-  void open_column(std::size_t c, const Base_pair& t, int pc, int qc, const Smoothing& sm, const Hex_mesh& bare) {
+  void open_column(const Attempt& at, const Smoothing& sm, const Hex_mesh& bare) {
+    const Base_pair& t = at.pair;
+    const int pc = at.pc, qc = at.qc;
     const Quad& p = surface_.quads()[t.p];
     const Quad& q = surface_.quads()[t.q];
     const Vertex_id glued_p = sm.id[p[static_cast<std::size_t>(pc)]];
@@ -274,13 +309,13 @@ class Composer {
       const auto anchor = anchor_of(wrapped, surface_, sm, glued_p, glued_q);
       if (!anchor) break;
       Composition_step step;
-      step.chord = c;
+      step.chord = at.chord;
       step.p = t.p;
       step.q = t.q;
       step.type = t.type;
       step.triple_circuit = t.triple_circuit;
-      step.chord_length = analysis_.chords.length(c);
-      step.chord_self_intersections = analysis_.chords.self_intersections(c).size();
+      step.chord_length = analysis_.chords.length(at.chord);
+      step.chord_self_intersections = analysis_.chords.self_intersections(at.chord).size();
       step.inner_quads = sm.surface.quad_count();
       step.inner_hexes = bare.hex_count();
       step.cylinders = layers;
@@ -300,7 +335,7 @@ class Composer {
     lo.max_length = options_.max_ladder_length;
     lo.max_ladders = options_.max_ladders;
     for (const Ladder& ladder : ladders(complex, ends, lo)) {
-      if (elapsed() > options_.time_limit_seconds) break;
+      if (out_of_time()) break;
       ++out_.ladders;
       const auto opened = insert_column(complex, ladder);
       if (!opened || opened->manifold_problem()) continue;
@@ -329,15 +364,9 @@ class Composer {
   Composition_result out_;
   std::size_t pairs_ = 0;      // pairs of self-crossings tried
   std::size_t certified_ = 0;  // columns that gave a certified mesh
-  // A smoothing: chord, pair of its self-crossings, diagonal at each.
-  struct Attempt {
-    std::size_t chord;
-    Base_pair pair;
-    int pc, qc;
-    std::size_t hexes;  // the smallest certified mesh its column gave
-  };
   std::size_t best_here_ = 0;  // of the smoothing being tried
-  std::vector<Attempt> meshed_;  // smoothings whose column gave a certified mesh
+  std::vector<Attempt> meshed_;    // smoothings whose column gave a certified mesh
+  std::vector<Attempt> roomless_;  // smoothings whose first mesh had no room for a column
 };
 
 }  // namespace

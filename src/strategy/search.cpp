@@ -105,7 +105,9 @@ class Searcher {
         if (!fits) continue;
         std::vector<Hex> hexes = cavity_.hexes();
         hexes.insert(hexes.end(), placed.begin(), placed.end());
-        return found(std::move(hexes), cavity_.vertex_count() + (m.vertex_count - m.boundary_vertices));
+        // A mesh not kept (not smaller, or not accepted): other placements
+        // and meshes of the database may be.
+        if (found(std::move(hexes), cavity_.vertex_count() + (m.vertex_count - m.boundary_vertices))) return true;
       }
     }
     return false;
@@ -182,8 +184,12 @@ class Searcher {
   // Records a mesh; true ends the search, false (when improving) goes on
   // looking for a smaller one until the improvement time is up.
   bool found(std::vector<Hex> hexes, std::size_t vertex_count) {
+    // Counted even when not kept, so that the subtree is not remembered as
+    // failed: acceptance depends on the hexes placed on the way there, not
+    // only on the cavity.
     ++solutions_found_;
     if (!solution_.empty() && hexes.size() >= solution_.size()) return false;
+    if (options_.accept && !options_.accept(hexes, vertex_count)) return false;
     const bool first = solution_.empty();
     solution_ = std::move(hexes);
     solution_vertices_ = vertex_count;

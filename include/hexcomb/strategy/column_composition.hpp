@@ -40,6 +40,11 @@ struct Composition_options {
   // again, the search improving its first mesh for this long (0: not again).
   double polish_seconds = 0.5;
   std::size_t polished = 1;
+  // When no column opened at all: the search of each smoothed sphere run
+  // again for this long, going through its meshes until a column opens in
+  // one (most have no room: the ladder needs a wall at each glued corner).
+  // 0: not run.  It reaches a few more surfaces, at a cost of seconds each.
+  double column_search_seconds = 0;
   Repair_options recovery;             // after the column
   Composition_options() {
     inner.time_limit_seconds = 2.0;

@@ -10,6 +10,7 @@
 #include "hexcomb/volume/hex_mesh.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ struct Search_options {
   // ones.  They may have fewer hexes but place worse: the pyramid's has 8
   // boundary edges in a single hex on its flat faces.
   bool known_meshes = true;
+  // A constraint beyond the boundary: a mesh found is kept only when
+  // accept(hexes, vertex_count) says so, and the search goes on to the next
+  // one otherwise (column_composition.hpp asks for room for a column).
+  // Empty: every mesh is kept.
+  std::function<bool(const std::vector<Hex>&, std::size_t)> accept;
 };
 
 struct Search_result {
