@@ -121,7 +121,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   sub->add_option("--arrangement-time-limit", o->options.arrangement.time_limit_seconds,
                   "Arrangement: seconds for collapse orders and composition together")
       ->capture_default_str()->check(non_negative())
-      ->each([o](const std::string&) { o->options.arrangement.composition.time_limit_seconds = o->options.arrangement.time_limit_seconds; });
+      ->each([o](const std::string& seconds) { o->options.arrangement.composition.time_limit_seconds = std::stod(seconds); });
   sub->add_option("--column-search", o->options.arrangement.composition.column_search_seconds,
                   "Arrangement: when no column opens in the first mesh of any smoothed sphere, search each through its "
                   "meshes this many seconds until one opens (0 = not)")

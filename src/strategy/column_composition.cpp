@@ -248,10 +248,11 @@ class Composer {
   }
 
   // When no column opened: the smoothings whose first mesh had no room for
-  // one, searched through their other meshes.
+  // one, searched through their other meshes, until one gives a mesh.
   bool constrained() {
     if (out_.ok() || options_.column_search_seconds <= 0) return true;
     for (const Attempt& a : roomless_) {
+      if (out_.ok()) break;
       if (out_of_time()) return false;
       smoothing(a, Inner::constrained);
     }
