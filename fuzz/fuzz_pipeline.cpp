@@ -41,6 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // to 20 s there.
   options.search.time_limit_seconds = 2;
   options.arrangement.time_limit_seconds = 1.5;
+  // Sometimes composition's constrained search too (Search_options::accept).
+  if (in.ConsumeIntegralInRange<int>(0, 3) == 0) options.arrangement.composition.column_search_seconds = 0.3;
   try {
     const Mesh_result r = mesh_surface(surface, options);
     fuzz::require(problems.empty(), "a mesh was returned for a surface that bounds none");
