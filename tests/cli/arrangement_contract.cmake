@@ -19,6 +19,13 @@ expect(5 "no chord of a 8-quad surface collapses" mesh ${N}/schneiders_pyramid.t
 if(EXISTS ${WORK}/pyramid_no.vtk)
   message(FATAL_ERROR "a failed arrangement wrote its output")
 endif()
+# --arrangement-time-limit bounds composition too: with almost no time the
+# pyramid is not composed, and the reason says why.
+expect(5 "time limit" mesh ${N}/schneiders_pyramid.txt --strategy arrangement --arrangement-time-limit 0.001 -o ${WORK}/pyramid_t.vtk)
+if(EXISTS ${WORK}/pyramid_t.vtk)
+  message(FATAL_ERROR "a timed-out arrangement wrote its output")
+endif()
+expect(2 "" mesh ${N}/schneiders_pyramid.txt --strategy arrangement --column-search -1 -o ${WORK}/pyramid_u.vtk)
 # hexcomb bench search --strategy arrangement: the same figures for the
 # arrangement strategy, with how many meshes came from composition.
 expect(0 "\"by_composition\": 1" bench search --strategy arrangement ${N}/schneiders_pyramid.txt)
