@@ -299,6 +299,14 @@ TEST_CASE("Schneiders' pyramid composed by a pair of base points of identical ty
   CHECK(r.step->inner_quads == 14);
   CHECK(r.mesh->hex_count() ==
         r.step->inner_hexes + r.step->cylinder_hexes + r.step->column_hexes + r.step->recovery_hexes);
+  // The polish is a node budget, so the count is the same on every machine:
+  // the smoothed sphere's 48-hex first mesh improves to 42, inside two
+  // cylinders of 14 quads each, with a 6-hex column and no recovery (the
+  // paper: 146 after its recovery).
+  CHECK(r.step->inner_hexes == 42);
+  CHECK(r.step->cylinders == 2);
+  CHECK(r.step->recovery_hexes == 0);
+  CHECK(r.mesh->hex_count() == 76);
   MESSAGE(r.mesh->hex_count(), " hexes: ", r.step->inner_hexes, " + cylinder ", r.step->cylinder_hexes, " + column ",
           r.step->column_hexes, " + recovery ", r.step->recovery_hexes);
   // The paper's claim on the result: the 24-chord's sheet is orientable (the

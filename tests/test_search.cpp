@@ -364,6 +364,17 @@ TEST_CASE("improving the first mesh: a smaller certified mesh, never a larger on
   CHECK(better.hexes.size() == 57);
   CHECK(better.limit_reason.empty());
   CHECK(certifies(s, better.hexes, better.vertex_count));
+  // The same budget as nodes after the first mesh: no clock involved, the
+  // same mesh on every run, and never more nodes than asked.
+  o.improve_seconds = 0;
+  o.node_limit = 0;
+  o.improve_nodes = 40000 - first.nodes_explored;
+  const Search_result by_nodes = search_hexes(s, o);
+  REQUIRE(by_nodes.status == Search_result::Status::solved);
+  CHECK(by_nodes.hexes.size() == 57);
+  CHECK(by_nodes.nodes_explored <= 40000);
+  CHECK(search_hexes(s, o).hexes == by_nodes.hexes);
+  CHECK(certifies(s, by_nodes.hexes, by_nodes.vertex_count));
 }
 
 TEST_CASE("a constrained search goes on past the meshes it does not accept") {

@@ -191,6 +191,8 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   sub->add_option("--node-limit", o->search.node_limit, "Nodes per surface (0 = none)")->capture_default_str()->check(non_negative());
   sub->add_option("--improve", o->search.improve_seconds, "Seconds per surface spent improving the first mesh")
       ->capture_default_str()->check(non_negative());
+  sub->add_option("--improve-nodes", o->search.improve_nodes, "Nodes per surface spent improving the first mesh")
+      ->capture_default_str()->check(non_negative());
   sub->add_flag("--fewest-hexes", o->search.fewest_hexes, "Iterative deepening on the total hex count (smallest meshes)");
   sub->add_option("--first", o->first, "Only the first K hexable surfaces of each file (0 = all)")->capture_default_str()->check(non_negative());
   sub->add_flag("--details", o->details, "List every surface's result");

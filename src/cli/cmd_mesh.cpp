@@ -110,6 +110,10 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   sub->add_option("--improve", o->options.search.improve_seconds,
                   "After the search's first mesh, seconds spent looking for a smaller one")
       ->capture_default_str()->check(non_negative());
+  sub->add_option("--improve-nodes", o->options.search.improve_nodes,
+                  "After the search's first mesh, nodes spent looking for a smaller one (the same result on every "
+                  "machine; 0 = none)")
+      ->capture_default_str()->check(non_negative());
   sub->add_flag("--fewest-hexes", o->options.search.fewest_hexes,
                 "Search by iterative deepening on the total hex count (smallest meshes, much slower)");
   sub->add_flag("--no-known-meshes", [o](std::int64_t) { o->options.search.known_meshes = false; },

@@ -209,8 +209,8 @@ class Composer {
     std::size_t hexes = 0;  // the smallest certified mesh its column gave
   };
   // How the smoothed sphere is searched: its first mesh; its first mesh
-  // improved for polish_seconds; or through its meshes until a column opens
-  // in one, for column_search_seconds.
+  // improved for polish_nodes; or through its meshes until a column opens in
+  // one, for column_search_seconds.
   enum class Inner { first, polish, constrained };
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
@@ -237,7 +237,7 @@ class Composer {
   // the result's: the pyramid's 48 become 42, and 82 hexes 76); false when
   // the time ran out first.
   bool polish() {
-    if (options_.polish_seconds <= 0) return true;
+    if (options_.polish_nodes == 0) return true;
     std::stable_sort(meshed_.begin(), meshed_.end(), [](const Attempt& a, const Attempt& b) { return a.hexes < b.hexes; });
     if (meshed_.size() > options_.polished) meshed_.resize(options_.polished);
     for (const Attempt& a : meshed_) {
@@ -268,7 +268,7 @@ class Composer {
     if (how == Inner::first) ++out_.smoothings;
     Search_options inner = options_.inner;
     double limit = inner.time_limit_seconds;
-    if (how == Inner::polish) inner.improve_seconds = std::max(inner.improve_seconds, options_.polish_seconds);
+    if (how == Inner::polish) inner.improve_nodes = options_.polish_nodes;
     const std::size_t before = certified_;
     best_here_ = static_cast<std::size_t>(-1);
     if (how == Inner::constrained) {

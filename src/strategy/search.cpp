@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cstdio>
 #include <unordered_map>
 
@@ -75,6 +76,7 @@ class Searcher {
   void check_limits() {
     if (options_.node_limit && nodes_ >= options_.node_limit)
       throw Limit_reached{fmt::format("node limit {}", options_.node_limit)};
+    if (!solution_.empty() && nodes_ >= improve_node_limit_) throw Limit_reached{"improvement nodes"};
     if ((nodes_ & 255) != 0) return;
     const double t = elapsed();
     if (t > options_.time_limit_seconds) throw Limit_reached{fmt::format("time limit {} s", options_.time_limit_seconds)};
@@ -182,7 +184,7 @@ class Searcher {
   }
 
   // Records a mesh; true ends the search, false (when improving) goes on
-  // looking for a smaller one until the improvement time is up.
+  // looking for a smaller one until the improvement time or nodes are up.
   bool found(std::vector<Hex> hexes, std::size_t vertex_count) {
     // Counted even when not kept, so that the subtree is not remembered as
     // failed: acceptance depends on the hexes placed on the way there, not
@@ -193,8 +195,13 @@ class Searcher {
     const bool first = solution_.empty();
     solution_ = std::move(hexes);
     solution_vertices_ = vertex_count;
-    if (options_.fewest_hexes || options_.improve_seconds <= 0) return true;
-    if (first) improve_until_ = elapsed() + options_.improve_seconds;
+    if (options_.fewest_hexes || (options_.improve_seconds <= 0 && options_.improve_nodes == 0)) return true;
+    if (first) {
+      improve_until_ = options_.improve_seconds > 0 ? elapsed() + options_.improve_seconds
+                                                    : std::numeric_limits<double>::infinity();
+      improve_node_limit_ = options_.improve_nodes > 0 ? nodes_ + options_.improve_nodes
+                                                       : std::numeric_limits<std::uint64_t>::max();
+    }
     return false;
   }
 
@@ -224,6 +231,7 @@ class Searcher {
   std::size_t solution_vertices_ = 0;
   std::uint64_t solutions_found_ = 0;
   double improve_until_ = 0;
+  std::uint64_t improve_node_limit_ = 0;
 };
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,8 +38,10 @@ struct Composition_options {
   std::size_t cylinders = 2;           // tried with 1 up to this many cylinders
   Search_options inner;                // the mesh of the smoothed surface
   // Then the smoothings that gave the smallest meshes (at most `polished`)
-  // again, the search improving its first mesh for this long (0: not again).
-  double polish_seconds = 0.5;
+  // again, the search improving its first mesh for this many more nodes
+  // (a node budget, so that the result is the same on every machine; 0: not
+  // again).
+  std::uint64_t polish_nodes = 20000;
   std::size_t polished = 1;
   // When no column opened at all: the search of each smoothed sphere run
   // again for this long, going through its meshes until a column opens in

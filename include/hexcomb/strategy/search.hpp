@@ -34,6 +34,10 @@ struct Search_options {
   // seconds (within time_limit_seconds) for meshes with fewer hexes, and
   // return the smallest found.
   double improve_seconds = 0;
+  // When !fewest_hexes: after the first mesh, go on for at most this many
+  // more nodes (0 = no such bound).  Unlike seconds, it gives the same mesh
+  // on every machine; with both set, the first bound reached ends it.
+  std::uint64_t improve_nodes = 0;
   // The built-in database's known meshes (found by other means, such as the
   // paper's recipe's 38 hexes for Schneiders' pyramid) besides the grown
   // ones.  They may have fewer hexes but place worse: the pyramid's has 8
