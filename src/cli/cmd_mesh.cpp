@@ -35,6 +35,8 @@ int run(Mesh_cli_options o) {
   } catch (const std::invalid_argument& e) {
     throw Failure{exit_usage, e.what()};
   }
+  // --arrangement-time-limit bounds composition as well as collapse orders.
+  o.options.arrangement.composition.time_limit_seconds = o.options.arrangement.time_limit_seconds;
   const Quad_surface surface = load_surface(o.path, o.mesh);
   o.options.search.progress = isatty(STDERR_FILENO) != 0;
   o.options.progress = o.options.search.progress;
@@ -124,8 +126,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
                 "mesh of the surface smoothed there)");
   sub->add_option("--arrangement-time-limit", o->options.arrangement.time_limit_seconds,
                   "Arrangement: seconds for collapse orders and composition together")
-      ->capture_default_str()->check(non_negative())
-      ->each([o](const std::string& seconds) { o->options.arrangement.composition.time_limit_seconds = std::stod(seconds); });
+      ->capture_default_str()->check(non_negative());
   sub->add_option("--column-search", o->options.arrangement.composition.column_search_seconds,
                   "Arrangement: when no column opens in the first mesh of any smoothed sphere, search each through its "
                   "meshes this many seconds until one opens (0 = not)")

@@ -206,8 +206,10 @@ class Composer {
     std::size_t chord;
     Base_pair pair;
     int pc, qc;
-    std::size_t hexes = 0;  // the smallest certified mesh its column gave
+    std::size_t hexes = 0;        // the smallest certified mesh its column gave
+    std::vector<Hex> first_mesh;  // the smoothed sphere's first mesh, when it had no room
   };
+  static constexpr std::size_t none = static_cast<std::size_t>(-1);
   // How the smoothed sphere is searched: its first mesh; its first mesh
   // improved for polish_nodes; or through its meshes until a column opens in
   // one, for column_search_seconds.
@@ -269,35 +271,38 @@ class Composer {
     Search_options inner = options_.inner;
     double limit = inner.time_limit_seconds;
     if (how == Inner::polish) inner.improve_nodes = options_.polish_nodes;
-    const std::size_t before = certified_;
-    best_here_ = static_cast<std::size_t>(-1);
     if (how == Inner::constrained) {
       limit = options_.column_search_seconds;
+      // The first mesh was tried already.
       inner.accept = [&](const std::vector<Hex>& hexes, std::size_t vertex_count) {
-        const std::size_t was = certified_;
-        open_column(a, *sm, Hex_mesh::from_hexes(hexes, vertex_count));
-        return certified_ > was;
+        return hexes != a.first_mesh && open_column(a, *sm, Hex_mesh::from_hexes(hexes, vertex_count)) != none;
       };
     }
     inner.time_limit_seconds = std::min(limit, options_.time_limit_seconds - elapsed());
-    const Search_result r = search_hexes(sm->surface, inner);
+    Search_result r = search_hexes(sm->surface, inner);
     if (r.status != Search_result::Status::solved || how == Inner::constrained) return;
-    open_column(a, *sm, Hex_mesh::from_hexes(r.hexes, r.vertex_count));
+    a.hexes = open_column(a, *sm, Hex_mesh::from_hexes(r.hexes, r.vertex_count));
     if (how != Inner::first) return;
-    a.hexes = best_here_;
-    (certified_ > before ? meshed_ : roomless_).push_back(a);
+    if (a.hexes != none) {
+      meshed_.push_back(std::move(a));
+    } else {
+      a.first_mesh = std::move(r.hexes);
+      roomless_.push_back(std::move(a));
+    }
   }
 
   // A column from P to Q opened in one, then two closed cylinders around
   // `bare`, along every ladder found; the smallest certified mesh of the
-  // surface so far is kept.
-  void open_column(const Attempt& at, const Smoothing& sm, const Hex_mesh& bare) {
+  // surface so far is kept.  The hexes of the smallest certified mesh opened
+  // here, or none.
+  std::size_t open_column(const Attempt& at, const Smoothing& sm, const Hex_mesh& bare) {
     const Base_pair& t = at.pair;
     const int pc = at.pc, qc = at.qc;
     const Quad& p = surface_.quads()[t.p];
     const Quad& q = surface_.quads()[t.q];
     const Vertex_id glued_p = sm.id[p[static_cast<std::size_t>(pc)]];
     const Vertex_id glued_q = sm.id[q[static_cast<std::size_t>(qc)]];
+    std::size_t smallest = none;
     // Cylinders one inside the other: each gives the glued corners a layer
     // of room, and the ladders found differ.
     Hex_mesh wrapped = bare;
@@ -325,13 +330,16 @@ class Composer {
       for (int side = 0; side < 2; ++side) {
         const Vertex_id a = p[static_cast<std::size_t>(pc + 2 * side)];
         if (const auto ends = column_ends(wrapped, edges, surface_, sm, p, pc, a, q, qc))
-          open_along_ladders(complex, *ends, *anchor, step);
+          smallest = std::min(smallest, open_along_ladders(complex, *ends, *anchor, step));
       }
     }
+    return smallest;
   }
 
-  void open_along_ladders(const Hex_complex& complex, const Ladder_ends& ends, const Hex_complex::Anchor& anchor,
-                          Composition_step step) {
+  // The hexes of the smallest certified mesh opened along the ladders, or none.
+  std::size_t open_along_ladders(const Hex_complex& complex, const Ladder_ends& ends, const Hex_complex::Anchor& anchor,
+                                 Composition_step step) {
+    std::size_t smallest = none;
     Ladder_options lo;
     lo.max_length = options_.max_ladder_length;
     lo.max_ladders = options_.max_ladders;
@@ -348,13 +356,13 @@ class Composer {
       ro.time_limit_seconds = std::min(ro.time_limit_seconds, options_.time_limit_seconds - elapsed());
       std::optional<Hex_mesh> certified = certified_or_recovered(*mesh, target_, ro, step);
       if (!certified) continue;
-      ++certified_;
-      best_here_ = std::min(best_here_, certified->hex_count());
+      smallest = std::min(smallest, certified->hex_count());
       if (!out_.mesh || certified->hex_count() < out_.mesh->hex_count()) {
         out_.mesh = std::move(certified);
         out_.step = step;
       }
     }
+    return smallest;
   }
 
   const Quad_surface& surface_;
@@ -363,9 +371,7 @@ class Composer {
   Quad_soup target_;
   Clock::time_point start_ = Clock::now();
   Composition_result out_;
-  std::size_t pairs_ = 0;      // pairs of self-crossings tried
-  std::size_t certified_ = 0;  // columns that gave a certified mesh
-  std::size_t best_here_ = 0;  // of the smoothing being tried
+  std::size_t pairs_ = 0;  // pairs of self-crossings tried
   std::vector<Attempt> meshed_;    // smoothings whose column gave a certified mesh
   std::vector<Attempt> roomless_;  // smoothings whose first mesh had no room for a column
 };

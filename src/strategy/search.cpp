@@ -9,8 +9,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <unordered_map>
 
 namespace hexcomb {

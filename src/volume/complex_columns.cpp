@@ -219,10 +219,11 @@ class Ladder_search {
       const std::uint32_t edge = edges_.of_dart[x];
       for (const Dart f1 : fan1) {
         const Dart w = g_.alpha(f1, 1);
-        if (edges_.of_dart[w] != edge || same_face(x, w) || same_face(g_.alpha(x, 3), w)) continue;
-        // Each fin face is split once: a ladder through a face twice has no column.
+        if (edges_.of_dart[w] != edge) continue;
+        // Two fins, and each fin face split once: a ladder through a face
+        // twice has no column.
         const std::uint32_t fx = faces_.of_dart[x], fw = faces_.of_dart[w];
-        if (used_[fx] || used_[fw]) continue;
+        if (fx == fw || used_[fx] || used_[fw]) continue;
         const Dart v0 = g_.alpha(x, 0, 1), v1 = g_.alpha(w, 0, 1);  // the next rungs
         if (last) {
           const std::array<std::uint32_t, 2> r{edges_.of_dart[v0], edges_.of_dart[v1]};
