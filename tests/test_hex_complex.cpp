@@ -309,15 +309,15 @@ TEST_CASE("folded layers: Table 1's disk put back from its trace, and the grid's
   CHECK(refused.problem.find("cannot be paired") != std::string::npos);
 }
 
-TEST_CASE("the recipe's 38-hex mesh of Schneiders' pyramid: certified with the pyramid's vertex ids, and in the database") {
+TEST_CASE("the recipe's 38-hex mesh of Schneiders' pyramid: certified with the pyramid's vertex ids, not in the database") {
   const io::Hex_mesh_file file = io::read_hex_mesh(test::corpus("arrangement/schneiders_pyramid_recipe_38.vtk"));
   CHECK(file.mesh.hex_count() == 38);
   const Quad_soup pyramid = io::read_surface(test::corpus("arrangement/schneiders_pyramid.txt"));
   Quad_soup boundary = pyramid;
   boundary.vertex_count = file.mesh.vertex_count();
   CHECK(certify(file.mesh, &boundary).valid());
+  // The built-in database holds only what its generator grows, and that
+  // never reaches the pyramid's boundary: the search must build on it.
   const Quad_surface s = Quad_surface::from_soup(pyramid);
-  const auto* stored = Mesh_database::builtin().find(canonical_form(s.quads(), false).code);
-  REQUIRE(stored);
-  CHECK(stored->front().hexes.size() == 38);
+  CHECK(Mesh_database::builtin().find(canonical_form(s.quads(), false).code) == nullptr);
 }

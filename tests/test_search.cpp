@@ -2,6 +2,7 @@
 // the mesh_surface facade, on corpus inputs.
 #include "corpus_path.hpp"
 
+#include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/strategy/cavity.hpp"
 #include "hexcomb/strategy/cavity_canonical.hpp"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <sstream>
 
 using namespace hexcomb;
@@ -228,12 +230,11 @@ TEST_CASE("search without the database: every mesh grown by outward moves is fou
 TEST_CASE("the shipped database is the one the generator grows") {
   // Every mesh of up to 7 hexes (4,505 meshes of 4,192 boundaries) and the
   // band growth's meshes of boundaries up to 18 quads: 7,300 meshes of 6,952
-  // boundaries; plus the known meshes (mesh_database_known.inc), one: the
-  // pyramid's from the paper's recipe.
+  // boundaries, and nothing else.
   const Mesh_database& db = Mesh_database::builtin();
   CHECK(db.max_hexes() == 52);
-  CHECK(db.boundary_count() == 6952 + 1);
-  CHECK(db.mesh_count() == 7300 + 1);
+  CHECK(db.boundary_count() == 6952);
+  CHECK(db.mesh_count() == 7300);
   const Quad_surface spindle = load("named/tetragonal_trapezohedron.txt");
   const auto* spindle_meshes = db.find(canonical_form(spindle.quads(), false).code);
   REQUIRE(spindle_meshes != nullptr);
@@ -281,6 +282,9 @@ TEST_CASE("mesh_surface with the search: certified, input vertex ids kept") {
   CHECK(r.strategy == "search");
   CHECK(r.certificate.valid());
   CHECK(r.mesh.hex_count() == 4);
+  // Its boundary is a stored one (previous test): the result says so.
+  CHECK(r.stored_hexes == 4);
+  CHECK(source_of(r) == "grown database");
   CHECK(r.interior_vertices == r.mesh.vertex_count() - rd.vertex_count());
   Quad_soup b = soup_of(rd);
   CHECK(certify(r.mesh, &b).valid());
@@ -322,30 +326,43 @@ TEST_CASE("every odd and every not 3-connected quadrangulation of the corpus is 
 }
 
 
-TEST_CASE("search with the built-in database meshes the octagonal spindle and Schneiders' pyramid") {
-  // Deepening on the hexes placed before a database match (the default):
-  // the spindle's boundary is in the grown database; the pyramid's 38-hex
-  // mesh from the paper's recipe (corpus/arrangement, the known meshes) is
-  // matched at once.
+TEST_CASE("search with the built-in database meshes the octagonal spindle and Schneiders' pyramid, and says how") {
+  // Deepening on the hexes placed before a database match (the default).
+  // The spindle's boundary is itself in the grown database: no hex is
+  // searched.  The pyramid's search places 4 hexes and ends on a cavity the
+  // generator grew a 44-hex mesh for.
   Search_options o;
   o.time_limit_seconds = 30;
-  for (const auto& [file, most] : {std::pair{"named/tetragonal_trapezohedron.txt", 44u},
-                                   std::pair{"named/schneiders_pyramid.txt", 38u}}) {
-    CAPTURE(file);
-    const Quad_surface s = load(file);
-    const Search_result r = search_hexes(s, o);
-    REQUIRE(r.status == Search_result::Status::solved);
-    CHECK(r.hexes.size() <= most);
-    CHECK(r.hexes.size() >= 17);  // no mesh of the pyramid has fewer (Verhetsel et al. 2018); the spindle's is larger still
-    CHECK(certifies(s, r.hexes, r.vertex_count));
-  }
-  // Without the known meshes the search finds its own: 48 hexes.
-  o.known_meshes = false;
+  const Quad_surface spindle = load("named/tetragonal_trapezohedron.txt");
+  const Search_result s = search_hexes(spindle, o);
+  REQUIRE(s.status == Search_result::Status::solved);
+  CHECK(s.hexes.size() == 44);  // the record is 40 (Verhetsel et al. 2018)
+  CHECK(s.store == Mesh_store::grown_database);
+  CHECK(s.stored_hexes == 44);
+  CHECK(certifies(spindle, s.hexes, s.vertex_count));
+
   const Quad_surface pyramid = load("named/schneiders_pyramid.txt");
   const Search_result own = search_hexes(pyramid, o);
   REQUIRE(own.status == Search_result::Status::solved);
-  CHECK(own.hexes.size() == 48);
+  CHECK(own.hexes.size() == 48);  // no mesh of the pyramid has fewer than 17 (Verhetsel et al. 2018)
+  CHECK(own.store == Mesh_store::grown_database);
+  CHECK(own.stored_hexes == 44);
   CHECK(certifies(pyramid, own.hexes, own.vertex_count));
+
+  // Known meshes are the caller's: the paper's recipe's 38 hexes
+  // (corpus/arrangement) are found at the first node, and the result names
+  // them as its source.
+  const io::Hex_mesh_file recipe = io::read_hex_mesh(test::corpus("arrangement/schneiders_pyramid_recipe_38.vtk"));
+  auto known = std::make_shared<Mesh_database>();
+  known->insert(recipe.mesh.boundary().quads, recipe.mesh.hexes(), recipe.mesh.vertex_count());
+  o.known_meshes = known;
+  const Search_result stored = search_hexes(pyramid, o);
+  REQUIRE(stored.status == Search_result::Status::solved);
+  CHECK(stored.hexes.size() == 38);
+  CHECK(stored.store == Mesh_store::known_meshes);
+  CHECK(stored.stored_hexes == 38);
+  CHECK(stored.nodes_explored == 1);
+  CHECK(certifies(pyramid, stored.hexes, stored.vertex_count));
 }
 
 TEST_CASE("improving the first mesh: a smaller certified mesh, never a larger one") {

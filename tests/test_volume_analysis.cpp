@@ -5,6 +5,8 @@
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/strategy/cavity_canonical.hpp"
+#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/surface/chords.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/defects.hpp"
 #include "hexcomb/volume/hex_chords.hpp"
@@ -12,6 +14,7 @@
 #include "hexcomb/volume/sheets.hpp"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 using namespace hexcomb;
@@ -144,4 +147,49 @@ TEST_CASE("Table 1 of Suzuki, Takahashi and Shepherd: the 20-hex mesh whose conv
   std::size_t boundary_edges = 0;
   for (auto [k, n] : d.boundary_valence) boundary_edges += n;
   CHECK(boundary_edges == 32);
+}
+
+TEST_CASE("one chord numbering: a surface in any quad order and the boundary chords of its mesh") {
+  // Chords are numbered by their smallest edge in vertex ids (chords.hpp),
+  // so reordering the quads and their corners changes no chord's number,
+  // and the sheets of a mesh of the surface, which keeps its vertex ids,
+  // name the same chords.
+  const Quad_soup soup = io::read_surface(std::string(HEXCOMB_CORPUS_DIR) + "/named/cube_3x3x3.txt");
+  Quad_soup shuffled = soup;
+  std::reverse(shuffled.quads.begin(), shuffled.quads.end());
+  for (std::size_t q = 0; q < shuffled.quads.size(); ++q)
+    std::rotate(shuffled.quads[q].begin(), shuffled.quads[q].begin() + static_cast<long>(q % 4), shuffled.quads[q].end());
+  using Edge = std::pair<Vertex_id, Vertex_id>;
+  const auto chord_of_edge = [](const Quad_surface& s) {
+    const Chords chords(s);
+    std::map<Edge, std::size_t> out;
+    for (std::size_t q = 0; q < s.quad_count(); ++q)
+      for (int side = 0; side < 4; ++side) {
+        const Dart d = Quad_surface::dart(q, 2 * side);
+        const Vertex_id u = s.vertex(d), v = s.vertex(s.map().alpha(d, 0));
+        out[{std::min(u, v), std::max(u, v)}] = chords.chord_of(d);
+      }
+    return out;
+  };
+  const Quad_surface surface = Quad_surface::from_soup(soup);
+  const std::map<Edge, std::size_t> expected = chord_of_edge(surface);
+  CHECK(expected.size() == 108);  // the 54 quads' edges
+  CHECK(chord_of_edge(Quad_surface::from_soup(shuffled)) == expected);
+
+  Mesh_options options;
+  options.strategy = Strategy::arrangement;
+  options.place_vertices = false;
+  const Mesh_result r = mesh_surface(surface, options);
+  REQUIRE(r.mesh.hex_count() == 27);
+  const Sheet_analysis sa = sheets(r.mesh);
+  CHECK(sa.boundary_chord_count == 9);
+  std::size_t boundary_darts = 0, agreeing = 0;
+  for (Dart d = 0; d < r.mesh.map().number_of_darts(); ++d) {
+    if (!r.mesh.map().is_free(d, 3)) continue;
+    ++boundary_darts;
+    const Vertex_id u = r.mesh.vertex(d), v = r.mesh.vertex(r.mesh.map().alpha(d, 0));
+    agreeing += sa.boundary_chord_of_dart[d] == expected.at({std::min(u, v), std::max(u, v)});
+  }
+  CHECK(boundary_darts == 54 * 8);
+  CHECK(agreeing == boundary_darts);
 }

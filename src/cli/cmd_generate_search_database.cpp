@@ -5,10 +5,10 @@
 // of which the boundaries of at most K quads are kept; writes it as the C++
 // include the library embeds (src/strategy/mesh_database_data.inc).
 //
-// hexcomb generate known-meshes MESH... -o FILE: the same kind of include
-// (src/strategy/mesh_database_known.inc) from given hex mesh files, each
-// certified first: meshes found some other way (the paper's recipe) that the
-// search then finds by their boundary.
+// hexcomb generate known-meshes MESH... -o FILE: a database file of given hex
+// mesh files, each certified first: meshes found some other way (such as the
+// paper's recipe) that `hexcomb mesh --known-meshes FILE` lets the search end
+// on, naming them in its output.  The library itself holds none.
 #include "command.hpp"
 
 #include "hexcomb/io/atomic_file.hpp"
@@ -77,7 +77,6 @@ struct Known_cli_options {
 
 int run_known(const Known_cli_options& o) {
   Mesh_database db;
-  std::string names;
   for (const std::string& path : o.meshes) {
     const io::Hex_mesh_file file = io::read_hex_mesh(path);
     const Certificate c = certify(file.mesh);
@@ -87,10 +86,8 @@ int run_known(const Known_cli_options& o) {
     }
     const Quad_soup boundary = file.mesh.boundary();
     db.insert(boundary.quads, file.mesh.hexes(), file.mesh.vertex_count());
-    names += " " + path;
   }
-  write_include(o.output, db, "generate known-meshes" + names + " -o " + o.output,
-                fmt::format("{} meshes of {} boundaries.", db.mesh_count(), db.boundary_count()));
+  io::write_atomically(o.output, [&](std::ostream& out) { db.write(out); });
   fmt::print(stderr, "{}: {} meshes of {} boundaries\n", o.output, db.mesh_count(), db.boundary_count());
   return exit_ok;
 }
@@ -98,9 +95,9 @@ int run_known(const Known_cli_options& o) {
 const bool registered_known = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Known_cli_options>();
   auto* sub = generate_command(app)->add_subcommand(
-      "known-meshes", "Write certified hex meshes as a C++ include the search's database also holds");
+      "known-meshes", "Write certified hex meshes as a known-meshes file for `hexcomb mesh --known-meshes`");
   sub->add_option("meshes", o->meshes, "Hex mesh files (.vtk .msh .nas .mesh)")->required();
-  sub->add_option("-o,--output", o->output, "Output file (src/strategy/mesh_database_known.inc)")->required();
+  sub->add_option("-o,--output", o->output, "Output known-meshes file")->required();
   sub->callback([o, &action] { action = [o] { return run_known(*o); }; });
 });
 

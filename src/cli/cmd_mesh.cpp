@@ -7,6 +7,8 @@
 #include "surface_input.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
+#include "hexcomb/io/input_error.hpp"
+#include "hexcomb/strategy/mesh_database.hpp"
 #include "hexcomb/strategy/mesher.hpp"
 
 #include <fmt/format.h>
@@ -14,7 +16,9 @@
 
 #include <unistd.h>
 
+#include <fstream>
 #include <iostream>
+#include <memory>
 
 namespace hexcomb::cli {
 namespace {
@@ -24,8 +28,32 @@ struct Mesh_cli_options {
   std::string output;
   std::string strategy = "auto";
   std::size_t mesh = 0;
+  std::string known_meshes;
   Mesh_options options;
 };
+
+// A known-meshes file (`hexcomb generate known-meshes`), each mesh certified
+// as it is read: the file comes from outside the library.
+std::shared_ptr<const Mesh_database> read_known_meshes(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw io::Input_error(path, 0, "cannot open", "no such readable file");
+  try {
+    return std::make_shared<const Mesh_database>(Mesh_database::read(in, true));
+  } catch (const std::runtime_error& e) {
+    throw io::Input_error(path, 0, "not a known-meshes file", e.what());
+  }
+}
+
+// How the mesh was made, in words: a stored part is always named.
+std::string provenance_text(const Mesh_result& r, const std::string& known_meshes) {
+  if (r.store == Mesh_store::none) return "by " + r.strategy;
+  const std::string store = r.store == Mesh_store::grown_database
+                                ? std::string("the grown database")
+                                : fmt::format("the database's known meshes ({})", known_meshes);
+  if (r.stored_hexes == r.mesh.hex_count()) return fmt::format("from {}, no hex searched", store);
+  return fmt::format("by search ({} hexes placed by the search, {} from a stored mesh of {})",
+                     r.mesh.hex_count() - r.stored_hexes, r.stored_hexes, store);
+}
 
 int run(Mesh_cli_options o) {
   if (io::hex_format_of(o.output).empty())
@@ -37,6 +65,7 @@ int run(Mesh_cli_options o) {
   }
   // --arrangement-time-limit bounds composition as well as collapse orders.
   o.options.arrangement.composition.time_limit_seconds = o.options.arrangement.time_limit_seconds;
+  if (!o.known_meshes.empty()) o.options.search.known_meshes = read_known_meshes(o.known_meshes);
   const Quad_surface surface = load_surface(o.path, o.mesh);
   o.options.search.progress = isatty(STDERR_FILENO) != 0;
   o.options.progress = o.options.search.progress;
@@ -56,7 +85,9 @@ int run(Mesh_cli_options o) {
                      {"name", surface.name()},
                      {"quads", surface.quad_count()},
                      {"strategy", r.strategy},
+                     {"source", source_of(r)},
                      {"hexes", r.mesh.hex_count()},
+                     {"stored_hexes", r.stored_hexes},
                      {"vertices", r.mesh.vertex_count()},
                      {"interior_vertices", r.interior_vertices},
                      {"seconds", r.seconds},
@@ -95,8 +126,8 @@ int run(Mesh_cli_options o) {
     j["quality"] = quality_json(r.mesh, sheet_analysis);
     std::cout << j.dump(2) << '\n';
   } else {
-    fmt::print("{}: {} hexes ({} interior vertices) by {}, certified, in {:.2f} s; written to {}\n", surface.name(),
-               r.mesh.hex_count(), r.interior_vertices, r.strategy, r.seconds, o.output);
+    fmt::print("{}: {} hexes ({} interior vertices) {}, certified, in {:.2f} s; written to {}\n", surface.name(),
+               r.mesh.hex_count(), r.interior_vertices, provenance_text(r, o.known_meshes), r.seconds, o.output);
   }
   return exit_ok;
 }
@@ -118,9 +149,10 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
       ->capture_default_str()->check(non_negative());
   sub->add_flag("--fewest-hexes", o->options.search.fewest_hexes,
                 "Search by iterative deepening on the total hex count (smallest meshes, much slower)");
-  sub->add_flag("--no-known-meshes", [o](std::int64_t) { o->options.search.known_meshes = false; },
-                "Search only the grown database, not the meshes found otherwise (the pyramid's 38 hexes place with "
-                "inverted hexes; the search's 48 do not)");
+  sub->add_option("--known-meshes", o->known_meshes,
+                  "Search: also end on these meshes found some other way (a file of `hexcomb generate known-meshes`); "
+                  "a result that uses one says so")
+      ->check(CLI::ExistingFile);
   sub->add_flag("--no-composition", [o](std::int64_t) { o->options.arrangement.compose = false; },
                 "Arrangement: do not fall back on composition by a pair of base points (a column opened in a "
                 "mesh of the surface smoothed there)");

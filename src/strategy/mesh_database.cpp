@@ -1,6 +1,9 @@
 #include "hexcomb/strategy/mesh_database.hpp"
 
 #include "hexcomb/strategy/cavity.hpp"
+#include "hexcomb/volume/certificate.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -229,7 +232,7 @@ std::vector<Quad> one_hex_faces(const std::vector<Hex>& hexes) {
 
 }  // namespace
 
-Mesh_database Mesh_database::read(std::istream& in) {
+Mesh_database Mesh_database::read(std::istream& in, bool certify_each) {
   std::string magic;
   int version = 0;
   std::size_t count = 0;
@@ -241,10 +244,20 @@ Mesh_database Mesh_database::read(std::istream& in) {
     Database_mesh m;
     std::size_t hexes = 0;
     if (!(in >> m.boundary_vertices >> m.vertex_count >> hexes)) throw std::runtime_error("mesh database: truncated");
+    // Every hex has 8 vertex ids of its own mesh, so a count past 8 per
+    // vertex id's range is a corrupt file, not a reason to allocate.
+    if (hexes == 0 || hexes > 8 * std::size_t{m.vertex_count} || m.boundary_vertices > m.vertex_count)
+      throw std::runtime_error(fmt::format("mesh database: mesh {} has {} hexes on {} vertices", i + 1, hexes, m.vertex_count));
     m.hexes.resize(hexes);
     for (Hex& h : m.hexes)
       for (Vertex_id& v : h)
-        if (!(in >> v) || v >= m.vertex_count) throw std::runtime_error("mesh database: bad hex");
+        if (!(in >> v) || v >= m.vertex_count) throw std::runtime_error(fmt::format("mesh database: mesh {}: bad hex", i + 1));
+    if (certify_each) {
+      const Certificate c = certify(Hex_mesh::from_hexes(m.hexes, m.vertex_count));
+      if (!c.valid())
+        throw std::runtime_error(fmt::format("mesh database: mesh {} is not a valid mesh: {}", i + 1,
+                                             c.violations.empty() ? std::string() : c.violations.front().detail));
+    }
     const Canonical_form form = canonical_form(one_hex_faces(m.hexes), false);
     db.insert_canonical(form.code, std::move(m));
   }
@@ -257,36 +270,20 @@ namespace hexcomb {
 
 namespace {
 
-// Mesh_database::write() output, from `hexcomb generate search-database`
-// (grown) and `hexcomb generate known-meshes` (found otherwise: the paper's
-// recipe for Schneiders' pyramid).
+// Mesh_database::write() output of `hexcomb generate search-database`: the
+// only meshes the library holds, all grown from the cube by that generator.
 constexpr const char* database_text =
 #include "mesh_database_data.inc"
-    ;
-constexpr const char* known_text =
-#include "mesh_database_known.inc"
     ;
 
 }  // namespace
 
-const Mesh_database& Mesh_database::builtin(bool known_meshes) {
-  // Each built on first use only: the usual caller wants both parts, and
-  // then the grown part is read once, not read and copied.
-  auto grown = [] {
+const Mesh_database& Mesh_database::builtin() {
+  static const Mesh_database grown = [] {
     std::istringstream in(database_text);
     return read(in);
-  };
-  if (!known_meshes) {
-    static const Mesh_database only_grown = grown();
-    return only_grown;
-  }
-  static const Mesh_database all = [&] {
-    Mesh_database db = grown();
-    std::istringstream in(known_text);
-    db.merge(read(in));
-    return db;
   }();
-  return all;
+  return grown;
 }
 
 }  // namespace hexcomb

@@ -40,6 +40,8 @@ struct Hexes {
   std::size_t vertex_count = 0;
   std::uint64_t nodes_explored = 0;
   std::vector<Surface_insertion> insertions;
+  Mesh_store store = Mesh_store::none;
+  std::size_t stored_hexes = 0;
 };
 
 // Certifies hexes against the input surface; never lets an invalid mesh out.
@@ -61,8 +63,8 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
                                       surface.name(), strategy, cert.violation_count,
                                       cert.violations.empty() ? "" : to_string(cert.violations.front().rule), first));
   }
-  Mesh_result r{std::move(mesh), std::move(cert), strategy, h.vertex_count - surface.vertex_count(), h.nodes_explored, 0, {},
-                std::move(h.insertions)};
+  Mesh_result r{std::move(mesh), std::move(cert), strategy, h.vertex_count - surface.vertex_count(), h.nodes_explored,
+                h.store, h.stored_hexes, 0, {}, std::move(h.insertions)};
   if (options.place_vertices) {
     if (surface.has_points()) {
       // Interior vertices start at the centroid of the boundary; they stay
@@ -86,7 +88,8 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
 // The search, or Mesh_failure(5) with how far it got.
 Hexes run_search(const Quad_surface& surface, const Search_options& options) {
   Search_result s = search_hexes(surface, options);
-  if (s.status == Search_result::Status::solved) return {std::move(s.hexes), s.vertex_count, s.nodes_explored, {}};
+  if (s.status == Search_result::Status::solved)
+    return {std::move(s.hexes), s.vertex_count, s.nodes_explored, {}, s.store, s.stored_hexes};
   throw Mesh_failure(5, fmt::format("{}: search stopped by the {}: every budget up to {} {} exhausted, {} nodes in {:.1f} s",
                                     surface.name(), s.limit_reason, s.best_depth_reached,
                                     options.fewest_hexes ? "hexes" : "hexes placed before a database match",
@@ -121,6 +124,17 @@ Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options
 }
 
 }  // namespace
+
+std::string source_of(const Mesh_result& r) {
+  if (r.strategy != "search") return r.strategy;
+  const bool all_stored = r.stored_hexes == r.mesh.hex_count();
+  switch (r.store) {
+    case Mesh_store::none: return "search";
+    case Mesh_store::grown_database: return all_stored ? "grown database" : "search and grown database";
+    case Mesh_store::known_meshes: return all_stored ? "known mesh" : "search and known mesh";
+  }
+  return r.strategy;
+}
 
 Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& options) {
   const auto start = Clock::now();

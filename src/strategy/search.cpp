@@ -32,7 +32,7 @@ struct Limit_reached {
 class Searcher {
  public:
   Searcher(const Quad_surface& surface, const Search_options& options, const Mesh_database& db)
-      : options_(options), db_(db), cavity_(surface.quads(), surface.vertex_count()), start_(Clock::now()) {
+      : options_(options), db_(db), known_(options.known_meshes.get()), cavity_(surface.quads(), surface.vertex_count()), start_(Clock::now()) {
     const Canonical_form root = canonical_form(cavity_.alive_faces(), true);
     // The root surface's automorphisms, from labelling 0 to each other one.
     for (std::size_t l = 1; l < root.labellings.size(); ++l)
@@ -58,6 +58,8 @@ class Searcher {
       r.status = Search_result::Status::solved;
       r.hexes = std::move(solution_);
       r.vertex_count = solution_vertices_;
+      r.store = solution_store_;
+      r.stored_hexes = solution_stored_hexes_;
     }
     r.nodes_explored = nodes_;
     r.seconds = elapsed();
@@ -87,8 +89,13 @@ class Searcher {
     }
   }
 
-  bool try_database(std::size_t budget, const Canonical_form& form) {
-    const auto* meshes = db_.find(form.code);
+  bool try_stored(std::size_t budget, const Canonical_form& form) {
+    return try_stored(budget, form, db_, Mesh_store::grown_database) ||
+           (known_ && try_stored(budget, form, *known_, Mesh_store::known_meshes));
+  }
+
+  bool try_stored(std::size_t budget, const Canonical_form& form, const Mesh_database& db, Mesh_store store) {
+    const auto* meshes = db.find(form.code);
     if (!meshes) return false;
     for (const Database_mesh& m : *meshes) {
       if (options_.fewest_hexes && m.hexes.size() > budget) break;
@@ -109,7 +116,9 @@ class Searcher {
         hexes.insert(hexes.end(), placed.begin(), placed.end());
         // A mesh not kept (not smaller, or not accepted): other placements
         // and meshes of the database may be.
-        if (found(std::move(hexes), cavity_.vertex_count() + (m.vertex_count - m.boundary_vertices))) return true;
+        if (found(std::move(hexes), cavity_.vertex_count() + (m.vertex_count - m.boundary_vertices), store,
+                  m.hexes.size()))
+          return true;
       }
     }
     return false;
@@ -134,12 +143,12 @@ class Searcher {
     ++nodes_;
     check_limits();
     const std::size_t quads = cavity_.face_count();
-    if (quads == 0) return found(cavity_.hexes(), cavity_.vertex_count());
+    if (quads == 0) return found(cavity_.hexes(), cavity_.vertex_count(), Mesh_store::none, 0);
     if (options_.fewest_hexes && hex_lower_bound(quads) > budget) return false;
     // Improving: nothing below can beat the mesh in hand.
     if (!solution_.empty() && cavity_.hexes().size() + hex_lower_bound(quads) >= solution_.size()) return false;
     const Canonical_form form = canonical_form(cavity_.alive_faces(), true);
-    if (try_database(budget, form)) return true;
+    if (try_stored(budget, form)) return true;
     if (budget == 0) return false;
     const std::u16string key = cavity_state_key(cavity_, form);
     if (const auto it = table_.find(key); it != table_.end() && it->second >= budget) return false;
@@ -185,7 +194,7 @@ class Searcher {
 
   // Records a mesh; true ends the search, false (when improving) goes on
   // looking for a smaller one until the improvement time or nodes are up.
-  bool found(std::vector<Hex> hexes, std::size_t vertex_count) {
+  bool found(std::vector<Hex> hexes, std::size_t vertex_count, Mesh_store store, std::size_t stored_hexes) {
     // Counted even when not kept, so that the subtree is not remembered as
     // failed: acceptance depends on the hexes placed on the way there, not
     // only on the cavity.
@@ -195,6 +204,8 @@ class Searcher {
     const bool first = solution_.empty();
     solution_ = std::move(hexes);
     solution_vertices_ = vertex_count;
+    solution_store_ = store;
+    solution_stored_hexes_ = stored_hexes;
     if (options_.fewest_hexes || (options_.improve_seconds <= 0 && options_.improve_nodes == 0)) return true;
     if (first) {
       improve_until_ = options_.improve_seconds > 0 ? elapsed() + options_.improve_seconds
@@ -219,6 +230,7 @@ class Searcher {
 
   const Search_options& options_;
   const Mesh_database& db_;
+  const Mesh_database* known_;
   Cavity cavity_;
   Clock::time_point start_;
   std::vector<std::vector<Vertex_id>> automorphisms_;
@@ -229,6 +241,8 @@ class Searcher {
   double last_report_ = 0;
   std::vector<Hex> solution_;
   std::size_t solution_vertices_ = 0;
+  Mesh_store solution_store_ = Mesh_store::none;
+  std::size_t solution_stored_hexes_ = 0;
   std::uint64_t solutions_found_ = 0;
   double improve_until_ = 0;
   std::uint64_t improve_node_limit_ = 0;
@@ -236,8 +250,17 @@ class Searcher {
 
 }  // namespace
 
+const char* to_string(Mesh_store store) {
+  switch (store) {
+    case Mesh_store::none: return "none";
+    case Mesh_store::grown_database: return "grown database";
+    case Mesh_store::known_meshes: return "known meshes";
+  }
+  return "?";
+}
+
 Search_result search_hexes(const Quad_surface& surface, const Search_options& options) {
-  return search_hexes(surface, options, Mesh_database::builtin(options.known_meshes));
+  return search_hexes(surface, options, Mesh_database::builtin());
 }
 
 Search_result search_hexes(const Quad_surface& surface, const Search_options& options, const Mesh_database& database) {

@@ -15,29 +15,41 @@ Chords::Chords(const Quad_surface& surface) {
   const std::size_t quads = surface.quad_count();
   const Gmap<2>& map = surface.map();
   const std::vector<std::uint32_t> edge = surface.edge_labels();
+  // Every edge (u, v), u < v, runs from u to v along exactly one quad side
+  // (the surface is consistently oriented); a chord starts at its smallest
+  // such edge, entering that quad there.  Only vertex ids decide, not the
+  // order of the quads, so a surface and the boundary of a mesh of it
+  // (which keeps its vertex ids, in any quad order) number chords alike.
+  std::vector<std::tuple<Vertex_id, Vertex_id, Dart>> starts;
+  starts.reserve(2 * quads);
+  for (std::size_t q = 0; q < quads; ++q)
+    for (int side = 0; side < 4; ++side) {
+      const Dart d = Quad_surface::dart(q, 2 * side);
+      const Vertex_id u = surface.vertex(d), v = surface.vertex(map.alpha(d, 0));
+      if (u < v) starts.emplace_back(u, v, d);
+    }
+  std::sort(starts.begin(), starts.end());
   segment_.assign(2 * quads, Chord_step{unassigned, unassigned});
   darts_.reserve(2 * quads);
   entry_edge_.reserve(2 * quads);
   start_.push_back(0);
-  for (std::size_t q = 0; q < quads; ++q)
-    for (int pair = 0; pair < 2; ++pair) {
-      if (segment_[2 * q + static_cast<std::size_t>(pair)].chord != unassigned) continue;
-      const auto c = static_cast<std::uint32_t>(start_.size() - 1);
-      const Dart first = Quad_surface::dart(q, 2 * pair);
-      Dart d = first;
-      std::uint32_t k = 0;
-      do {
-        Chord_step& slot = segment_[segment(Quad_surface::quad_of(d), Quad_surface::side_of(d))];
-        // Only a surface that is not consistently oriented could lead a chord
-        // back into a segment from its other end; Quad_surface rules that out.
-        if (slot.chord != unassigned) throw std::logic_error("Chords: surface is not consistently oriented");
-        slot = Chord_step{c, k++};
-        darts_.push_back(d);
-        entry_edge_.push_back(edge[d]);
-        d = map.alpha(surface.across(d), 2);
-      } while (d != first);
-      start_.push_back(darts_.size());
-    }
+  for (const auto& [u, v, first] : starts) {
+    if (segment_[segment(Quad_surface::quad_of(first), Quad_surface::side_of(first))].chord != unassigned) continue;
+    const auto c = static_cast<std::uint32_t>(start_.size() - 1);
+    Dart d = first;
+    std::uint32_t k = 0;
+    do {
+      Chord_step& slot = segment_[segment(Quad_surface::quad_of(d), Quad_surface::side_of(d))];
+      // Only a surface that is not consistently oriented could lead a chord
+      // back into a segment from its other end; Quad_surface rules that out.
+      if (slot.chord != unassigned) throw std::logic_error("Chords: surface is not consistently oriented");
+      slot = Chord_step{c, k++};
+      darts_.push_back(d);
+      entry_edge_.push_back(edge[d]);
+      d = map.alpha(surface.across(d), 2);
+    } while (d != first);
+    start_.push_back(darts_.size());
+  }
 }
 
 int Chords::crossing_sign(std::size_t q, int side, int from_corner) const {

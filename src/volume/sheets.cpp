@@ -151,4 +151,33 @@ Sheet_analysis sheets(const Gmap<3>& g) {
   return out;
 }
 
+Sheet_analysis sheets(const Hex_mesh& mesh) {
+  Sheet_analysis out = sheets(mesh.map());
+  // Each boundary chord's smallest edge (u, v), u < v, among the edges of
+  // its darts; ranking the chords by it gives Chords' numbering.
+  constexpr std::uint32_t interior = std::numeric_limits<std::uint32_t>::max();
+  using Edge_key = std::pair<Vertex_id, Vertex_id>;
+  std::vector<Edge_key> smallest(out.boundary_chord_count,
+                                 {std::numeric_limits<Vertex_id>::max(), std::numeric_limits<Vertex_id>::max()});
+  const Gmap<3>& g = mesh.map();
+  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+    const std::uint32_t c = out.boundary_chord_of_dart[d];
+    if (c == interior) continue;
+    const Vertex_id u = mesh.vertex(d), v = mesh.vertex(g.alpha(d, 0));
+    smallest[c] = std::min(smallest[c], Edge_key{std::min(u, v), std::max(u, v)});
+  }
+  std::vector<std::uint32_t> order(out.boundary_chord_count);
+  for (std::uint32_t c = 0; c < order.size(); ++c) order[c] = c;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return smallest[a] < smallest[b]; });
+  std::vector<std::uint32_t> rank(order.size());
+  for (std::uint32_t r = 0; r < order.size(); ++r) rank[order[r]] = r;
+  for (std::uint32_t& c : out.boundary_chord_of_dart)
+    if (c != interior) c = rank[c];
+  for (Sheet& sheet : out.sheets) {
+    for (std::size_t& c : sheet.boundary_chords) c = rank[c];
+    std::sort(sheet.boundary_chords.begin(), sheet.boundary_chords.end());
+  }
+  return out;
+}
+
 }  // namespace hexcomb

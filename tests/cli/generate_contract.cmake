@@ -36,17 +36,16 @@ if(EXISTS ${WORK}/unknown.txt)
 endif()
 expect(2 "--quads" generate random --seed 1)
 
-# Known meshes for the search's database: certified files only.
-file(REMOVE ${WORK}/known.inc ${WORK}/known_bad.inc)
+# A known-meshes file for `mesh --known-meshes`: certified meshes only.
+file(REMOVE ${WORK}/known.db ${WORK}/known_bad.db)
 expect(0 "1 meshes of 1 boundaries" generate known-meshes ${CORPUS}/arrangement/schneiders_pyramid_recipe_38.vtk
-       -o ${WORK}/known.inc)
-file(READ ${WORK}/known.inc known)
-string(FIND "${known}" "hexcomb-mesh-database 1 38" at)
-if(at EQUAL -1)
-  message(FATAL_ERROR "generate known-meshes wrote no 38-hex database entry")
+       -o ${WORK}/known.db)
+file(STRINGS ${WORK}/known.db header LIMIT_COUNT 1)
+if(NOT header STREQUAL "hexcomb-mesh-database 1 38 4 1")
+  message(FATAL_ERROR "generate known-meshes wrote '${header}', not one 38-hex mesh")
 endif()
-expect(1 "not a valid mesh" generate known-meshes ${CORPUS}/arrangement/suzuki2005_table1_20hex.nas -o ${WORK}/known_bad.inc)
-if(EXISTS ${WORK}/known_bad.inc)
+expect(1 "not a valid mesh" generate known-meshes ${CORPUS}/arrangement/suzuki2005_table1_20hex.nas -o ${WORK}/known_bad.db)
+if(EXISTS ${WORK}/known_bad.db)
   message(FATAL_ERROR "a failed generate known-meshes left a file behind")
 endif()
 

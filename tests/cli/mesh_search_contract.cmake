@@ -43,7 +43,17 @@ endforeach()
 expect(0 "\"solved\": 2" bench search ${S}/small_meshes.txt --time-limit 5)
 expect(0 "\"benchmark\": \"search\"" bench search ${S}/small_meshes.txt --time-limit 5)
 expect(0 "17 meshes of 17 boundaries (largest 4 hexes)" generate search-database --max-hexes 4 -o ${WORK}/db.inc)
-# The pyramid: 38 hexes from the database's known meshes (the paper's
-# recipe), 48 by the search's own database without them.
-expect(0 "38 hexes" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid38.vtk --no-geometry)
-expect(0 "48 hexes" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry --no-known-meshes)
+# The pyramid: 48 hexes by the search, which places 4 and ends on a 44-hex
+# mesh the generator grew; given the paper's recipe's 38 hexes as a known
+# mesh, that mesh at the first node, named as such.
+expect(0 "48 hexes (47 interior vertices) by search (4 hexes placed by the search, 44 from a stored mesh of the grown database)"
+       mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry)
+expect(0 "\"source\": \"search and grown database\"" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry --json)
+expect(0 "\"stored_hexes\": 44" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry --json)
+expect(0 "1 meshes of 1 boundaries" generate known-meshes ${CORPUS}/arrangement/schneiders_pyramid_recipe_38.vtk -o ${WORK}/known.db)
+expect(0 "from the database's known meshes (${WORK}/known.db), no hex searched"
+       mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid38.vtk --no-geometry --known-meshes ${WORK}/known.db)
+expect(0 "\"source\": \"known mesh\"" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid38.vtk --no-geometry --json
+       --known-meshes ${WORK}/known.db)
+file(WRITE ${WORK}/not_known.db "hexcomb-mesh-database 1 1 1 1\n8 8 1 0 1 2 3 4 5 6 9\n")
+expect(3 "not a known-meshes file" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid_bad.vtk --known-meshes ${WORK}/not_known.db)

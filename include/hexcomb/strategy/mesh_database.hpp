@@ -63,11 +63,11 @@ class Mesh_database {
   void merge(const Mesh_database& other);
   // Forgets the boundaries with more than this many quads.
   void drop_boundaries_larger_than(std::size_t quads);
-  // The database built into the library: the grown meshes (`hexcomb
-  // generate search-database`, src/strategy/mesh_database_data.inc) and,
-  // unless asked not to, the known ones (`hexcomb generate known-meshes`,
-  // src/strategy/mesh_database_known.inc).
-  static const Mesh_database& builtin(bool known_meshes = true);
+  // The database built into the library: the meshes `hexcomb generate
+  // search-database` grows (src/strategy/mesh_database_data.inc), nothing
+  // else.  Meshes found some other way are the caller's to supply
+  // (Search_options::known_meshes).
+  static const Mesh_database& builtin();
 
   // Adds a mesh of the boundary (quads oriented outward of the mesh, on the
   // mesh's vertex ids); keeps the smallest meshes_per_boundary per boundary.
@@ -83,7 +83,9 @@ class Mesh_database {
   // Plain text: a header line, then one line per mesh:
   // "<boundary vertices> <vertex count> <hex count> <quad count> q... h...".
   void write(std::ostream& out) const;
-  static Mesh_database read(std::istream& in);
+  // Throws std::runtime_error on a malformed file; with certify_each, also
+  // on a mesh that fails the certificate (for files from outside the library).
+  static Mesh_database read(std::istream& in, bool certify_each = false);
 
  private:
   void insert_canonical(const std::u16string& code, Database_mesh mesh);

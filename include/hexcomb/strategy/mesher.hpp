@@ -59,6 +59,10 @@ struct Mesh_result {
   std::string strategy;  // the strategy that produced the mesh
   std::size_t interior_vertices = 0;
   std::uint64_t nodes_explored = 0;  // search only
+  // search only: the last stored_hexes hexes are a stored mesh from store,
+  // the others were placed by the search (search.hpp).
+  Mesh_store store = Mesh_store::none;
+  std::size_t stored_hexes = 0;
   double seconds = 0;
   std::optional<geometry::Placement_report> placement;  // when vertices were placed
   std::vector<Surface_insertion> insertions;  // arrangement only: the surfaces inserted, innermost first
@@ -76,6 +80,13 @@ class Mesh_failure : public std::runtime_error {
  private:
   int status_;
 };
+
+// How the mesh was made, for the output: "construct", "arrangement",
+// "search" (every hex placed by the search), "search and grown database"
+// (the search ended on a stored mesh the generator grew), "grown database"
+// (the whole boundary is such a mesh: no hex searched), and likewise
+// "search and known mesh" and "known mesh" for the meshes a caller supplied.
+std::string source_of(const Mesh_result& r);
 
 Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& options);
 

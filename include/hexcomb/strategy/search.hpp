@@ -11,10 +11,21 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace hexcomb {
+
+class Mesh_database;
+
+// Where the last hexes of a solved search come from.  The search glues hexes
+// onto the cavity until the cavity is empty (none) or is the boundary of a
+// stored mesh: one of the built-in database, which the committed generator
+// grows from the cube (`hexcomb generate search-database`), or one of the
+// known meshes a caller supplied (found some other way).
+enum class Mesh_store { none, grown_database, known_meshes };
+const char* to_string(Mesh_store store);
 
 struct Search_options {
   double time_limit_seconds = 10;
@@ -38,11 +49,12 @@ struct Search_options {
   // more nodes (0 = no such bound).  Unlike seconds, it gives the same mesh
   // on every machine; with both set, the first bound reached ends it.
   std::uint64_t improve_nodes = 0;
-  // The built-in database's known meshes (found by other means, such as the
-  // paper's recipe's 38 hexes for Schneiders' pyramid) besides the grown
-  // ones.  They may have fewer hexes but place worse: the pyramid's has 8
-  // boundary edges in a single hex on its flat faces.
-  bool known_meshes = true;
+  // Meshes found some other way (`hexcomb generate known-meshes`, read with
+  // Mesh_database::read), tried after the built-in grown database wherever
+  // a cavity is the boundary of one.  None by default: the library holds
+  // only what its generator grows, and a result ending on a known mesh says
+  // so (Search_result::store).
+  std::shared_ptr<const Mesh_database> known_meshes;
   // A constraint beyond the boundary: a mesh found is kept only when
   // accept(hexes, vertex_count) says so, and the search goes on to the next
   // one otherwise (column_composition.hpp asks for room for a column).
@@ -61,6 +73,10 @@ struct Search_result {
   double seconds = 0;
   std::string limit_reason;            // which limit stopped the search, when one did
   std::size_t best_depth_reached = 0;  // the largest hex budget searched to completion
+  // Solved: the last stored_hexes of hexes are a stored mesh from store
+  // (none and 0 when the search placed every hex itself).
+  Mesh_store store = Mesh_store::none;
+  std::size_t stored_hexes = 0;
 };
 
 // Searches hexes whose union has exactly the given boundary.  The surface

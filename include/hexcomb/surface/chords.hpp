@@ -17,9 +17,12 @@
 // corner lies: entering quad q at side s, corner s is on the left and corner
 // s+1 on the right.
 //
-// Numbering is canonical: chords are numbered in the order of the smallest
-// quad they cross; each chord starts in that quad and enters it through the
-// smaller side of its segment (side 0 or side 1).
+// Numbering is canonical and depends on vertex ids only: chords are numbered
+// in the order of the smallest edge (u, v), u < v, they cross; each chord
+// starts there, entering the quad along whose side that edge runs from u to
+// v.  So `hexcomb chords` of a surface and the boundary chords of a mesh of
+// it (sheets.hpp, which numbers them the same way) agree whatever the order
+// of the quads.
 #pragma once
 
 #include "hexcomb/surface/quad_surface.hpp"

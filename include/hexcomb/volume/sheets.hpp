@@ -35,13 +35,15 @@ struct Sheet_analysis {
   std::vector<Sheet> sheets;
   std::vector<std::uint32_t> sheet_of_dart;    // per dart of the mesh
   // Boundary chords: orbits of the alpha_3-free darts under a0, a1 a0 a1 and
-  // the boundary alpha_2; -1 (max) for interior darts.
+  // the boundary alpha_2; -1 (max) for interior darts.  On a Hex_mesh they
+  // are numbered as chords.hpp numbers the chords of the boundary surface
+  // (by their smallest edge in vertex ids); on a bare map, by first dart.
   std::size_t boundary_chord_count = 0;
   std::vector<std::uint32_t> boundary_chord_of_dart;
 };
 
 // Any map of 48-dart hexes: a Hex_mesh's, or a Hex_complex's.
 Sheet_analysis sheets(const Gmap<3>& hexes);
-inline Sheet_analysis sheets(const Hex_mesh& mesh) { return sheets(mesh.map()); }
+Sheet_analysis sheets(const Hex_mesh& mesh);
 
 }  // namespace hexcomb
