@@ -14,7 +14,10 @@ function(hexcomb_add_test_program src prefix label)
                                                HEXCOMB_CLI="$<TARGET_FILE:hexcomb_cli>")
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(${target} hexcomb_cli)
-  doctest_discover_tests(${target} TEST_PREFIX "${target}:" PROPERTIES LABELS ${label})
+  # A test without the outside program it needs says so (needs_program.hpp):
+  # skipped, not passed.
+  doctest_discover_tests(${target} TEST_PREFIX "${target}:"
+                         PROPERTIES LABELS ${label} SKIP_REGULAR_EXPRESSION "hexcomb-test-skipped:")
 endfunction()
 
 # tests/test_*.cpp: the default suite, one program per area.

@@ -128,10 +128,14 @@ TEST_CASE("a chord with two self-intersections has exactly one triple-circuit, o
 }
 
 TEST_CASE("every listed circuit and decomposition is well formed") {
+  std::size_t chords = 0, circuits = 0, decompositions = 0;
   for (const Quad_surface& s : surfaces_with_points()) {
     const Chord_analysis a = analyze_chords(s);
     for (const Chord_report& r : a.reports) {
       if (!r.circuits.decomposed) continue;
+      ++chords;
+      circuits += r.circuits.circuits.size();
+      decompositions += r.circuits.decompositions.size();
       for (const Circuit& c : r.circuits.circuits) check_circuit(r.circuits.curve, c);
       for (const Decomposition& d : r.circuits.decompositions) {
         std::set<std::size_t> used(d.unpaired.begin(), d.unpaired.end());
@@ -144,6 +148,10 @@ TEST_CASE("every listed circuit and decomposition is well formed") {
       }
     }
   }
+  // What was checked: a test over no circuit would pass on any code.
+  CHECK(chords == 1286);
+  CHECK(circuits == 7112);
+  CHECK(decompositions == 5979);
 }
 
 TEST_CASE("connected cycles of two chords (§4.2): all their points, window-independent types") {

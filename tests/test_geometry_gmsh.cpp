@@ -1,7 +1,10 @@
 // Independent agreement: gmsh's Plugin(AnalyseMeshQuality) IGE measure ("the
 // scaled Jacobian for quads and hexes", gmsh manual) on our .msh output
-// against our scaled Jacobian, hex by hex.  Skipped when gmsh is not installed.
+// against our scaled Jacobian, hex by hex.  Without gmsh each case says so
+// and ctest reports it as skipped, not passed (tests/CMakeLists.txt).
 #include <doctest/doctest.h>
+
+#include "needs_program.hpp"
 
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/geometry/scaled_jacobian.hpp"
@@ -21,7 +24,6 @@ using namespace hexcomb;
 
 namespace {
 
-bool gmsh_available() { return std::system("gmsh --version > /dev/null 2>&1") == 0; }
 
 // gmsh's per-element IGE values, in element order, read back from the view
 // the plugin creates ("SH(coordinates){value, ...};" one line per hex).
@@ -72,7 +74,8 @@ void check_agreement(const Hex_mesh& mesh, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("gmsh's IGE equals our scaled Jacobian on distorted hexes" * doctest::skip(!gmsh_available())) {
+TEST_CASE("gmsh's IGE equals our scaled Jacobian on distorted hexes") {
+  if (!test::needs_program("gmsh")) return;
   // Every vertex of a 4^3 grid moved at random: hexes of many shapes, all
   // still positive (moves below a quarter of the spacing).
   Hex_mesh mesh = hex_grid(4, 4, 4);
@@ -88,7 +91,8 @@ TEST_CASE("gmsh's IGE equals our scaled Jacobian on distorted hexes" * doctest::
   check_agreement(mesh, "distorted_grid");
 }
 
-TEST_CASE("gmsh's IGE equals our scaled Jacobian after placement on a curved boundary" * doctest::skip(!gmsh_available())) {
+TEST_CASE("gmsh's IGE equals our scaled Jacobian after placement on a curved boundary") {
+  if (!test::needs_program("gmsh")) return;
   // A grid bent into a half annulus, interior placed by the library.
   Hex_mesh mesh = hex_grid(3, 6, 2);
   std::vector<Point> points = mesh.points();

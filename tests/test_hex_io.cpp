@@ -3,6 +3,8 @@
 // formats, and clear errors on malformed files.
 #include <doctest/doctest.h>
 
+#include "needs_program.hpp"
+
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/msh_hex.hpp"
@@ -178,10 +180,7 @@ TEST_CASE("VTK voxels are read in hexahedron order") {
 }
 
 TEST_CASE("gmsh reads our .msh (2.2 and 4.1) and .vtk output without error") {
-  if (std::system("command -v gmsh > /dev/null 2>&1") != 0) {
-    MESSAGE("gmsh is not installed: skipped");
-    return;
-  }
+  if (!test::needs_program("gmsh")) return;
   const Hex_mesh g = bent_grid();
   for (const char* name : {"g22.msh", "g41.msh", "g.vtk", "g.mesh"}) {
     CAPTURE(name);
