@@ -103,6 +103,25 @@ TEST_CASE("inverted, twisted and collapsed hexes are not positive") {
   CHECK(scaled_jacobian(collapsed) == 0.0);
 }
 
+TEST_CASE("the scaled Jacobian does not depend on the scale: cubes and sheared hexes of 1e200 and 1e-200") {
+  // Squared edges of 1e200 overflow and of 1e-200 underflow; both once made
+  // every hex of a valid mesh degenerate (0, counted as inverted).
+  const double shear = 1 / std::sqrt(1.36);
+  for (double k : {1e200, 1e-200}) {
+    CAPTURE(k);
+    CHECK(scaled_jacobian(mapped([k](Point p) { return Point{k * p[0], k * p[1], k * p[2]}; })) == 1.0);
+    CHECK(scaled_jacobian(mapped([k](Point p) { return Point{k * (p[0] + 0.6 * p[2]), k * p[1], k * p[2]}; })) ==
+          doctest::Approx(shear));
+    Hex_mesh g = hex_grid(2, 2, 2);
+    std::vector<Point> points = g.points();
+    for (Point& x : points) x = {k * x[0], k * x[1], k * x[2]};
+    const Quality_summary q = summarize_quality(scaled_jacobians(g.hexes(), points));
+    CHECK(q.hexes == 8);
+    CHECK(q.inverted == 0);
+    CHECK(q.min == 1.0);
+  }
+}
+
 TEST_CASE("quality summary: min, mean, histogram bins and the inverted count") {
   const std::vector<double> sj{1.0, 0.5, -0.25, 0.0, 0.85, 0.1};
   const Quality_summary q = summarize_quality(sj);

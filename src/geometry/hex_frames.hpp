@@ -22,6 +22,9 @@ inline Vec cross(const Vec& a, const Vec& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 inline double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+// The length without squaring: exact in scale where norm() overflows (edges
+// of 1e155) or underflows (1e-155).
+inline double length(const Vec& a) { return std::hypot(a[0], a[1], a[2]); }
 inline double det(const Vec& a, const Vec& b, const Vec& c) { return dot(a, cross(b, c)); }
 
 // Corner c's frame: edges c->a, c->b, c->e (Verdict's neighbour table for the

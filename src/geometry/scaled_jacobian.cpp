@@ -20,14 +20,17 @@ double scaled_jacobian(const Hex_points& p) {
   // than 1e-9 of the hex's longest is collapsed too, else rounding alone
   // would decide the sign of its corners.
   double longest = 0;
-  for (const auto& e : reference_hex::edges) longest = std::max(longest, norm(sub(p[e[0]], p[e[1]])));
+  for (const auto& e : reference_hex::edges) longest = std::max(longest, length(sub(p[e[0]], p[e[1]])));
   const double tiny = std::max(1e-9 * longest, std::numeric_limits<double>::min());
   double worst = std::numeric_limits<double>::max();
   for (int f = 0; f < 9; ++f) {
     const auto [a, b, c] = frame(p, f);
-    const double la = norm(a), lb = norm(b), lc = norm(c);
+    const double la = length(a), lb = length(b), lc = length(c);
     if (!(la > tiny && lb > tiny && lc > tiny)) return 0;
-    worst = std::min(worst, det(a, b, c) / (la * lb * lc));
+    // The determinant of the unit vectors, not of the edges over their
+    // lengths' product: a uniformly scaled hex (by 1e200 or 1e-200) keeps its
+    // value instead of overflowing to a degenerate 0.
+    worst = std::min(worst, det(scale(a, 1 / la), scale(b, 1 / lb), scale(c, 1 / lc)));
   }
   // Hadamard bounds the value by 1; only rounding can exceed it.
   return std::clamp(worst, -1.0, 1.0);
