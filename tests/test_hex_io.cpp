@@ -198,3 +198,68 @@ TEST_CASE("gmsh reads our .msh (2.2 and 4.1) and .vtk output without error") {
     CHECK(certify(back.mesh).valid());
   }
 }
+
+TEST_CASE("NASTRAN large field continues in 16 columns after named (*G1), bare '*' and blank markers") {
+  const io::Hex_mesh_file f = io::read_hex_mesh(std::string(HEXCOMB_CORPUS_DIR) + "/io/box_large_field.nas");
+  CHECK(f.mesh.hexes() == std::vector<Hex>{{0, 1, 2, 3, 4, 5, 6, 7}});
+  REQUIRE(f.mesh.points().size() == 8);
+  // X3 on the continuation line, all 15 characters of -1.23456789E+02.
+  for (std::size_t v = 0; v < 4; ++v) CHECK(f.mesh.points()[v] == Point{v == 1 || v == 2 ? 1.0 : 0.0, v >= 2 ? 1.0 : 0.0, -123.456789});
+  CHECK(f.mesh.points()[5] == Point{1, 0, 0});  // '*' continuation
+  CHECK(f.mesh.points()[6] == Point{1, 1, 0});  // blank continuation
+  CHECK(f.element_lines[0] == 20);
+  CHECK(certify(f.mesh).valid());
+}
+
+namespace {
+std::pair<std::string, std::size_t> refusal(const std::string& path) {
+  try {
+    io::read_hex_mesh(path);
+  } catch (const io::Input_error& e) {
+    return {e.rule(), e.line()};
+  }
+  return {"accepted", 0};
+}
+std::string corpus_file(const std::string& name) { return std::string(HEXCOMB_CORPUS_DIR) + "/" + name; }
+}  // namespace
+
+TEST_CASE("MEDIT and NASTRAN refuse other volume cells as VTK and MSH do, and skip faces, edges and shells as they do") {
+  CHECK(refusal(corpus_file("invalid/tetrahedra_in_hex_mesh.mesh")) == std::pair{std::string("not a hex"), std::size_t{21}});
+  CHECK(refusal(corpus_file("invalid/chexcz_in_hex_mesh.nas")) == std::pair{std::string("not a hex"), std::size_t{19}});
+  CHECK(refusal(write_text("empty_tets.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n"
+                                              "0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\nTetrahedra\n0\nHexahedra\n1\n"
+                                              "1 2 3 4 5 6 7 8 0\nEnd\n")) == std::pair{std::string("accepted"), std::size_t{0}});
+  for (const char* file : {"io/grid211_boundary_faces.mesh", "io/grid211_shells.nas"}) {
+    CAPTURE(file);
+    const io::Hex_mesh_file f = io::read_hex_mesh(corpus_file(file));
+    CHECK(f.mesh.hex_count() == 2);
+    CHECK(f.mesh.vertex_count() == 12);
+    CHECK(certify(f.mesh).valid());
+  }
+}
+
+TEST_CASE("hex readers refuse NaN and infinite coordinates with the rule and the line") {
+  CHECK(refusal(corpus_file("invalid/nan_coordinate.mesh")) == std::pair{std::string("non-finite coordinate"), std::size_t{16}});
+  CHECK(refusal(corpus_file("invalid/inf_coordinate.nas")) == std::pair{std::string("non-finite coordinate"), std::size_t{7}});
+  CHECK(refusal(corpus_file("invalid/nan_coordinate_binary.vtk")) == std::pair{std::string("non-finite coordinate"), std::size_t{5}});
+  CHECK(refusal(corpus_file("invalid/inf_coordinate.msh")) == std::pair{std::string("non-finite coordinate"), std::size_t{7}});
+}
+
+TEST_CASE("MEDIT and NASTRAN files starting with a UTF-8 byte order mark read as without it") {
+  for (const char* name : {"bom_grid211.mesh", "bom_grid211.nas"}) {
+    CAPTURE(name);
+    const io::Hex_mesh_file f = io::read_hex_mesh(corpus_file(std::string("io/") + name));
+    CHECK(f.mesh.hexes() == std::vector<Hex>{{0, 1, 4, 3, 6, 7, 10, 9}, {1, 2, 5, 4, 7, 8, 11, 10}});
+    CHECK(f.mesh.points()[11] == Point{2, 1, 1});
+  }
+}
+
+TEST_CASE("hex readers stop at once on /dev/zero and say a directory is one") {
+  const auto zero = std::filesystem::current_path() / "hex_io_zero.nas";
+  std::filesystem::remove(zero);
+  std::filesystem::create_symlink("/dev/zero", zero);
+  CHECK(refusal(zero.string()) == std::pair{std::string("binary data in a text file"), std::size_t{1}});
+  const auto dir = std::filesystem::current_path() / "hex_io_folder.vtk";
+  std::filesystem::create_directories(dir);
+  CHECK(refusal(dir.string()) == std::pair{std::string("is a directory"), std::size_t{0}});
+}

@@ -1,4 +1,6 @@
-// Surface readers: every format gives the same cube, with its coordinates.
+// Surface readers: every format gives the same cube, with its coordinates;
+// hostile input (NaN, endless streams, directories, NUL bytes) is refused
+// with a rule and a line.
 #include "corpus_path.hpp"
 
 #include "hexcomb/io/corpus_text.hpp"
@@ -9,6 +11,7 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 using namespace hexcomb;
@@ -75,4 +78,111 @@ TEST_CASE("written surfaces read back identically (corpus text, OBJ, OFF)") {
   }
   CHECK_THROWS_AS(io::write_surface((dir / "pyramid.stl").string(), pyramid), io::Input_error);
   CHECK_FALSE(std::filesystem::exists(dir / "pyramid.stl"));
+}
+
+namespace {
+
+// The rule and line of the Input_error reading path gives ("accepted" when none).
+std::pair<std::string, std::size_t> refusal(const std::string& path, const io::Read_options& options = {}) {
+  try {
+    io::read_surfaces(path, options);
+  } catch (const io::Input_error& e) {
+    return {e.rule(), e.line()};
+  }
+  return {"accepted", 0};
+}
+
+// A scratch folder in the build tree (the working directory of the tests).
+std::filesystem::path scratch() {
+  const auto dir = std::filesystem::current_path() / "surface_io_scratch";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+std::string write_bytes(const std::string& name, const std::string& bytes) {
+  const auto p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p.string();
+}
+
+}  // namespace
+
+TEST_CASE("a UTF-8 byte order mark at the start is skipped in every text surface format") {
+  for (auto [with_bom, plain] : {std::pair{"io/bom_cube.txt", "named/cube.txt"}, {"io/bom_cube.obj", "named/cube.obj"},
+                                 {"io/bom_cube.off", "io/cube.off"}, {"io/bom_cube.vtk", "io/cube_ugrid.vtk"},
+                                 {"io/bom_cube.msh", "io/cube_v41.msh"}}) {
+    INFO(std::string(with_bom));
+    const Quad_soup a = io::read_surface(corpus(with_bom));
+    const Quad_soup b = io::read_surface(corpus(plain));
+    CHECK(a.quads == b.quads);
+    CHECK(a.points == b.points);
+    CHECK(a.vertex_count == 8);
+  }
+}
+
+TEST_CASE("NaN, infinite and overflowing coordinates are refused with the rule and the line, in text and binary") {
+  for (auto [file, line] : {std::pair{"invalid/nan_coordinate.obj", 4}, {"invalid/overflow_coordinate.obj", 4},
+                            {"invalid/inf_coordinate.off", 10}, {"invalid/nan_coordinate.vtk", 6},
+                            {"invalid/nan_coordinate_binary.vtk", 5}, {"invalid/inf_coordinate.msh", 7}}) {
+    INFO(std::string(file));
+    CHECK(refusal(corpus(file)) == std::pair{std::string("non-finite coordinate"), std::size_t(line)});
+  }
+}
+
+TEST_CASE("an endless stream of zeros (/dev/zero) is binary data on line 1, not a hang") {
+  const auto zero = scratch() / "zero.obj";
+  std::filesystem::remove(zero);
+  std::filesystem::create_symlink("/dev/zero", zero);
+  CHECK(refusal(zero.string()) == std::pair{std::string("binary data in a text file"), std::size_t{1}});
+  try {
+    io::read_surfaces(write_bytes("nul.obj", std::string("v 0 0 0\nv 0 0", 14) + std::string(1, '\0') + " 1\n"));
+    FAIL("accepted a NUL byte");
+  } catch (const io::Input_error& e) {
+    CHECK(e.line() == 2);
+    CHECK(e.detail() == "a NUL byte at column 7");
+  }
+}
+
+TEST_CASE("Read_options caps the line length and the input size, decompressed bytes counted") {
+  io::Read_options options;
+  options.max_line_bytes = 1000;
+  const std::string at_cap = write_bytes("at_cap.obj", "# cube\n#" + std::string(999, 'x') + "\n");
+  const std::string past_cap = write_bytes("past_cap.obj", "# cube\n#" + std::string(1000, 'x') + "\n");
+  CHECK(refusal(at_cap, options) == std::pair{std::string("accepted"), std::size_t{0}});
+  CHECK(refusal(past_cap, options) == std::pair{std::string("line too long"), std::size_t{2}});
+  CHECK(io::Read_options{}.max_line_bytes == std::size_t{256} << 20);
+  CHECK(io::Read_options{}.max_input_bytes == std::uint64_t{4} << 30);
+
+  const auto cube_size = std::filesystem::file_size(corpus("named/cube.obj"));
+  options = {};
+  options.max_input_bytes = cube_size;
+  CHECK(io::read_surface(corpus("named/cube.obj"), 0, options).quads.size() == 6);
+  options.max_input_bytes = cube_size - 1;
+  CHECK(refusal(corpus("named/cube.obj"), options).first == "input too large");
+  // 8 KiB of gzip holding 8 MiB of blank lines: read whole by default, stopped
+  // at a 1 MiB cap (a gzip bomb stops the same way at the default 4 GiB).
+  CHECK(io::read_surfaces(corpus("io/blank_lines_8MiB.txt.gz")).empty());
+  options.max_input_bytes = std::uint64_t{1} << 20;
+  CHECK(refusal(corpus("io/blank_lines_8MiB.txt.gz"), options) == std::pair{std::string("input too large"), std::size_t{1048577}});
+}
+
+TEST_CASE("a directory is refused as a directory, not as a failed decompression") {
+  const auto dir = scratch() / "folder.obj";
+  std::filesystem::create_directories(dir);
+  CHECK(refusal(dir.string()) == std::pair{std::string("is a directory"), std::size_t{0}});
+}
+
+TEST_CASE("non-UTF-8 bytes and long tokens are quoted in messages, long ones cut to 40 bytes") {
+  try {
+    io::read_surfaces(write_bytes("latin1.obj", "v 0 \xe9\xff 0\n"));
+    FAIL("accepted a non-number");
+  } catch (const io::Input_error& e) {
+    CHECK(e.rule() == "expected a number");
+    CHECK(e.detail() == "y is '\xe9\xff'");
+  }
+  try {
+    io::read_surfaces(write_bytes("long_token.obj", "v " + std::string(100, 'z') + " 0 0\n"));
+    FAIL("accepted a non-number");
+  } catch (const io::Input_error& e) {
+    CHECK(e.detail() == "x is '" + std::string(40, 'z') + "...' (100 bytes)");
+  }
 }

@@ -36,8 +36,8 @@ void parse_header(const Line_reader& r, std::string_view line, Quad_soup& soup, 
 
 }  // namespace
 
-std::vector<Quad_soup> read_corpus_text(const std::string& path) {
-  Line_reader r(path);
+std::vector<Quad_soup> read_corpus_text(const std::string& path, const Read_options& options) {
+  Line_reader r(path, options);
   std::vector<Quad_soup> meshes;
   std::string line;
   Quad_soup* current = nullptr;
@@ -80,7 +80,7 @@ std::vector<Quad_soup> read_corpus_text(const std::string& path) {
     Quad_soup& s = meshes[m];
     if (announced[m] != static_cast<std::size_t>(-1) && announced[m] != s.quads.size())
       throw Input_error(path, s.quad_line.empty() ? 0 : s.quad_line.back(), "wrong quad count",
-                        fmt::format("header of mesh '{}' says F={}, but {} quads follow", s.name, announced[m],
+                        fmt::format("header of mesh {} says F={}, but {} quads follow", quote_token(s.name), announced[m],
                                     s.quads.size()));
     if (derive_vertices[m])
       for (const Quad& q : s.quads)

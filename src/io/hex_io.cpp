@@ -25,18 +25,18 @@ std::string hex_format_of(const std::string& path) {
   return {};
 }
 
-Hex_list read_hex_list(const std::string& path) {
+Hex_list read_hex_list(const std::string& path, const Read_options& options) {
   const std::string f = hex_format_of(path);
-  if (f == "vtk") return read_vtk_hexes(path);
-  if (f == "msh") return read_msh_hexes(path);
-  if (f == "nastran") return read_nastran(path);
-  if (f == "medit") return read_medit(path);
+  if (f == "vtk") return read_vtk_hexes(path, options);
+  if (f == "msh") return read_msh_hexes(path, options);
+  if (f == "nastran") return read_nastran(path, options);
+  if (f == "medit") return read_medit(path, options);
   throw Input_error(path, 0, "unknown format",
                     fmt::format("extension '.{}' (hex meshes: .vtk .msh .nas .bdf .dat .mesh, optionally .gz)", format_of(path)));
 }
 
-Hex_mesh_file read_hex_mesh(const std::string& path) {
-  Hex_list list = read_hex_list(path);
+Hex_mesh_file read_hex_mesh(const std::string& path, const Read_options& options) {
+  Hex_list list = read_hex_list(path, options);
   if (list.hexes.empty()) throw Input_error(path, 0, "empty", "the file holds no hexahedron");
   return {Hex_mesh::from_hexes(std::move(list.hexes), list.vertex_count, std::move(list.points)), hex_format_of(path),
           std::move(list.node_ids), std::move(list.element_ids), std::move(list.element_lines)};

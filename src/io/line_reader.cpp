@@ -3,11 +3,37 @@
 #include <fmt/format.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
+#include <filesystem>
 
 namespace hexcomb::io {
+
+namespace {
+
+constexpr std::size_t buffer_size = std::size_t{1} << 17;
+constexpr std::string_view utf8_bom = "\xEF\xBB\xBF";
+
+// A limit as people say it: "4 GiB", "256 MiB", else in bytes.
+std::string size_text(std::uint64_t bytes) {
+  if (bytes != 0 && bytes % (std::uint64_t{1} << 30) == 0) return fmt::format("{} GiB", bytes >> 30);
+  if (bytes != 0 && bytes % (std::uint64_t{1} << 20) == 0) return fmt::format("{} MiB", bytes >> 20);
+  return fmt::format("{} bytes", bytes);
+}
+
+// Whether a literal std::from_chars finds out of range is too large for a
+// double (rather than too small, which reads as 0): its exponent is positive,
+// or without one its integer part is not zero.
+bool overflows(std::string_view token) {
+  const std::size_t e = token.find_first_of("eE");
+  if (e == std::string_view::npos) return token.find_first_of("123456789") < token.find('.');
+  return e + 1 < token.size() && token[e + 1] != '-';
+}
+
+}  // namespace
 
 Input_error::Input_error(std::string file, std::size_t line, std::string rule, std::string detail)
     : std::runtime_error(line > 0 ? fmt::format("{}:{}: {}: {}", file, line, rule, detail)
@@ -17,7 +43,16 @@ Input_error::Input_error(std::string file, std::size_t line, std::string rule, s
       rule_(std::move(rule)),
       detail_(std::move(detail)) {}
 
-Line_reader::Line_reader(const std::string& path) : path_(path) {
+void Location::fail(const std::string& rule, const std::string& detail) const {
+  throw Input_error(file, line, rule, detail);
+}
+
+Line_reader::Line_reader(const std::string& path, const Read_options& options)
+    : path_(path), options_(options), buffer_(new char[buffer_size]) {
+  // gzopen opens a directory and only the first read fails, as a
+  // decompression error; say what it is instead.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Input_error(path, 0, "is a directory", "expected a mesh file");
   file_ = gzopen(path.c_str(), "rb");
   if (!file_) throw Input_error(path, 0, "cannot open", std::strerror(errno));
   gzbuffer(static_cast<gzFile>(file_), 1 << 17);
@@ -27,40 +62,67 @@ Line_reader::~Line_reader() {
   if (file_) gzclose(static_cast<gzFile>(file_));
 }
 
+bool Line_reader::fill() {
+  const int got = gzread(static_cast<gzFile>(file_), buffer_.get(), static_cast<unsigned>(buffer_size));
+  if (got <= 0) {
+    int err = Z_OK;
+    const char* message = gzerror(static_cast<gzFile>(file_), &err);
+    if (err == Z_ERRNO) fail("cannot read", std::strerror(errno));
+    if (err != Z_OK && err != Z_STREAM_END) fail("corrupt file", fmt::format("decompression failed ({})", message));
+    return false;
+  }
+  begin_ = 0;
+  end_ = static_cast<std::size_t>(got);
+  bytes_read_ += end_;
+  if (bytes_read_ > options_.max_input_bytes)
+    fail("input too large", fmt::format("more than {} of data (the reader's limit)", size_text(options_.max_input_bytes)));
+  return true;
+}
+
 bool Line_reader::next(std::string& line) {
   line.clear();
-  char buffer[4096];
+  ++line_number_;  // the line being read, for the messages of fill() and below
   bool any = false;
-  while (gzgets(static_cast<gzFile>(file_), buffer, sizeof buffer)) {
+  while (begin_ < end_ || fill()) {
     any = true;
-    const std::size_t n = std::strlen(buffer);
-    line.append(buffer, n);
-    if (n > 0 && buffer[n - 1] == '\n') break;
-    if (line.size() > (std::size_t{1} << 26)) fail("line too long", "more than 64 MiB on one line");
+    const char* start = buffer_.get() + begin_;
+    const std::size_t available = end_ - begin_;
+    const char* newline = static_cast<const char*>(std::memchr(start, '\n', available));
+    const std::size_t take = newline ? static_cast<std::size_t>(newline - start) : available;
+    // Checked piece by piece, so that an endless stream without newlines
+    // (/dev/zero) stops at once rather than at the line cap.
+    if (const void* nul = std::memchr(start, '\0', take))
+      fail("binary data in a text file",
+           fmt::format("a NUL byte at column {}", line.size() + static_cast<std::size_t>(static_cast<const char*>(nul) - start) + 1));
+    if (line.size() + take > options_.max_line_bytes)
+      fail("line too long", fmt::format("more than {} on one line (the reader's limit)", size_text(options_.max_line_bytes)));
+    line.append(start, take);
+    begin_ += take + (newline ? 1 : 0);
+    if (newline) break;
   }
-  int err = Z_OK;
-  gzerror(static_cast<gzFile>(file_), &err);
-  if (err != Z_OK && err != Z_STREAM_END) fail("corrupt file", "decompression failed");
-  if (!any) return false;
-  ++line_number_;
+  if (!any) {
+    --line_number_;
+    return false;
+  }
   while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  // Editors on Windows start UTF-8 files with a byte order mark.
+  if (line_number_ == 1 && std::string_view(line).starts_with(utf8_bom)) line.erase(0, utf8_bom.size());
   return true;
 }
 
 bool Line_reader::read_bytes(char* out, std::size_t n) {
   std::size_t done = 0;
   while (done < n) {
-    const unsigned chunk = static_cast<unsigned>(std::min<std::size_t>(n - done, 1u << 30));
-    const int got = gzread(static_cast<gzFile>(file_), out + done, chunk);
-    if (got <= 0) return false;
-    done += static_cast<std::size_t>(got);
+    if (begin_ == end_ && !fill()) return false;
+    const std::size_t chunk = std::min(n - done, end_ - begin_);
+    std::memcpy(out + done, buffer_.get() + begin_, chunk);
+    begin_ += chunk;
+    done += chunk;
   }
   return true;
 }
 
-void Line_reader::fail(const std::string& rule, const std::string& detail) const {
-  throw Input_error(path_, line_number_, rule, detail);
-}
+void Line_reader::fail(const std::string& rule, const std::string& detail) const { location().fail(rule, detail); }
 
 std::vector<std::string_view> tokens(std::string_view line, bool comma_separated) {
   std::vector<std::string_view> out;
@@ -77,19 +139,45 @@ std::vector<std::string_view> tokens(std::string_view line, bool comma_separated
   return out;
 }
 
-std::int64_t to_integer(const Line_reader& r, std::string_view token, const char* what) {
+std::string quote_token(std::string_view token) {
+  constexpr std::size_t shown = 40;
+  if (token.size() <= shown) return fmt::format("'{}'", token);
+  return fmt::format("'{}...' ({} bytes)", token.substr(0, shown), token.size());
+}
+
+std::int64_t to_integer(const Location& where, std::string_view token, std::string_view what) {
   std::int64_t value = 0;
   const char* end = token.data() + token.size();
   auto [p, ec] = std::from_chars(token.data(), end, value);
-  if (ec != std::errc() || p != end) r.fail("expected an integer", fmt::format("{} is '{}'", what, token));
+  if (ec != std::errc() || p != end) where.fail("expected an integer", fmt::format("{} is {}", what, quote_token(token)));
   return value;
 }
 
-double to_real(const Line_reader& r, std::string_view token, const char* what) {
+double to_real(const Location& where, std::string_view token, std::string_view what) {
   double value = 0;
   const char* end = token.data() + token.size();
   auto [p, ec] = std::from_chars(token.data(), end, value);
-  if (ec != std::errc() || p != end) r.fail("expected a number", fmt::format("{} is '{}'", what, token));
+  if (ec != std::errc() || p != end) where.fail("expected a number", fmt::format("{} is {}", what, quote_token(token)));
+  return value;
+}
+
+double to_coordinate(const Location& where, std::string_view token, std::string_view what) {
+  double value = 0;
+  const char* end = token.data() + token.size();
+  auto [p, ec] = std::from_chars(token.data(), end, value);
+  if (p != end || (ec != std::errc() && ec != std::errc::result_out_of_range))
+    where.fail("expected a number", fmt::format("{} is {}", what, quote_token(token)));
+  if (ec == std::errc::result_out_of_range) {
+    if (overflows(token))
+      where.fail("non-finite coordinate", fmt::format("{} is {}, beyond the range of a double", what, quote_token(token)));
+    return 0.0;
+  }
+  if (!std::isfinite(value)) where.fail("non-finite coordinate", fmt::format("{} is {}", what, quote_token(token)));
+  return value;
+}
+
+double finite_coordinate(const Location& where, double value, std::string_view what) {
+  if (!std::isfinite(value)) where.fail("non-finite coordinate", fmt::format("{} is {}", what, value));
   return value;
 }
 

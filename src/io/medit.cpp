@@ -32,7 +32,7 @@ class Token_stream {
     return tok;
   }
   std::int64_t integer(const char* what) { return to_integer(r_, expect(what), what); }
-  double real(const char* what) { return to_real(r_, expect(what), what); }
+  double coordinate(const char* what) { return to_coordinate(r_, expect(what), what); }
   Line_reader& reader() { return r_; }
 
  private:
@@ -42,21 +42,26 @@ class Token_stream {
   std::size_t pos_ = 0;
 };
 
-// Entries per item of the element sections hexcomb skips (vertex ids + ref).
+// Entries per item of the sections hexcomb skips (vertex ids + ref): cells
+// of dimension 0 to 2, as the other hex readers skip them, and annotations.
 const std::map<std::string, int, std::less<>>& skipped_sections() {
   static const std::map<std::string, int, std::less<>> s{
-      {"Edges", 3},          {"Triangles", 4},      {"Quadrilaterals", 5}, {"Tetrahedra", 5},
-      {"Prisms", 7},         {"Pentahedra", 7},     {"Pyramids", 6},       {"Corners", 1},
+      {"Edges", 3},          {"Triangles", 4},      {"Quadrilaterals", 5}, {"Corners", 1},
       {"Ridges", 1},         {"RequiredVertices", 1}, {"RequiredEdges", 1}, {"RequiredTriangles", 1},
       {"RequiredQuadrilaterals", 1}, {"Normals", 3}, {"Tangents", 3},     {"NormalAtVertices", 2},
       {"TangentAtEdges", 3}};
   return s;
 }
 
+// The volume cell sections other than Hexahedra: a hex mesh holds none.
+bool is_other_volume_section(std::string_view keyword) {
+  return keyword == "Tetrahedra" || keyword == "Prisms" || keyword == "Pentahedra" || keyword == "Pyramids";
+}
+
 }  // namespace
 
-Hex_list read_medit(const std::string& path) {
-  Line_reader r(path);
+Hex_list read_medit(const std::string& path, const Read_options& options) {
+  Line_reader r(path, options);
   Token_stream in(r);
   Hex_list out;
   out.source = path;
@@ -82,7 +87,7 @@ Hex_list read_medit(const std::string& path) {
       // Grown as read: the announced count alone must not allocate.
       for (std::size_t v = 0; v < n; ++v) {
         Point p;
-        for (double& x : p) x = in.real("vertex coordinate");
+        for (double& x : p) x = in.coordinate("vertex coordinate");
         in.integer("vertex reference");
         out.points.push_back(p);
       }
@@ -104,13 +109,18 @@ Hex_list read_medit(const std::string& path) {
         out.element_ids.push_back(static_cast<std::int64_t>(out.hexes.size()));
         out.element_lines.push_back(r.line_number());
       }
+    } else if (is_other_volume_section(tok)) {
+      const std::string section(tok);
+      const std::size_t line = r.line_number();
+      if (const std::size_t n = count("element count"); n > 0)
+        Location{path, line}.fail("not a hex", fmt::format("{} {}; hex meshes hold Hexahedra only", n, section));
     } else if (tok == "End") {
       break;
     } else if (auto it = skipped_sections().find(tok); it != skipped_sections().end()) {
       const std::size_t n = count("item count");
       for (std::size_t k = 0; k < n * static_cast<std::size_t>(it->second); ++k) in.expect("section data");
     } else {
-      r.fail("unsupported", fmt::format("MEDIT keyword '{}'", tok));
+      r.fail("unsupported", fmt::format("MEDIT keyword {}", quote_token(tok)));
     }
   }
   if (!have_version) r.fail("bad header", "no MeshVersionFormatted; not a MEDIT .mesh file");

@@ -53,8 +53,8 @@ std::string_view first_token(const Line_reader& r, const std::vector<std::string
 
 }  // namespace
 
-Msh_data read_msh(const std::string& path) {
-  Line_reader r(path);
+Msh_data read_msh(const std::string& path, const Read_options& options) {
+  Line_reader r(path, options);
   Msh_data data;
   std::string line;
   std::unordered_map<std::size_t, std::uint32_t> vertex_of_tag;
@@ -91,7 +91,7 @@ Msh_data read_msh(const std::string& path) {
           t = expect_line(r, line, "node");
           if (t.size() < 4) r.fail("bad node", "expected 'tag x y z'");
           add_node(as_count(r, t[0], "node tag"),
-                   {to_real(r, t[1], "x"), to_real(r, t[2], "y"), to_real(r, t[3], "z")});
+                   {to_coordinate(r, t[1], "x"), to_coordinate(r, t[2], "y"), to_coordinate(r, t[3], "z")});
         }
       } else {
         if (t.size() < 4) r.fail("bad header", "expected 'blocks nodes min-tag max-tag'");
@@ -111,7 +111,7 @@ Msh_data read_msh(const std::string& path) {
           for (std::size_t k = 0; k < n; ++k) {
             t = expect_line(r, line, "node coordinates");
             if (t.size() < 3 || (parametric && t.size() < 4)) r.fail("bad node", "expected x y z");
-            add_node(tags[k], {to_real(r, t[0], "x"), to_real(r, t[1], "y"), to_real(r, t[2], "z")});
+            add_node(tags[k], {to_coordinate(r, t[0], "x"), to_coordinate(r, t[1], "y"), to_coordinate(r, t[2], "z")});
           }
         }
       }
@@ -162,8 +162,8 @@ Msh_data read_msh(const std::string& path) {
   return data;
 }
 
-Quad_soup read_msh_surface(const std::string& path) {
-  Msh_data data = read_msh(path);
+Quad_soup read_msh_surface(const std::string& path, const Read_options& options) {
+  Msh_data data = read_msh(path, options);
   Quad_soup soup;
   soup.source = path;
   soup.name = std::filesystem::path(path).stem().string();

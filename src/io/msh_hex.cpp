@@ -14,8 +14,8 @@ bool is_volume_type(int type) { return type == 4 || type == 5 || type == 6 || ty
 
 }  // namespace
 
-Hex_list read_msh_hexes(const std::string& path) {
-  Msh_data data = read_msh(path);
+Hex_list read_msh_hexes(const std::string& path, const Read_options& options) {
+  Msh_data data = read_msh(path, options);
   Hex_list out;
   out.source = path;
   out.vertex_count = data.points.size();

@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
-#include <charconv>
 #include <unordered_map>
 
 namespace hexcomb::io {
@@ -19,6 +19,7 @@ struct Card {
   std::string keyword;
   std::vector<std::string> fields;
   std::size_t line;
+  bool large;  // its first line is large field (GRID*)
 };
 
 std::string trim(std::string_view s) {
@@ -36,11 +37,12 @@ std::string column(std::string_view line, std::size_t from, std::size_t width) {
 }
 
 // The fields of one physical line: the first (keyword or continuation
-// marker) and the data fields.  Free field: commas; small field: 8 columns,
-// large field (a '*' keyword or continuation marker): 8 + 4 x 16 columns.
-// The continuation field (columns 73-80, or a trailing '+...' in free field)
-// is dropped.
-std::pair<std::string, std::vector<std::string>> split(std::string_view line) {
+// marker) and the data fields.  Free field: commas; small field: 8 columns;
+// large field: 8 + 4 x 16 columns, for a keyword ending in '*' (GRID*), a
+// continuation marker starting with one ("*", "*G1"), and a blank marker
+// continuing a large-field card (in_large_card).  The continuation field
+// (columns 73-80, or a trailing '+...' in free field) is dropped.
+std::pair<std::string, std::vector<std::string>> split(std::string_view line, bool in_large_card) {
   std::vector<std::string> f;
   if (line.find(',') != std::string_view::npos) {
     std::size_t start = 0;
@@ -56,7 +58,7 @@ std::pair<std::string, std::vector<std::string>> split(std::string_view line) {
     return {head, f};
   }
   std::string head = column(line, 0, 8);
-  const bool large = !head.empty() && head.back() == '*';
+  const bool large = head.empty() ? in_large_card : head.front() == '*' || head.back() == '*';
   if (large)
     for (std::size_t k = 0; k < 4; ++k) f.push_back(column(line, 8 + 16 * k, 16));
   else
@@ -67,7 +69,7 @@ std::pair<std::string, std::vector<std::string>> split(std::string_view line) {
 bool is_continuation(std::string_view line) {
   if (line.empty()) return false;
   if (line[0] == '+' || line[0] == '*' || line[0] == ',') return true;
-  // Small field: a blank first field continues the previous card.
+  // A blank first field continues the previous card, in its field size.
   return std::all_of(line.begin(), line.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(8, line.size())),
                      [](char c) { return c == ' '; }) &&
          line.find_first_not_of(' ') != std::string_view::npos;
@@ -90,16 +92,16 @@ std::vector<Card> read_cards(Line_reader& r) {
     if (head.rfind("ENDDATA", 0) == 0) break;
     if (is_continuation(line)) {
       if (cards.empty()) r.fail("bad continuation", "a continuation line before any card");
-      auto [marker, fields] = split(line);
-      (void)marker;
+      const auto fields = split(line, cards.back().large).second;
       auto& into = cards.back().fields;
       into.insert(into.end(), fields.begin(), fields.end());
       continue;
     }
-    auto [keyword, fields] = split(line);
+    auto [keyword, fields] = split(line, false);
     keyword = upper(keyword);
-    if (!keyword.empty() && keyword.back() == '*') keyword.pop_back();
-    cards.push_back({keyword, std::move(fields), r.line_number()});
+    const bool large = !keyword.empty() && keyword.back() == '*';
+    if (large) keyword.pop_back();
+    cards.push_back({keyword, std::move(fields), r.line_number(), large});
   }
   return cards;
 }
@@ -111,16 +113,11 @@ std::vector<Card> read_cards(Line_reader& r) {
 std::int64_t integer_field(const std::string& path, const Card& c, std::size_t k, const char* what) {
   if (k >= c.fields.size() || c.fields[k].empty())
     fail_at(path, c.line, "bad card", fmt::format("{} card without {}", c.keyword, what));
-  const std::string& s = c.fields[k];
-  std::int64_t v = 0;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size())
-    fail_at(path, c.line, "expected an integer", fmt::format("{} of {} is '{}'", what, c.keyword, s));
-  return v;
+  return to_integer(Location{path, c.line}, c.fields[k], fmt::format("{} of {}", what, c.keyword));
 }
 
 // NASTRAN reals may drop the E of the exponent ("1.5-3") or use D.
-double real_field(const std::string& path, const Card& c, std::size_t k, const char* what) {
+double coordinate_field(const std::string& path, const Card& c, std::size_t k, const char* what) {
   std::string s = k < c.fields.size() ? c.fields[k] : std::string();
   if (s.empty()) return 0.0;  // a blank coordinate is zero
   for (char& ch : s)
@@ -130,17 +127,22 @@ double real_field(const std::string& path, const Card& c, std::size_t k, const c
       s.insert(i, 1, 'E');
       break;
     }
-  double v = 0;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size())
-    fail_at(path, c.line, "expected a number", fmt::format("{} of {} is '{}'", what, c.keyword, c.fields[k]));
-  return v;
+  return to_coordinate(Location{path, c.line}, s, fmt::format("{} of {}", what, c.keyword));
+}
+
+// The solid elements of MSC and NX Nastran other than CHEXA.  Shell, beam,
+// rigid and mass elements are skipped, as the other hex readers skip cells
+// of dimension 0 to 2.
+bool is_other_solid(const std::string& keyword) {
+  static const std::array<std::string_view, 9> solids{"CTETRA", "CPENTA", "CPYRAM", "CHEXCZ", "CPENTCZ",
+                                                      "CHACAB", "CHACBR", "CIFHEX", "CIFPENT"};
+  return std::find(solids.begin(), solids.end(), keyword) != solids.end();
 }
 
 }  // namespace
 
-Hex_list read_nastran(const std::string& path) {
-  Line_reader r(path);
+Hex_list read_nastran(const std::string& path, const Read_options& options) {
+  Line_reader r(path, options);
   const std::vector<Card> cards = read_cards(r);
   Hex_list out;
   out.source = path;
@@ -156,9 +158,9 @@ Hex_list read_nastran(const std::string& path) {
     have_grid = true;
     const std::int64_t id = integer_field(path, c, 0, "an id");
     if (c.fields.size() > 1 && !c.fields[1].empty() && integer_field(path, c, 1, "CP") != 0)
-      fail_at(path, c.line, "unsupported", fmt::format("GRID {} in coordinate system {}", id, c.fields[1]));
+      fail_at(path, c.line, "unsupported", fmt::format("GRID {} in coordinate system {}", id, quote_token(c.fields[1])));
     if (!add_vertex(id).second) fail_at(path, c.line, "duplicated node", fmt::format("GRID {} appears twice", id));
-    out.points.push_back({real_field(path, c, 2, "X1"), real_field(path, c, 3, "X2"), real_field(path, c, 4, "X3")});
+    out.points.push_back({coordinate_field(path, c, 2, "X1"), coordinate_field(path, c, 3, "X2"), coordinate_field(path, c, 4, "X3")});
   }
   if (!have_grid) {
     // Without coordinates the node ids are all there is: number them in
@@ -173,7 +175,7 @@ Hex_list read_nastran(const std::string& path) {
     for (std::int64_t id : used) add_vertex(id);
   }
   for (const Card& c : cards) {
-    if (c.keyword == "CTETRA" || c.keyword == "CPENTA" || c.keyword == "CPYRAM")
+    if (is_other_solid(c.keyword))
       fail_at(path, c.line, "not a hex", fmt::format("{} element; hex meshes need CHEXA", c.keyword));
     if (c.keyword != "CHEXA") continue;
     const std::int64_t eid = integer_field(path, c, 0, "an element id");

@@ -9,8 +9,8 @@
 
 namespace hexcomb::io {
 
-Quad_soup read_obj(const std::string& path) {
-  Line_reader r(path);
+Quad_soup read_obj(const std::string& path, const Read_options& options) {
+  Line_reader r(path, options);
   Quad_soup soup;
   soup.source = path;
   soup.name = std::filesystem::path(path).stem().string();
@@ -27,7 +27,7 @@ Quad_soup read_obj(const std::string& path) {
     if (t.empty() || t[0][0] == '#') continue;
     if (t[0] == "v") {
       if (t.size() < 4) r.fail("bad vertex", "a 'v' line needs 3 coordinates");
-      soup.points.push_back({to_real(r, t[1], "x"), to_real(r, t[2], "y"), to_real(r, t[3], "z")});
+      soup.points.push_back({to_coordinate(r, t[1], "x"), to_coordinate(r, t[2], "y"), to_coordinate(r, t[3], "z")});
     } else if (t[0] == "f") {
       if (t.size() != 5)
         r.fail("not a quad", fmt::format("face with {} corners; hexcomb needs quads", t.size() - 1));

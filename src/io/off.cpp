@@ -25,8 +25,8 @@ bool next_content(Line_reader& r, std::string& line, std::vector<std::string_vie
 
 }  // namespace
 
-Quad_soup read_off(const std::string& path) {
-  Line_reader r(path);
+Quad_soup read_off(const std::string& path, const Read_options& options) {
+  Line_reader r(path, options);
   Quad_soup soup;
   soup.source = path;
   soup.name = std::filesystem::path(path).stem().string();
@@ -52,7 +52,7 @@ Quad_soup read_off(const std::string& path) {
   for (std::int64_t v = 0; v < nv; ++v) {
     if (!next_content(r, line, t)) r.fail("truncated", fmt::format("expected {} vertices, found {}", nv, v));
     if (t.size() < 3) r.fail("bad vertex", "expected 3 coordinates");
-    soup.points.push_back({to_real(r, t[0], "x"), to_real(r, t[1], "y"), to_real(r, t[2], "z")});
+    soup.points.push_back({to_coordinate(r, t[0], "x"), to_coordinate(r, t[1], "y"), to_coordinate(r, t[2], "z")});
   }
   for (std::int64_t f = 0; f < nf; ++f) {
     if (!next_content(r, line, t)) r.fail("truncated", fmt::format("expected {} faces, found {}", nf, f));

@@ -24,19 +24,19 @@ std::string format_of(const std::string& path) {
   return ext;
 }
 
-std::vector<Quad_soup> read_surfaces(const std::string& path) {
+std::vector<Quad_soup> read_surfaces(const std::string& path, const Read_options& options) {
   const std::string f = format_of(path);
-  if (f == "txt" || f == "quads") return read_corpus_text(path);
-  if (f == "obj") return {read_obj(path)};
-  if (f == "off") return {read_off(path)};
-  if (f == "vtk") return {read_vtk_surface(path)};
-  if (f == "msh") return {read_msh_surface(path)};
+  if (f == "txt" || f == "quads") return read_corpus_text(path, options);
+  if (f == "obj") return {read_obj(path, options)};
+  if (f == "off") return {read_off(path, options)};
+  if (f == "vtk") return {read_vtk_surface(path, options)};
+  if (f == "msh") return {read_msh_surface(path, options)};
   throw Input_error(path, 0, "unknown format",
                     fmt::format("extension '.{}' (surfaces: .txt .obj .off .vtk .msh, optionally .gz)", f));
 }
 
-Quad_soup read_surface(const std::string& path, std::size_t index) {
-  auto all = read_surfaces(path);
+Quad_soup read_surface(const std::string& path, std::size_t index, const Read_options& options) {
+  auto all = read_surfaces(path, options);
   if (all.empty()) throw Input_error(path, 0, "empty", "the file holds no mesh");
   if (index >= all.size())
     throw Input_error(path, 0, "no such mesh", fmt::format("mesh {} requested, the file holds {}", index, all.size()));

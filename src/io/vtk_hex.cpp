@@ -12,8 +12,8 @@
 
 namespace hexcomb::io {
 
-Hex_list read_vtk_hexes(const std::string& path) {
-  Vtk_data data = read_vtk_legacy(path);
+Hex_list read_vtk_hexes(const std::string& path, const Read_options& options) {
+  Vtk_data data = read_vtk_legacy(path, options);
   Hex_list out;
   out.source = path;
   out.vertex_count = data.points.size();

@@ -30,18 +30,18 @@ class Value_stream {
   // Drops what is left of the current line (before the next keyword).
   void end_section() { tokens_.clear(), pos_ = 0; }
 
-  double real(const std::string& type, const char* what) {
-    if (!binary_) return to_real(r_, next_token(what), what);
-    if (type == "float") return big_endian<float, std::uint32_t>(what);
-    if (type == "double") return big_endian<double, std::uint64_t>(what);
-    r_.fail("unsupported", fmt::format("binary point type '{}'", type));
+  double coordinate(const std::string& type, const char* what) {
+    if (!binary_) return to_coordinate(r_, next_token(what), what);
+    if (type == "float") return finite_coordinate(r_.location(), big_endian<float, std::uint32_t>(what), what);
+    if (type == "double") return finite_coordinate(r_.location(), big_endian<double, std::uint64_t>(what), what);
+    r_.fail("unsupported", fmt::format("binary point type {}", quote_token(type)));
   }
   std::int64_t integer(const std::string& type, const char* what) {
     if (!binary_) return to_integer(r_, next_token(what), what);
     if (type == "int" || type == "vtktypeint32") return big_endian<std::int32_t, std::uint32_t>(what);
     if (type == "long" || type == "vtktypeint64" || type == "vtkIdType")
       return big_endian<std::int64_t, std::uint64_t>(what);
-    r_.fail("unsupported", fmt::format("binary integer type '{}'", type));
+    r_.fail("unsupported", fmt::format("binary integer type {}", quote_token(type)));
   }
 
  private:
@@ -83,8 +83,8 @@ std::size_t count(Line_reader& r, std::string_view tok, const char* what) {
 
 }  // namespace
 
-Vtk_data read_vtk_legacy(const std::string& path) {
-  Line_reader r(path);
+Vtk_data read_vtk_legacy(const std::string& path, const Read_options& options) {
+  Line_reader r(path, options);
   std::string line;
   if (!r.next(line) || line.find("vtk DataFile") == std::string::npos)
     r.fail("bad header", "not a VTK legacy file (first line must be '# vtk DataFile Version ...')");
@@ -108,7 +108,7 @@ Vtk_data read_vtk_legacy(const std::string& path) {
       if (t.size() < 2) r.fail("bad header", "DATASET needs a type");
       dataset = upper(t[1]);
       if (dataset != "POLYDATA" && dataset != "UNSTRUCTURED_GRID")
-        r.fail("unsupported", fmt::format("dataset type {} (need POLYDATA or UNSTRUCTURED_GRID)", dataset));
+        r.fail("unsupported", fmt::format("dataset type {} (need POLYDATA or UNSTRUCTURED_GRID)", quote_token(dataset)));
     } else if (key == "POINTS") {
       if (t.size() < 3) r.fail("bad header", "POINTS needs a count and a type");
       const std::size_t n = count(r, t[1], "point count");
@@ -117,7 +117,7 @@ Vtk_data read_vtk_legacy(const std::string& path) {
       data.points.clear();
       for (std::size_t k = 0; k < n; ++k) {
         Point p;
-        for (double& c : p) c = values.real(type, "point coordinates");
+        for (double& c : p) c = values.coordinate(type, "point coordinates");
         data.points.push_back(p);
       }
       values.end_section();
@@ -211,8 +211,8 @@ Vtk_data read_vtk_legacy(const std::string& path) {
   return data;
 }
 
-Quad_soup read_vtk_surface(const std::string& path) {
-  Vtk_data data = read_vtk_legacy(path);
+Quad_soup read_vtk_surface(const std::string& path, const Read_options& options) {
+  Vtk_data data = read_vtk_legacy(path, options);
   Quad_soup soup;
   soup.source = path;
   soup.name = std::filesystem::path(path).stem().string();

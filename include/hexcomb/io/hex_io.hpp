@@ -3,6 +3,7 @@
 // reading.
 #pragma once
 
+#include "hexcomb/io/read_options.hpp"
 #include "hexcomb/io/hex_list.hpp"
 #include "hexcomb/surface/quad_soup.hpp"
 #include "hexcomb/io/vtk_hex.hpp"
@@ -23,9 +24,9 @@ struct Hex_mesh_file {
 };
 
 // The raw hexes of a file by extension; throws Input_error.
-Hex_list read_hex_list(const std::string& path);
+Hex_list read_hex_list(const std::string& path, const Read_options& options = {});
 // The mesh of a file by extension; throws Input_error.
-Hex_mesh_file read_hex_mesh(const std::string& path);
+Hex_mesh_file read_hex_mesh(const std::string& path, const Read_options& options = {});
 
 struct Hex_write_options {
   double msh_version = 4.1;  // 2.2 or 4.1

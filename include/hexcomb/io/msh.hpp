@@ -2,6 +2,7 @@
 // are renumbered to 0-based vertex ids in the order the nodes appear.
 #pragma once
 
+#include "hexcomb/io/read_options.hpp"
 #include "hexcomb/surface/quad_soup.hpp"
 
 #include <cstdint>
@@ -24,8 +25,8 @@ struct Msh_data {
   std::vector<Msh_element> elements;
 };
 
-Msh_data read_msh(const std::string& path);
+Msh_data read_msh(const std::string& path, const Read_options& options = {});
 // The quads of a MSH file; triangles or other 2D elements are "not a quad".
-Quad_soup read_msh_surface(const std::string& path);
+Quad_soup read_msh_surface(const std::string& path, const Read_options& options = {});
 
 }  // namespace hexcomb::io

@@ -2,6 +2,7 @@
 // negative indices allowed); every face must be a quad.
 #pragma once
 
+#include "hexcomb/io/read_options.hpp"
 #include "hexcomb/surface/quad_soup.hpp"
 
 #include <ostream>
@@ -9,7 +10,7 @@
 
 namespace hexcomb::io {
 
-Quad_soup read_obj(const std::string& path);
+Quad_soup read_obj(const std::string& path, const Read_options& options = {});
 void write_obj(std::ostream& out, const Quad_soup& soup);
 
 }  // namespace hexcomb::io

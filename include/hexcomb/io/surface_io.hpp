@@ -3,6 +3,7 @@
 // any of them with .gz.
 #pragma once
 
+#include "hexcomb/io/read_options.hpp"
 #include "hexcomb/surface/quad_soup.hpp"
 
 #include <string>
@@ -10,9 +11,9 @@
 
 namespace hexcomb::io {
 
-std::vector<Quad_soup> read_surfaces(const std::string& path);
+std::vector<Quad_soup> read_surfaces(const std::string& path, const Read_options& options = {});
 // The index-th mesh of the file; throws Input_error when out of range.
-Quad_soup read_surface(const std::string& path, std::size_t index = 0);
+Quad_soup read_surface(const std::string& path, std::size_t index = 0, const Read_options& options = {});
 // Writes by extension (.txt, .obj, .off), through a temporary file renamed
 // into place so that a failed write leaves nothing behind.
 void write_surface(const std::string& path, const Quad_soup& soup);

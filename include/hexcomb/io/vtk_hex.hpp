@@ -3,6 +3,7 @@
 // layout (count-prefixed CELLS) that every legacy reader accepts.
 #pragma once
 
+#include "hexcomb/io/read_options.hpp"
 #include "hexcomb/io/hex_list.hpp"
 
 #include <ostream>
@@ -15,7 +16,7 @@ namespace hexcomb::io {
 // Hexes (type 12); 2D and 1D cells are skipped, any other 3D cell is an
 // Input_error ("not a hex").  VTK_VOXEL (11) is read with its lexicographic
 // order permuted to the hexahedron order.
-Hex_list read_vtk_hexes(const std::string& path);
+Hex_list read_vtk_hexes(const std::string& path, const Read_options& options = {});
 // Extra arrays for viewers (colour by sheet or quality in ParaView): one
 // value per hex (CELL_DATA) or per vertex (POINT_DATA), each written as
 // SCALARS, int when every value is an integer, else double.

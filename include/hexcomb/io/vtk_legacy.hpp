@@ -3,6 +3,7 @@
 // hex-mesh readers select the cells they want from this.
 #pragma once
 
+#include "hexcomb/io/read_options.hpp"
 #include "hexcomb/surface/quad_soup.hpp"
 
 #include <cstdint>
@@ -22,8 +23,8 @@ struct Vtk_data {
   std::size_t cells_line = 0;  // line of the CELLS/POLYGONS keyword, for messages
 };
 
-Vtk_data read_vtk_legacy(const std::string& path);
+Vtk_data read_vtk_legacy(const std::string& path, const Read_options& options = {});
 // The quads of a VTK file as a surface; any other 2D cell is "not a quad".
-Quad_soup read_vtk_surface(const std::string& path);
+Quad_soup read_vtk_surface(const std::string& path, const Read_options& options = {});
 
 }  // namespace hexcomb::io

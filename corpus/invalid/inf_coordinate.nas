@@ -1,0 +1,19 @@
+$ hexcomb hex mesh: 12 GRID, 2 CHEXA (free field)
+BEGIN BULK
+GRID,1,,0,0,0
+GRID,2,,1,0,0
+GRID,3,,2,0,0
+GRID,4,,0,1,0
+GRID,5,,1,1,-Infinity
+GRID,6,,2,1,0
+GRID,7,,0,0,1
+GRID,8,,1,0,1
+GRID,9,,2,0,1
+GRID,10,,0,1,1
+GRID,11,,1,1,1
+GRID,12,,2,1,1
+CHEXA,1,1,1,2,5,4,7,8,+
++,11,10
+CHEXA,2,1,2,3,6,5,8,9,+
++,12,11
+ENDDATA
