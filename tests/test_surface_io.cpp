@@ -10,9 +10,15 @@
 
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 using namespace hexcomb;
 using test::corpus;
@@ -134,11 +140,11 @@ TEST_CASE("an endless stream of zeros (/dev/zero) is binary data on line 1, not 
   std::filesystem::create_symlink("/dev/zero", zero);
   CHECK(refusal(zero.string()) == std::pair{std::string("binary data in a text file"), std::size_t{1}});
   try {
-    io::read_surfaces(write_bytes("nul.obj", std::string("v 0 0 0\nv 0 0", 14) + std::string(1, '\0') + " 1\n"));
+    io::read_surfaces(write_bytes("nul.obj", std::string("v 0 0 0\nv 0 0") + '\0' + " 1\n"));
     FAIL("accepted a NUL byte");
   } catch (const io::Input_error& e) {
     CHECK(e.line() == 2);
-    CHECK(e.detail() == "a NUL byte at column 7");
+    CHECK(e.detail() == "a NUL byte at column 6");
   }
 }
 
@@ -185,4 +191,23 @@ TEST_CASE("non-UTF-8 bytes and long tokens are quoted in messages, long ones cut
   } catch (const io::Input_error& e) {
     CHECK(e.detail() == "x is '" + std::string(40, 'z') + "...' (100 bytes)");
   }
+}
+
+TEST_CASE("a FIFO fed without end stops at the input cap") {
+  const auto fifo = scratch() / "endless.obj";
+  std::filesystem::remove(fifo);
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  // The writer learns that the reader is gone from EPIPE, not from a signal.
+  std::signal(SIGPIPE, SIG_IGN);
+  std::thread writer([&] {
+    const int fd = ::open(fifo.c_str(), O_WRONLY);
+    const std::string line = "v 0 0 0\n";
+    while (::write(fd, line.data(), line.size()) > 0) {
+    }
+    ::close(fd);
+  });
+  io::Read_options options;
+  options.max_input_bytes = std::uint64_t{1} << 20;
+  CHECK(refusal(fifo.string(), options).first == "input too large");
+  writer.join();
 }
