@@ -1,6 +1,6 @@
-// Reading and writing hex meshes in any supported format, chosen by the file
-// extension: .vtk, .msh, .nas / .bdf / .dat, .mesh, each optionally .gz for
-// reading.
+// Reading and writing hex meshes, the format chosen by the extension: .vtk,
+// .msh, .nas / .bdf / .dat, .mesh, each optionally .gz for reading.  Reading
+// stops at the limits of Read_options (read_options.hpp).
 #pragma once
 
 #include "hexcomb/io/read_options.hpp"

@@ -1,6 +1,6 @@
-// Reading and writing quad surfaces in any supported format, chosen by the
-// file extension: .txt (corpus, several meshes), .obj, .off, .vtk, .msh, and
-// any of them with .gz.
+// Reading and writing quad surfaces, the format chosen by the extension: .txt
+// (corpus, several meshes), .obj, .off, .vtk, .msh, any of them with .gz.
+// Reading stops at the limits of Read_options (read_options.hpp).
 #pragma once
 
 #include "hexcomb/io/read_options.hpp"
