@@ -2,8 +2,9 @@
 # Sets up, builds, and runs the main job on the built-in default input,
 # Schneiders' pyramid: its topology and hexability, its chords (dual cycles)
 # and self-intersection types, a certified hex mesh bounded exactly by it
-# (hexcomb mesh: the search finds 48 hexes), the guaranteed linear
-# construction of the same surface (80 hexes per quad), the paper's method
+# (hexcomb mesh: 48 hexes, 4 placed by the search and 44 a stored mesh of the
+# grown database, as its output says), the guaranteed linear construction of
+# the same surface (the bare templates: 64 hexes per quad), the paper's method
 # (the arrangement strategy: its 24-chord's surface composed by a pair of
 # base points of identical type), the paper's 20-hex arrangement (Table 1)
 # repaired by cylinder insertion (pillowing), and the certificate of each.

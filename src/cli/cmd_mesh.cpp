@@ -98,6 +98,7 @@ int run(Mesh_cli_options o) {
       j["placement"] = {{"boundary_on_sphere", r.placement->boundary_on_sphere},
                         {"min_scaled_jacobian", r.placement->final.min},
                         {"inverted_hexes", r.placement->final.inverted},
+                        {"undone", r.placement->undone},
                         {"seconds", r.placement->seconds}};
     } else if (o.options.place_vertices) {
       j["placement"] = {{"skipped", fmt::format("more than {} hexes (--max-placement-hexes)", o.options.max_placement_hexes)}};

@@ -8,12 +8,84 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace hexcomb::geometry {
 
+namespace {
+
+// An affine change of frame x -> (x - centre) / scale that puts the fixed
+// points in [-1, 1]^3.  The solve, the jitter and the energies then work on
+// numbers of order 1 whatever the input's units: boundaries at 1e200, or with
+// 1e200 and 2 side by side, overflow nowhere.  Computed without overflow
+// (midpoints as halves, not sums).
+struct Frame {
+  Point centre{0, 0, 0};
+  double scale = 1;
+
+  Frame(const std::vector<Point>& points, const std::vector<bool>& fixed) {
+    Point lo, hi;
+    lo.fill(std::numeric_limits<double>::infinity());
+    hi.fill(-std::numeric_limits<double>::infinity());
+    for (std::size_t v = 0; v < points.size(); ++v)
+      if (fixed[v])
+        for (std::size_t k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], points[v][k]);
+          hi[k] = std::max(hi[k], points[v][k]);
+        }
+    if (!(lo[0] <= hi[0])) return;  // nothing fixed
+    double half_extent = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      centre[k] = lo[k] / 2 + hi[k] / 2;
+      half_extent = std::max(half_extent, hi[k] / 2 - lo[k] / 2);
+    }
+    if (half_extent > 0 && std::isfinite(half_extent)) scale = half_extent;
+  }
+  void to_unit(std::vector<Point>& points) const {
+    for (Point& p : points)
+      for (std::size_t k = 0; k < 3; ++k) p[k] = (p[k] - centre[k]) / scale;
+  }
+  void from_unit(std::vector<Point>& points) const {
+    for (Point& p : points)
+      for (std::size_t k = 0; k < 3; ++k) p[k] = p[k] * scale + centre[k];
+  }
+};
+
+bool all_finite(const std::vector<Point>& points) {
+  return std::all_of(points.begin(), points.end(),
+                     [](const Point& p) { return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); });
+}
+
+Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, std::vector<Point>& points,
+                                     const std::vector<bool>& fixed, const Placement_options& options);
+
+}  // namespace
+
 Placement_report place_interior_vertices(const std::vector<Hex>& hexes, std::vector<Point>& points,
                                          const std::vector<bool>& fixed, const Placement_options& options) {
+  const std::vector<Point> given = points;
+  const Frame frame(points, fixed);
+  frame.to_unit(points);
+  Placement_report report = place_in_unit_frame(hexes, points, fixed, options);
+  frame.from_unit(points);
+  // Fixed points go back exactly as given, not through the round trip's rounding.
+  for (std::size_t v = 0; v < points.size(); ++v)
+    if (fixed[v]) points[v] = given[v];
+  if (!all_finite(points)) {
+    // Never hand out a coordinate that is not a number: keep the positions
+    // the caller gave, and say so.
+    points = given;
+    report.undone = true;
+    report.final = summarize_quality(scaled_jacobians(hexes, points));
+  }
+  return report;
+}
+
+namespace {
+
+Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, std::vector<Point>& points,
+                                     const std::vector<bool>& fixed, const Placement_options& options) {
   const auto start = std::chrono::steady_clock::now();
   Placement_report report;
   detail::Adjacency adjacency(points.size());
@@ -53,6 +125,8 @@ Placement_report place_interior_vertices(const std::vector<Hex>& hexes, std::vec
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
+
+}  // namespace
 
 Placement_report place_interior_vertices(Hex_mesh& mesh, const Placement_options& options) {
   const Quad_soup boundary = mesh.boundary();

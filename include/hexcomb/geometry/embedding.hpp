@@ -26,9 +26,14 @@ struct Placement_report {
   Untangle_report untangle;
   Untangle_report ascent;
   double seconds = 0;
+  // The placement produced a coordinate that is not a finite number and was
+  // undone: the points are those given (final describes them).
+  bool undone = false;
 };
 
-// Moves every vertex with fixed[v] false; points holds one point per vertex id.
+// Moves every vertex with fixed[v] false; points holds one point per vertex
+// id.  Works in a frame where the fixed points span [-1, 1]^3, so the result
+// does not depend on the units (the fixed points come back bit for bit).
 Placement_report place_interior_vertices(const std::vector<Hex>& hexes, std::vector<Point>& points,
                                          const std::vector<bool>& fixed, const Placement_options& options = {});
 
