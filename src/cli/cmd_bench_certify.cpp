@@ -2,6 +2,7 @@
 // memory for building the 3-G-map of a hex mesh and certifying it, on the
 // N x N x N grid (default 100: a million hexes) or on a mesh file.
 #include "command.hpp"
+#include "report.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/volume/certificate.hpp"
@@ -68,7 +69,7 @@ int run(const Bench_certify_options& o) {
   j["valid"] = cert.valid();
   j["violation_count"] = cert.violation_count;
   j["peak_memory_bytes"] = peak_memory_bytes();
-  std::cout << j.dump(2) << '\n';
+  print_json(j);
   return cert.valid() || !o.mesh.empty() ? exit_ok : exit_check_failed;
 }
 

@@ -4,6 +4,7 @@
 // input surface, and writing the mesh as VTK.  Peak memory is the process's,
 // so run one surface per call to measure each alone.
 #include "command.hpp"
+#include "report.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
@@ -84,12 +85,10 @@ int run(const Bench_construct_options& o) {
                     {"peak_bytes_per_hex", static_cast<double>(peak_memory_bytes()) / static_cast<double>(hexes)},
                     {"darts", mesh.map().number_of_darts()}});
   }
-  std::cout << nlohmann::json{{"bench", "construct"},
+  print_json(nlohmann::json{{"bench", "construct"},
                               {"runs", runs},
                               {"peak_memory_bytes", peak_memory_bytes()},
-                              {"bytes_per_dart", Gmap<3>::bytes_per_dart()}}
-                   .dump(2)
-            << '\n';
+                              {"bytes_per_dart", Gmap<3>::bytes_per_dart()}});
   return code;
 }
 

@@ -1,6 +1,7 @@
 // hexcomb bench read SURFACE...: seconds and peak memory for reading and
 // validating surfaces (parse, 2-G-map, every structural rule, hexability).
 #include "command.hpp"
+#include "report.hpp"
 
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
@@ -47,13 +48,11 @@ int run(const Bench_read_options& o) {
                     {"seconds_validate", best_validate},
                     {"seconds_total", best_read + best_validate}});
   }
-  std::cout << nlohmann::json{{"bench", "read"},
+  print_json(nlohmann::json{{"bench", "read"},
                               {"repeat", o.repeat},
                               {"runs", runs},
                               {"peak_memory_bytes", peak_memory_bytes()},
-                              {"darts_bytes_per_dart", Gmap<2>::bytes_per_dart()}}
-                   .dump(2)
-            << '\n';
+                              {"darts_bytes_per_dart", Gmap<2>::bytes_per_dart()}});
   return exit_ok;
 }
 

@@ -6,6 +6,7 @@
 // median/max seconds, nodes; for the arrangement, how many meshes came from
 // composition by base points).
 #include "command.hpp"
+#include "report.hpp"
 
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
@@ -176,7 +177,7 @@ int run(const Bench_search_options& o) {
     }
     out["surfaces"] = d;
   }
-  std::cout << out.dump(2) << '\n';
+  print_json(out);
   return all_certified ? exit_ok : exit_check_failed;
 }
 

@@ -3,6 +3,7 @@
 // and the analysis a meshing person expects on it (sheets, hex chords,
 // defects, edge valences), valid or not.
 #include "command.hpp"
+#include "report.hpp"
 #include "quality_json.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
@@ -197,12 +198,12 @@ int run(const Check_options& o) {
                     {"singular_boundary_edges", def.singular_boundary_edges.size()}};
     j["edges"] = def.edge_count;
     j["edge_valence"] = {{"interior", histogram(def.interior_valence)}, {"boundary", histogram(def.boundary_valence)}};
-    std::cout << j.dump(2) << '\n';
+    print_json(j);
   } else {
     fmt::print("{}: {} hexes, {} vertices, {} boundary quads{}\n", o.mesh, mesh.hex_count(), mesh.vertex_count(),
                boundary_quads, surface ? fmt::format(" (boundary {} read with {} ids)", o.boundary, to_string(used)) : "");
-    if (cert.valid()) fmt::print("  valid: yes\n");
-    else fmt::print("  valid: no, {} violations\n", cert.violation_count);
+    if (cert.valid()) fmt::print("  valid: yes (combinatorial certificate); {}\n", geometry_verdict(mesh));
+    else fmt::print("  valid: no, {} violations; {}\n", cert.violation_count, geometry_verdict(mesh));
     for (const Hex_violation& v : cert.violations) {
       std::vector<std::int64_t> elements;
       for (std::size_t h : v.hexes) elements.push_back(file.element_ids[h]);
@@ -244,9 +245,9 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
       ->transform(CLI::CheckedTransformer(std::map<std::string, io::Surface_ids>{{"auto", io::Surface_ids::automatic},
                                                                                  {"vertex", io::Surface_ids::vertex},
                                                                                  {"node", io::Surface_ids::node}}));
-  cmd->add_option("--max-violations", o->max_violations, "Violations listed (all are counted)")->default_val(100);
+  cmd->add_option("--max-violations", o->max_violations, "Violations listed (all are counted)")->default_val(100)->check(non_negative());
   cmd->add_flag("--list-hexes", o->list_hexes, "List the hexes of every sheet and hex chord in the JSON");
-  cmd->add_flag("--json", common().json, "One JSON object on stdout");
+  add_json_flag(cmd);
   cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 });
 

@@ -3,6 +3,8 @@
 // window orders and point types, circuits and triple-circuits (Suzuki,
 // Takahashi & Shepherd §2-5.1); hexcomb bench chords: the same analysis timed.
 #include "command.hpp"
+#include "output.hpp"
+#include "report.hpp"
 #include "surface_input.hpp"
 
 #include "hexcomb/io/chord_svg.hpp"
@@ -151,6 +153,7 @@ void print_text(const Quad_surface& s, const Chord_analysis& a) {
 }
 
 int run(const Chords_options& o) {
+  if (!o.svg.empty()) check_output(o.svg, {o.path});
   const Quad_surface s = load_surface(o.path, o.mesh);
   if (o.window && *o.window >= s.quad_count())
     throw Failure{exit_usage, fmt::format("--window {}: the surface has quads 0..{}", *o.window, s.quad_count() - 1)};
@@ -163,7 +166,7 @@ int run(const Chords_options& o) {
       throw Failure{exit_usage, fmt::format("--svg-chord {}: the surface has chords 0..{}", *svg.order_chord, a.chords.size() - 1)};
     io::write_chord_svg(o.svg, s, a, svg);
   }
-  if (common().json) std::cout << analysis_json(s, a).dump(2) << '\n';
+  if (common().json) print_json(analysis_json(s, a));
   else print_text(s, a);
   return exit_ok;
 }
@@ -215,7 +218,7 @@ int run_bench(const Bench_chords_options& o) {
     for (const Chord_report& r : a.reports) decomposed += r.circuits.decomposed;
     connected = a.connected.size();
   });
-  std::cout << nlohmann::json{{"bench", "chords"},
+  print_json(nlohmann::json{{"bench", "chords"},
                               {"surface", o.path.empty() ? fmt::format("random_quad_sphere({}, seed {})", o.quads, o.seed)
                                                          : o.path},
                               {"quads", s.quad_count()},
@@ -228,9 +231,7 @@ int run_bench(const Bench_chords_options& o) {
                               {"seconds_chords", chords_only},
                               {"seconds_window_and_types", types},
                               {"seconds_full_analysis", full},
-                              {"peak_memory_bytes", peak_memory_bytes()}}
-                   .dump(2)
-            << '\n';
+                              {"peak_memory_bytes", peak_memory_bytes()}});
   return exit_ok;
 }
 
@@ -239,25 +240,29 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("chords", "Chords (dual cycles), window orders, point types, circuits");
   sub->add_option("SURFACE", o->path, "Surface file (.txt .obj .off .vtk .msh, optionally .gz)")->required();
   add_mesh_option(sub, o->mesh);
-  sub->add_option("--window", o->window, "Window quad (default: the first quad that is no self-intersection)");
+  sub->add_option("--window", o->window, "Window quad (default: the first quad that is no self-intersection)")
+      ->check(non_negative());
   sub->add_option("--window-corner", o->corner, "Corner of the window holding the point at infinity")
       ->check(CLI::Range(0, 3))
       ->capture_default_str();
   sub->add_option("--svg", o->svg, "Write the window picture as SVG");
-  sub->add_option("--svg-chord", o->svg_chord, "Chord whose region orders the picture labels (default: most self-intersections)");
+  sub->add_option("--svg-chord", o->svg_chord, "Chord whose region orders the picture labels (default: most self-intersections)")
+      ->check(non_negative());
   sub->add_option("--max-points", o->analysis.max_points,
                   "Decompose chords with at most this many self-intersections into circuits")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(non_negative());
   sub->add_option("--max-decompositions", o->analysis.decomposition.max_decompositions, "Decompositions listed per chord")
-      ->capture_default_str();
-  sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+      ->capture_default_str()
+      ->check(non_negative());
+  add_json_flag(sub);
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 
   auto b = std::make_shared<Bench_chords_options>();
   auto* bench = bench_command(app)->add_subcommand("chords", "Chord analysis of a large surface (best of --repeat runs)");
   bench->add_option("SURFACE", b->path, "Surface file (default: a random quad sphere)");
-  bench->add_option("--quads", b->quads, "Quads of the random sphere")->capture_default_str();
-  bench->add_option("--seed", b->seed, "Seed of the random sphere")->capture_default_str();
+  bench->add_option("--quads", b->quads, "Quads of the random sphere")->capture_default_str()->check(non_negative());
+  bench->add_option("--seed", b->seed, "Seed of the random sphere")->capture_default_str()->check(non_negative());
   bench->add_option("--repeat", b->repeat, "Runs; the best is reported")->check(CLI::Range(1, 100))->capture_default_str();
   bench->callback([b, &action] { action = [b] { return run_bench(*b); }; });
 });

@@ -9,6 +9,7 @@
 // pillowed variant from it (buffer_templates.hpp).  Growth and search are
 // bounded by levels and nodes, not time, so the output is reproducible.
 #include "command.hpp"
+#include "output.hpp"
 
 #include "hexcomb/io/atomic_file.hpp"
 #include "hexcomb/strategy/buffer_templates.hpp"
@@ -85,6 +86,7 @@ void write_cell(std::ostream& out, const char* name, const Buffer_template& t) {
 }
 
 int run(const Template_cli_options& o) {
+  check_output(o.output, {});
   const auto t0 = std::chrono::steady_clock::now();
   Band_growth growth = o.growth;
   growth.progress = !common().json;

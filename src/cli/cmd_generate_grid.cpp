@@ -5,6 +5,8 @@
 // valid surface file that `hexcomb mesh` reads, and `check --boundary` matches
 // it vertex for vertex.
 #include "command.hpp"
+#include "output.hpp"
+#include "report.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
@@ -47,8 +49,8 @@ Hex_mesh boundary_first(const Hex_mesh& mesh) {
 }
 
 int run(const Grid_options& o) {
-  if (!o.output.empty() && io::hex_format_of(o.output).empty())
-    throw Failure{exit_usage, fmt::format("{}: not a hex mesh format (use .vtk, .msh, .nas, .bdf or .mesh)", o.output)};
+  if (!o.output.empty()) check_hex_output(o.output, {});
+  if (!o.surface.empty()) check_surface_output(o.surface, {o.output});
   const Hex_mesh grid = boundary_first(hex_grid(o.n, o.n, o.n));
   Quad_soup boundary = grid.boundary();
   boundary.vertex_count = 0;  // the boundary's own vertices: the first ids
@@ -62,15 +64,13 @@ int run(const Grid_options& o) {
   if (!o.output.empty()) io::write_hex_mesh(o.output, grid, {o.msh_version});
   if (!o.surface.empty()) io::write_surface(o.surface, boundary);
   if (common().json) {
-    std::cout << nlohmann::json{{"n", o.n},
+    print_json(nlohmann::json{{"n", o.n},
                                 {"hexes", grid.hex_count()},
                                 {"vertices", grid.vertex_count()},
                                 {"boundary_quads", boundary.quads.size()},
                                 {"valid", true},
                                 {"output", o.output},
-                                {"surface", o.surface}}
-                     .dump(2)
-              << '\n';
+                                {"surface", o.surface}});
   } else if (o.output.empty()) {
     fmt::print("grid {0}x{0}x{0}: {1} hexes, {2} vertices, {3} boundary quads, certified (no -o given, nothing written)\n",
                o.n, grid.hex_count(), grid.vertex_count(), boundary.quads.size());
@@ -87,7 +87,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", o->output, "Hex mesh file (.vtk .msh .nas .bdf .mesh)");
   cmd->add_option("--surface", o->surface, "Also write the boundary quad surface (.txt .obj .off), on the mesh's vertex ids (boundary first)");
   cmd->add_option("--msh-version", o->msh_version, "MSH version for .msh output")->check(CLI::IsMember({2.2, 4.1}))->default_val(4.1);
-  cmd->add_flag("--json", common().json, "One JSON object on stdout");
+  add_json_flag(cmd);
   cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 });
 

@@ -4,6 +4,8 @@
 // surfaces (surface/named_surfaces.hpp), written by extension (.txt .obj
 // .off), or as corpus text on stdout without -o.
 #include "command.hpp"
+#include "output.hpp"
+#include "report.hpp"
 
 #include "hexcomb/geometry/sphere_embedding.hpp"
 #include "hexcomb/io/atomic_file.hpp"
@@ -33,9 +35,15 @@ nlohmann::json soup_json(const Quad_soup& s) {
 
 // One surface to -o (atomically) or stdout.  OBJ and OFF carry coordinates:
 // a surface without any gets the sphere embedding unless --no-embed.
+// Before any surface is made: -o a surface file that can be written, or
+// stdout without --json.
+void check_output_options(const Output_options& o) {
+  if (!o.path.empty()) check_surface_output(o.path, {});
+  else if (common().json) throw Failure{exit_usage, "--json needs -o (stdout would hold both the surface and the JSON)"};
+}
+
 void emit(std::vector<Quad_soup>& soups, const Output_options& o) {
   if (o.path.empty()) {
-    if (common().json) throw Failure{exit_usage, "--json needs -o (stdout would hold both the surface and the JSON)"};
     for (std::size_t k = 0; k < soups.size(); ++k) {
       if (k) std::cout << '\n';
       io::write_corpus_text(std::cout, soups[k]);
@@ -59,19 +67,19 @@ void emit(std::vector<Quad_soup>& soups, const Output_options& o) {
   io::write_surface(o.path, soup);
 }
 
-void print_json(const std::vector<Quad_soup>& soups, const Output_options& o, nlohmann::json extra) {
+void print_surfaces_json(const std::vector<Quad_soup>& soups, const Output_options& o, nlohmann::json extra) {
   if (!common().json) return;
   nlohmann::json list = nlohmann::json::array();
   for (const auto& s : soups) list.push_back(soup_json(s));
   extra["file"] = o.path;
   extra["surfaces"] = list;
-  std::cout << extra.dump(2) << '\n';
+  print_json(extra);
 }
 
 void add_output_options(CLI::App* sub, Output_options& o) {
   sub->add_option("-o,--output", o.path, "Output file (.txt .obj .off); corpus text on stdout when omitted");
   sub->add_flag("!--no-embed", o.embed, "Leave OBJ/OFF points at the origin instead of embedding on the unit sphere");
-  sub->add_flag("--json", common().json, "Print one JSON object on stdout (needs -o)");
+  add_json_flag(sub);
 }
 
 struct Random_options {
@@ -84,6 +92,7 @@ struct Random_options {
 };
 
 int run_random(const Random_options& o) {
+  check_output_options(o.out);
   Random_surface_options options;
   options.odd = o.odd;
   options.three_connected = !o.not_three_connected;
@@ -93,7 +102,7 @@ int run_random(const Random_options& o) {
     fmt::print(stderr, "hexcomb: {} quads requested, {} generated (the nearest achievable count)\n", o.quads,
                soups.front().quads.size());
   emit(soups, o.out);
-  print_json(soups, o.out,
+  print_surfaces_json(soups, o.out,
              {{"seed", o.seed}, {"requested_quads", o.quads}, {"odd", o.odd}, {"three_connected", !o.not_three_connected}});
   return exit_ok;
 }
@@ -104,6 +113,7 @@ struct Named_options {
 };
 
 int run_named(const Named_options& o) {
+  check_output_options(o.out);
   std::vector<Quad_soup> soups;
   try {
     soups.push_back(named_surface(o.name));
@@ -111,7 +121,7 @@ int run_named(const Named_options& o) {
     throw Failure{exit_usage, e.what()};
   }
   emit(soups, o.out);
-  print_json(soups, o.out, nlohmann::json::object());
+  print_surfaces_json(soups, o.out, nlohmann::json::object());
   return exit_ok;
 }
 
@@ -125,7 +135,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     sub->add_option("--quads", o->quads, "Number of quads (rounded up to the nearest achievable count)")
         ->required()
         ->check(CLI::Range(std::size_t{1}, max_random_quads));
-    sub->add_option("--seed", o->seed, "Random seed (same seed, same surface)");
+    sub->add_option("--seed", o->seed, "Random seed (same seed, same surface)")->check(non_negative());
     sub->add_option("--count", o->count, "Surfaces with seeds S, S+1, ... (several need .txt or stdout)")
         ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
     sub->add_flag("--odd", o->odd, "An odd number of quads (a valid sphere that bounds no hex mesh)");

@@ -10,6 +10,7 @@
 // certified first: meshes found some other way (the paper's recipe) that the
 // search then finds by their boundary.
 #include "command.hpp"
+#include "output.hpp"
 
 #include "hexcomb/io/atomic_file.hpp"
 #include "hexcomb/io/hex_io.hpp"
@@ -50,6 +51,7 @@ void write_include(const std::string& path, const Mesh_database& db, const std::
 }
 
 int run(const Database_cli_options& o) {
+  check_output(o.output, {});
   const auto t0 = std::chrono::steady_clock::now();
   Mesh_database db = Mesh_database::grow(o.growth);
   if (o.band.max_boundary_quads > 0) {
@@ -76,6 +78,7 @@ struct Known_cli_options {
 };
 
 int run_known(const Known_cli_options& o) {
+  check_output(o.output, o.meshes);
   Mesh_database db;
   std::string names;
   for (const std::string& path : o.meshes) {

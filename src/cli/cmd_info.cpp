@@ -1,6 +1,7 @@
 // hexcomb info SURFACE [--json] [--mesh K]: topology of a quad surface and
 // whether a hex mesh can exist.
 #include "command.hpp"
+#include "report.hpp"
 #include "surface_input.hpp"
 
 #include "hexcomb/io/input_error.hpp"
@@ -68,7 +69,7 @@ int run(const Info_options& o) {
   const bool json = common().json;
   // Multi-mesh files (plantri lists hold 10^5 meshes) are streamed: one JSON
   // object per mesh inside the "meshes" array, so memory stays flat.
-  if (json && !single) std::cout << "{\"file\": " << nlohmann::json(o.path).dump() << ", \"meshes\": [\n";
+  if (json && !single) std::cout << "{\"file\": " << json_text(o.path, -1) << ", \"meshes\": [\n";
   int code = exit_ok;
   std::size_t hexable = 0;
   for (std::size_t k = 0; k < soups.size(); ++k) {
@@ -87,11 +88,16 @@ int run(const Info_options& o) {
       // In a multi-mesh file one malformed mesh must not hide the others.
       if (single) throw;
       code = exit_bad_input;
-      if (json) entry = {{"name", soup.name}, {"error", to_json(e.problem())}};
+      if (json) {
+        const Surface_problem& p = e.problem();
+        entry = to_json(Error_report{exit_bad_input, to_string(p.rule), e.what(), {}, {},
+                                     p.where.empty() ? std::nullopt : std::optional(p.where), p.detail});
+        entry["name"] = soup.name;
+      }
       else fmt::print("{}: malformed: {}\n", soup.name, e.what());
     }
-    if (json && single) std::cout << entry.dump(2) << '\n';
-    else if (json) std::cout << (k ? ",\n" : "") << entry.dump();
+    if (json && single) print_json(entry);
+    else if (json) std::cout << (k ? ",\n" : "") << json_text(entry, -1);
   }
   if (json && !single)
     std::cout << "\n], \"count\": " << soups.size() << ", \"hexable\": " << hexable << "}\n";
@@ -104,8 +110,8 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Info_options>();
   auto* sub = app.add_subcommand("info", "Topology of a quad surface and whether a hex mesh can exist");
   sub->add_option("SURFACE", o->path, "Surface file (.txt .obj .off .vtk .msh, optionally .gz)")->required();
-  sub->add_option("--mesh", o->mesh, "Only the given mesh of a multi-mesh file (0-based)");
-  sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+  sub->add_option("--mesh", o->mesh, "Only the given mesh of a multi-mesh file (0-based)")->check(non_negative());
+  add_json_flag(sub);
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 });
 

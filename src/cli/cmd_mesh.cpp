@@ -2,6 +2,9 @@
 // [--json] [--time-limit S] [--max-hexes N] [--mesh K]: a certified hex mesh
 // bounded by the surface, written in the format of OUT's extension.
 #include "command.hpp"
+#include "memory_limit.hpp"
+#include "output.hpp"
+#include "report.hpp"
 #include "mesh_fields.hpp"
 #include "quality_json.hpp"
 #include "surface_input.hpp"
@@ -15,6 +18,7 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <optional>
 
 namespace hexcomb::cli {
 namespace {
@@ -24,12 +28,12 @@ struct Mesh_cli_options {
   std::string output;
   std::string strategy = "auto";
   std::size_t mesh = 0;
+  std::optional<std::size_t> memory_limit_mb;
   Mesh_options options;
 };
 
 int run(Mesh_cli_options o) {
-  if (io::hex_format_of(o.output).empty())
-    throw Failure{exit_usage, fmt::format("{}: not a hex mesh format (use .vtk, .msh, .nas or .mesh)", o.output)};
+  check_hex_output(o.output, {o.path});
   try {
     o.options.strategy = strategy_from_string(o.strategy);
   } catch (const std::invalid_argument& e) {
@@ -37,6 +41,10 @@ int run(Mesh_cli_options o) {
   }
   // --arrangement-time-limit bounds composition as well as collapse orders.
   o.options.arrangement.composition.time_limit_seconds = o.options.arrangement.time_limit_seconds;
+  if (o.memory_limit_mb) {
+    limit_heap(*o.memory_limit_mb << 20);
+    o.options.search.memory_limit_mb = *o.memory_limit_mb;
+  }
   const Quad_surface surface = load_surface(o.path, o.mesh);
   o.options.search.progress = isatty(STDERR_FILENO) != 0;
   o.options.progress = o.options.search.progress;
@@ -93,7 +101,7 @@ int run(Mesh_cli_options o) {
       j["surfaces"] = std::move(surfaces);
     }
     j["quality"] = quality_json(r.mesh, sheet_analysis);
-    std::cout << j.dump(2) << '\n';
+    print_json(j);
   } else {
     fmt::print("{}: {} hexes ({} interior vertices) by {}, certified, in {:.2f} s; written to {}\n", surface.name(),
                r.mesh.hex_count(), r.interior_vertices, r.strategy, r.seconds, o.output);
@@ -132,14 +140,18 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
                   "meshes this many seconds until one opens (0 = not)")
       ->capture_default_str()->check(non_negative());
   sub->add_option("--node-limit", o->options.search.node_limit, "Search nodes at most (0 = no limit)")->capture_default_str()->check(non_negative());
-  sub->add_option("--memory-limit", o->options.search.memory_limit_mb, "Search memory in MiB")->capture_default_str()->check(non_negative());
+  sub->add_option("--memory-limit", o->memory_limit_mb,
+                  "Heap the command may allocate, in MiB (past it: exit 5, memory limit; the search's cache takes up "
+                  "to half; default: no limit)")
+      ->check(non_negative())
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
   sub->add_flag("--no-geometry", [o](std::int64_t) { o->options.place_vertices = false; },
                 "Do not place interior vertices (combinatorial output, boundary points only)");
   sub->add_option("--max-placement-hexes", o->options.max_placement_hexes,
                   "Place interior vertices only for meshes of at most this many hexes")
       ->capture_default_str()->check(non_negative());
   add_mesh_option(sub, o->mesh);
-  sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+  add_json_flag(sub);
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 });
 

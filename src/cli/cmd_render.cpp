@@ -1,6 +1,8 @@
 // hexcomb render MESH -o FILE.svg|png: a picture of a hex mesh, exploded or
 // cut away, each hex coloured by its scaled Jacobian or by the sheets crossing it.
 #include "command.hpp"
+#include "output.hpp"
+#include "report.hpp"
 #include "quality_json.hpp"
 
 #include "hexcomb/geometry/embedding.hpp"
@@ -33,6 +35,7 @@ int run(const Render_cli_options& o) {
   const std::string ext = std::filesystem::path(o.output).extension().string();
   if (ext != ".svg" && ext != ".png")
     throw Failure{exit_usage, fmt::format("{}: the output must end in .svg or .png", o.output)};
+  check_output(o.output, {o.path});
   geometry::Render_options options = o.render;
   options.view = o.view == "cutaway" ? geometry::Render_view::cutaway : geometry::Render_view::exploded;
 
@@ -74,10 +77,8 @@ int run(const Render_cli_options& o) {
     });
   }
   if (common().json)
-    std::cout << nlohmann::json{{"input", o.path}, {"output", o.output}, {"view", o.view}, {"color", o.color},
-                                {"hexes", mesh.hex_count()}, {"placed", placed}, {"quality", quality_json(mesh)}}
-                     .dump(2)
-              << '\n';
+    print_json(nlohmann::json{{"input", o.path}, {"output", o.output}, {"view", o.view}, {"color", o.color},
+                                {"hexes", mesh.hex_count()}, {"placed", placed}, {"quality", quality_json(mesh)}});
   else
     fmt::print("{}: {} hexes drawn to {}\n", o.path, mesh.hex_count(), o.output);
   return exit_ok;
@@ -92,17 +93,24 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"exploded", "cutaway"}));
   sub->add_option("--color", o->color, "What colours a hex: quality (scaled Jacobian) or sheet (the sheets of --sheets)")
       ->check(CLI::IsMember({"quality", "sheet"}));
-  sub->add_option("--sheets", o->sheets, "Sheet ids to colour with --color sheet (default: the largest sheet)")->delimiter(',');
+  sub->add_option("--sheets", o->sheets, "Sheet ids to colour with --color sheet (default: the largest sheet)")
+      ->delimiter(',')
+      ->check(non_negative());
   sub->add_flag("--place", o->place, "Recompute the interior vertices' coordinates before drawing");
   sub->add_option("--width", o->render.width, "Picture width in pixels")->check(CLI::Range(64, 8192));
   sub->add_option("--height", o->render.height, "Picture height in pixels")->check(CLI::Range(64, 8192));
-  sub->add_option("--azimuth", o->render.azimuth_degrees, "View direction around the z axis, degrees");
+  sub->add_option("--azimuth", o->render.azimuth_degrees, "View direction around the z axis, degrees")->check(finite_number());
   sub->add_option("--elevation", o->render.elevation_degrees, "View direction above the xy plane, degrees")
+      ->check(finite_number())
       ->check(CLI::Range(-90.0, 90.0));
-  sub->add_option("--shrink", o->render.shrink, "Scale of each hex about its centroid")->check(CLI::Range(0.05, 1.0));
-  sub->add_option("--explode", o->render.explode, "Exploded view: how far hexes move out")->check(CLI::Range(0.0, 5.0));
+  sub->add_option("--shrink", o->render.shrink, "Scale of each hex about its centroid")
+      ->check(finite_number())
+      ->check(CLI::Range(0.05, 1.0));
+  sub->add_option("--explode", o->render.explode, "Exploded view: how far hexes move out")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 5.0));
   sub->add_option("--title", o->render.title, "Caption at the top (SVG)");
-  sub->add_flag("--json", common().json, "Print a JSON object");
+  add_json_flag(sub);
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 });
 

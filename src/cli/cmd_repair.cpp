@@ -1,6 +1,8 @@
 // hexcomb repair MESH [--boundary SURFACE] -o OUT [--json]: pillow an invalid
 // hex mesh (cylinder insertion) until it certifies, keeping its boundary quads.
 #include "command.hpp"
+#include "output.hpp"
+#include "report.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/input_error.hpp"
@@ -56,8 +58,7 @@ int exit_code(Repair_status status) {
 }
 
 int run(Repair_cli_options o) {
-  if (io::hex_format_of(o.output).empty())
-    throw Failure{exit_usage, fmt::format("{}: not a hex mesh format (use .vtk, .msh, .nas or .mesh)", o.output)};
+  check_hex_output(o.output, {o.mesh_path, o.boundary_path});
   const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
   std::optional<Quad_soup> boundary;
   if (!o.boundary_path.empty()) boundary = boundary_in_mesh_ids(o.boundary_path, file);
@@ -92,7 +93,7 @@ int run(Repair_cli_options o) {
       j["reason"] = r.reason;
       j["violations"] = r.certificate.violation_count;
     }
-    std::cout << j.dump(2) << '\n';
+    print_json(j);
   } else if (r.ok()) {
     fmt::print("{}: {} hexes -> {} hexes after {} pillows, certified, {} boundary quads; written to {}\n",
                o.mesh_path, r.hexes_before, r.mesh->hex_count(), r.steps.size(), r.mesh->boundary().quads.size(),
@@ -110,10 +111,10 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   sub->add_option("--boundary", o->boundary_path,
                   "Quad surface the result must be bounded by (ids: NASTRAN/Gmsh/MEDIT node ids, VTK point indices)");
   sub->add_option("-o,--output", o->output, "Output hex mesh, written only when the repaired mesh certifies")->required();
-  sub->add_option("--max-pillows", o->repair.max_pillows, "Pillow layers inserted at most")->capture_default_str();
-  sub->add_option("--max-hexes", o->repair.max_hexes, "Largest repaired mesh allowed")->capture_default_str();
-  sub->add_option("--time-limit", o->repair.time_limit_seconds, "Seconds")->capture_default_str();
-  sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+  sub->add_option("--max-pillows", o->repair.max_pillows, "Pillow layers inserted at most")->capture_default_str()->check(non_negative());
+  sub->add_option("--max-hexes", o->repair.max_hexes, "Largest repaired mesh allowed")->capture_default_str()->check(non_negative());
+  sub->add_option("--time-limit", o->repair.time_limit_seconds, "Seconds")->capture_default_str()->check(non_negative());
+  add_json_flag(sub);
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 });
 

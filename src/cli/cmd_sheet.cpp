@@ -20,6 +20,8 @@
 // certifies (no boundary is imposed: both operations change the boundary,
 // collapsing or opening chords); exit 1 with the reason otherwise.
 #include "command.hpp"
+#include "output.hpp"
+#include "report.hpp"
 #include "surface_input.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
@@ -53,10 +55,6 @@ struct Sheet_cli_options {
   bool along_boundary = false;
 };
 
-void require_hex_output(const std::string& output) {
-  if (io::hex_format_of(output).empty())
-    throw Failure{exit_usage, fmt::format("{}: not a hex mesh format (use .vtk, .msh, .nas or .mesh)", output)};
-}
 
 // The hexes on the used vertices only, renumbered in increasing order, with
 // their points: a collapse leaves the ids of the contracted vertices unused.
@@ -98,7 +96,7 @@ nlohmann::json sheet_json(const Sheet& s) {
 }
 
 int run_collapse(const Sheet_cli_options& o) {
-  require_hex_output(o.output);
+  check_hex_output(o.output, {o.mesh_path});
   const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
   const Sheet_analysis a = sheets(file.mesh);
   if (o.sheet >= a.sheets.size())
@@ -113,16 +111,14 @@ int run_collapse(const Sheet_cli_options& o) {
   const Hex_mesh m = compacted(c->hexes, c->vertex_count, file.mesh.points());
   certified_write(m, o.output, o.mesh_path);
   if (common().json) {
-    std::cout << nlohmann::json{{"input", o.mesh_path},
+    print_json(nlohmann::json{{"input", o.mesh_path},
                                 {"sheet", o.sheet},
                                 {"collapsed", sheet_json(a.sheets[o.sheet])},
                                 {"hexes_before", file.mesh.hex_count()},
                                 {"hexes", m.hex_count()},
                                 {"boundary_quads", m.boundary().quads.size()},
                                 {"certified", true},
-                                {"output", o.output}}
-                     .dump(2)
-              << '\n';
+                                {"output", o.output}});
   } else {
     fmt::print("{}: sheet {} collapsed, {} hexes -> {}, certified; written to {}\n", o.mesh_path, o.sheet,
                file.mesh.hex_count(), m.hex_count(), o.output);
@@ -148,7 +144,7 @@ std::vector<std::size_t> read_hex_set(const std::string& path, std::size_t hex_c
 }
 
 int run_insert(const Sheet_cli_options& o) {
-  require_hex_output(o.output);
+  check_hex_output(o.output, {o.mesh_path, o.hexes_path});
   const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
   const std::vector<std::size_t> set = read_hex_set(o.hexes_path, file.mesh.hex_count());
   const Sheet_cut cut(file.mesh);
@@ -170,7 +166,7 @@ int run_insert(const Sheet_cli_options& o) {
     nlohmann::json added = nlohmann::json::array();
     for (std::uint32_t id : inflated_sheets(a, file.mesh.hex_count(), r.sheet->sheet_hexes))
       added.push_back(sheet_json(a.sheets[id]));
-    std::cout << nlohmann::json{{"input", o.mesh_path},
+    print_json(nlohmann::json{{"input", o.mesh_path},
                                 {"hexes_before", file.mesh.hex_count()},
                                 {"sheet_hexes", r.sheet->sheet_hexes},
                                 {"column_hexes", r.sheet->column_hexes},
@@ -179,9 +175,7 @@ int run_insert(const Sheet_cli_options& o) {
                                 {"boundary_quads", m.boundary().quads.size()},
                                 {"new_sheets", added},
                                 {"certified", true},
-                                {"output", o.output}}
-                     .dump(2)
-              << '\n';
+                                {"output", o.output}});
   } else {
     fmt::print("{}: sheet inserted, {} hexes -> {} (+{} along it, +{} in self-intersection columns, +{} at triple "
                "points), certified; written to {}\n",
@@ -222,11 +216,9 @@ int run_spanning(Spanning_cli_options& o) {
                     {"self_intersection_columns", x.self_intersection_columns}, {"bare_curves", bare}});
   }
   if (common().json) {
-    std::cout << nlohmann::json{{"surface", o.surface_path}, {"triple_points", o.spanning.triple_points},
+    print_json(nlohmann::json{{"surface", o.surface_path}, {"triple_points", o.spanning.triple_points},
                                 {"bare_curves", o.spanning.bare_curves}, {"gluings_tried", r->gluings_tried},
-                                {"complexes_found", r->complexes_found}, {"surfaces", list}, {"seconds", seconds}}
-                     .dump(2)
-              << "\n";
+                                {"complexes_found", r->complexes_found}, {"surfaces", list}, {"seconds", seconds}});
   } else {
     fmt::print("{}: {} surfaces spanning its chord with {} triple points and {} bare curves ({} gluings, {:.1f} s)\n",
                o.surface_path, r->surfaces.size(), o.spanning.triple_points, o.spanning.bare_curves, r->gluings_tried,
@@ -274,7 +266,7 @@ int run_columns(const Sheet_cli_options& o) {
           for (Vertex_id v : m.face(h, f)) q.push_back(node(v));
           ends.push_back(q);
         }
-        line += fmt::format(", from quad {} to quad {}", ends[0].dump(), ends[1].dump());
+        line += fmt::format(", from quad {} to quad {}", json_text(ends[0], -1), json_text(ends[1], -1));
         // Each diagonal of the first end quad, from the dart at each corner.
         const auto [h, f] = chord.ends[0];
         const Quad q = m.face(h, f);
@@ -303,7 +295,7 @@ int run_columns(const Sheet_cli_options& o) {
   const std::optional<Hex_complex> back = recompose_columns(d);
   const bool recomposed = back && isomorphic(*back, k);
   if (common().json) {
-    std::cout << nlohmann::json{{"input", o.mesh_path},
+    print_json(nlohmann::json{{"input", o.mesh_path},
                                 {"hexes", m.hex_count()},
                                 {"sheets", sa.sheets.size()},
                                 {"self_intersecting_sheets", list},
@@ -311,9 +303,7 @@ int run_columns(const Sheet_cli_options& o) {
                                  {{"columns_taken_out", d.ladders.size()},
                                   {"hexes_left", d.stages.back().hex_count()},
                                   {"columns_left", left},
-                                  {"recomposed", recomposed}}}}
-                     .dump(2)
-              << "\n";
+                                  {"recomposed", recomposed}}}});
   } else {
     fmt::print("{}: {} hexes, {} sheets, {} meeting themselves along {} columns\n{}", o.mesh_path, m.hex_count(),
                sa.sheets.size(), meeting_itself, columns, text);
@@ -334,7 +324,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     sub->add_option("MESH", o->mesh_path, "Hex mesh (.vtk .msh .nas/.bdf/.dat .mesh, optionally .gz)")->required();
     sub->add_option("--sheet", o->sheet, "Sheet index, as `hexcomb check --json` lists them")->required()->check(non_negative());
     sub->add_option("-o,--output", o->output, "Output hex mesh")->required();
-    sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+    add_json_flag(sub);
     sub->callback([o, &action] { action = [o] { return run_collapse(*o); }; });
   }
   {
@@ -346,7 +336,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     sub->add_flag("--along-boundary", o->along_boundary,
                   "Let the sheet run under the set's boundary quads too (a pillow there) instead of ending on the boundary");
     sub->add_option("-o,--output", o->output, "Output hex mesh")->required();
-    sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+    add_json_flag(sub);
     sub->callback([o, &action] { action = [o] { return run_insert(*o); }; });
   }
   {
@@ -359,7 +349,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
         ->capture_default_str()->check(CLI::Range(1, 2));
     sub->add_option("--bare-curves", o->spanning.bare_curves, "Self-intersection curves without a triple point")
         ->capture_default_str()->check(non_negative());
-    sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+    add_json_flag(sub);
     sub->callback([o, &action] { action = [o] { return run_spanning(*o); }; });
   }
   {
@@ -367,7 +357,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     auto* sub = group->add_subcommand(
         "columns", "List the columns along which sheets meet themselves; take them out one after another and put them back");
     sub->add_option("MESH", o->mesh_path, "Hex mesh (.vtk .msh .nas/.bdf/.dat .mesh, optionally .gz)")->required();
-    sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+    add_json_flag(sub);
     sub->callback([o, &action] { action = [o] { return run_columns(*o); }; });
   }
 });

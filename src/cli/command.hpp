@@ -5,7 +5,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstdlib>
 #include <functional>
 #include <string>
 
@@ -19,6 +18,7 @@ enum Exit : int {
   exit_bad_input = 3,
   exit_no_mesh = 4,
   exit_limit = 5,
+  exit_output = 6,  // the output could not be written (nothing was)
 };
 
 using Action = std::function<int()>;
@@ -37,19 +37,16 @@ CLI::App* generate_command(CLI::App& app);
 // Peak resident memory of this process so far, in bytes (from getrusage).
 std::size_t peak_memory_bytes();
 
-// For numeric options: a negative value is refused with a plain message
-// (CLI11 would wrap it into an unsigned option; CLI::NonNegativeNumber's
-// message prints the largest double).
-inline CLI::Validator non_negative() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
-        char* end = nullptr;
-        const double x = std::strtod(s.c_str(), &end);
-        if (end == s.c_str() || *end != '\0') return "not a number: " + s;
-        return x < 0 ? "must be 0 or more, not " + s : std::string();
-      },
-      "NUMBER >= 0");
-}
+// For numeric options: a finite number of at least 0, or a plain message.
+// CLI11 alone wraps -1 into an unsigned option, and strtod reads "nan" and
+// "inf", which turn a limit off; CLI::NonNegativeNumber's message prints the
+// largest double.
+CLI::Validator non_negative();
+// For numeric options of any sign: finite.
+CLI::Validator finite_number();
+
+// The --json flag of a command.
+void add_json_flag(CLI::App* sub);
 
 // Options every command shares.
 struct Common_options {
@@ -57,10 +54,12 @@ struct Common_options {
 };
 Common_options& common();
 
-// A failure with its own exit code and message (printed by main).
+// A failure with its own exit code and message (printed by main); the rule
+// names the kind of failure in the JSON error object (empty: the exit code's).
 struct Failure {
   int code;
   std::string message;
+  std::string rule = {};
 };
 
 }  // namespace hexcomb::cli

@@ -1,15 +1,19 @@
 #include "command.hpp"
+#include "report.hpp"
 
+#include "hexcomb/io/atomic_file.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/surface/surface_problem.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
 
-#include <iostream>
+#include <cmath>
+#include <cstdlib>
 #include <new>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace hexcomb::cli {
@@ -18,18 +22,6 @@ namespace {
 std::vector<Setup>& registry() {
   static std::vector<Setup> setups;
   return setups;
-}
-
-// Errors go to stderr as text; with --json the same facts also go to stdout
-// as one object so that scripts always get JSON.
-int report(int code, const std::string& message, nlohmann::json detail) {
-  fmt::print(stderr, "hexcomb: {}\n", message);
-  if (common().json) {
-    detail["message"] = message;
-    detail["exit_code"] = code;
-    std::cout << nlohmann::json{{"error", detail}}.dump(2) << '\n';
-  }
-  return code;
 }
 }  // namespace
 
@@ -46,7 +38,36 @@ CLI::App* group(CLI::App& app, const std::string& name, const std::string& descr
   g->require_subcommand(1);
   return g;
 }
+
+// The number an option's text spells, if it spells one in full.
+std::optional<double> number_in(const std::string& s) {
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') return std::nullopt;
+  return x;
+}
 }  // namespace
+
+CLI::Validator non_negative() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        const std::optional<double> x = number_in(s);
+        if (!x || !std::isfinite(*x)) return "not a finite number: " + s;
+        return *x < 0 ? "must be 0 or more, not " + s : std::string();
+      },
+      "NUMBER >= 0");
+}
+
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        const std::optional<double> x = number_in(s);
+        return x && std::isfinite(*x) ? std::string() : "not a finite number: " + s;
+      },
+      "NUMBER");
+}
+
+void add_json_flag(CLI::App* sub) { sub->add_flag("--json", common().json, "Print one JSON object on stdout"); }
 
 CLI::App* bench_command(CLI::App& app) {
   return group(app, "bench", "Benchmarks with JSON output (seconds, peak memory)");
@@ -67,6 +88,57 @@ Common_options& common() {
   return options;
 }
 
+namespace {
+
+// The rule of a failure that names none: its exit code's meaning.
+std::string rule_of(int code) {
+  switch (code) {
+    case exit_usage: return "usage";
+    case exit_bad_input: return "malformed input";
+    case exit_no_mesh: return "no mesh";
+    case exit_limit: return "limit";
+    case exit_output: return "cannot write";
+    default: return "check failed";
+  }
+}
+
+// --json is looked for before parsing, so that a command line CLI11 refuses
+// gets its error as JSON too.
+bool asks_for_json(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--") return false;
+    if (arg == "--json") return true;
+  }
+  return false;
+}
+
+// Runs the parsed command; every exception becomes the one error report.
+int run(const Action& action, bool json) {
+  try {
+    return action ? action() : exit_usage;
+  } catch (const Failure& f) {
+    return report({f.code, f.rule.empty() ? rule_of(f.code) : f.rule, f.message, {}, {}, {}, {}}, json);
+  } catch (const io::Output_error& e) {
+    return report({exit_output, "cannot write", e.what(), e.path(), {}, {}, e.detail()}, json);
+  } catch (const io::Input_error& e) {
+    return report({exit_bad_input, e.rule(), e.what(), e.file(), e.line() ? std::optional(e.line()) : std::nullopt,
+                   {}, e.detail()},
+                  json);
+  } catch (const Surface_error& e) {
+    const Surface_problem& p = e.problem();
+    return report({means_no_mesh(p.rule) ? exit_no_mesh : exit_bad_input, to_string(p.rule), e.what(), {}, {},
+                   p.where.empty() ? std::nullopt : std::optional(p.where), p.detail},
+                  json);
+  } catch (const std::bad_alloc&) {
+    return report({exit_limit, "memory limit", "out of memory", {}, {}, {}, {}}, json);
+  } catch (const std::exception& e) {
+    return report({exit_check_failed, "internal error", fmt::format("internal error: {}", e.what()), {}, {}, {}, e.what()},
+                  json);
+  }
+}
+
+}  // namespace
 }  // namespace hexcomb::cli
 
 int main(int argc, char** argv) {
@@ -76,26 +148,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "hexcomb 0.1.0");
   Action action;
   for (auto& setup : registry()) setup(app, action);
+  const bool json = asks_for_json(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : exit_usage;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    return report({exit_usage, "usage", e.what(), {}, {}, {}, {}}, json);
   }
-  try {
-    return action ? action() : exit_usage;
-  } catch (const Failure& f) {
-    return report(f.code, f.message, {});
-  } catch (const hexcomb::io::Input_error& e) {
-    return report(exit_bad_input, e.what(),
-                  {{"file", e.file()}, {"line", e.line()}, {"rule", e.rule()}, {"detail", e.detail()}});
-  } catch (const hexcomb::Surface_error& e) {
-    const auto& p = e.problem();
-    return report(hexcomb::means_no_mesh(p.rule) ? exit_no_mesh : exit_bad_input, e.what(),
-                  {{"rule", hexcomb::to_string(p.rule)}, {"where", p.where}, {"detail", p.detail}});
-  } catch (const std::bad_alloc&) {
-    return report(exit_limit, "out of memory", {{"rule", "memory limit"}});
-  } catch (const std::exception& e) {
-    return report(exit_check_failed, fmt::format("internal error: {}", e.what()), {{"rule", "internal error"}});
-  }
+  return run(action, json || common().json);
 }

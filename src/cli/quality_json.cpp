@@ -2,6 +2,8 @@
 
 #include "hexcomb/geometry/scaled_jacobian.hpp"
 
+#include <fmt/format.h>
+
 namespace hexcomb::cli {
 
 nlohmann::json to_json(const geometry::Quality_summary& q) {
@@ -38,5 +40,11 @@ nlohmann::json quality_json(const Hex_mesh& mesh, const Sheet_analysis& sheets) 
 }
 
 nlohmann::json quality_json(const Hex_mesh& mesh) { return quality_json(mesh, sheets(mesh)); }
+
+std::string geometry_verdict(const Hex_mesh& mesh) {
+  if (!mesh.has_points()) return "geometry: none (no coordinates)";
+  const geometry::Quality_summary q = geometry::summarize_quality(geometry::scaled_jacobians(mesh.hexes(), mesh.points()));
+  return fmt::format("geometry: {} of {} hexes inverted, min scaled Jacobian {}", q.inverted, q.hexes, q.min);
+}
 
 }  // namespace hexcomb::cli

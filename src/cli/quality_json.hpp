@@ -9,11 +9,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include <string>
+
 namespace hexcomb::cli {
 
 nlohmann::json to_json(const geometry::Quality_summary& q);
 // null when the mesh has no coordinates.
 nlohmann::json quality_json(const Hex_mesh& mesh, const Sheet_analysis& sheets);
 nlohmann::json quality_json(const Hex_mesh& mesh);
+// The same facts in words, for text output beside the combinatorial verdict:
+// "geometry: 8 of 8 hexes inverted, min scaled Jacobian -1", or
+// "geometry: none (no coordinates)".
+std::string geometry_verdict(const Hex_mesh& mesh);
 
 }  // namespace hexcomb::cli

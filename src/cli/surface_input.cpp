@@ -10,7 +10,7 @@ Quad_surface load_surface(const std::string& path, std::size_t mesh) {
 }
 
 void add_mesh_option(CLI::App* sub, std::size_t& mesh) {
-  sub->add_option("--mesh", mesh, "Which mesh of a multi-mesh file (0-based)")->capture_default_str();
+  sub->add_option("--mesh", mesh, "Which mesh of a multi-mesh file (0-based)")->capture_default_str()->check(non_negative());
 }
 
 nlohmann::json to_json(const Surface_problem& p) {

@@ -26,8 +26,9 @@ if(EXISTS ${WORK}/pyramid_t.vtk)
   message(FATAL_ERROR "a timed-out arrangement wrote its output")
 endif()
 expect(2 "" mesh ${N}/schneiders_pyramid.txt --strategy arrangement --column-search -1 -o ${WORK}/pyramid_u.vtk)
-# A limit too large for a double is no limit (it once aborted the CLI).
-expect(0 "76 hexes" mesh ${N}/schneiders_pyramid.txt --strategy arrangement --arrangement-time-limit 1e999 --no-geometry -o ${WORK}/pyramid_inf.vtk)
+# A limit too large for a double is refused like any limit that is not a
+# finite number (it once aborted the CLI, then meant no limit).
+expect(2 "--arrangement-time-limit: not a finite number: 1e999" mesh ${N}/schneiders_pyramid.txt --strategy arrangement --arrangement-time-limit 1e999 --no-geometry -o ${WORK}/pyramid_inf.vtk)
 # hexcomb bench search --strategy arrangement: the same figures for the
 # arrangement strategy, with how many meshes came from composition.
 expect(0 "\"by_composition\": 1" bench search --strategy arrangement ${N}/schneiders_pyramid.txt)

@@ -35,3 +35,17 @@ expect(3 "cannot open" check ${V}/does_not_exist.vtk)
 expect(3 "unknown format" check ${V}/suzuki2005_table1_boundary.txt)
 expect(2 "" check)
 expect(2 "not a hex mesh format" generate grid 2 -o ${WORK}/g.obj)
+
+# Geometry beside the combinatorial verdict: the 2x2x2 grid with every hex's
+# node order mirrored (bottom and top face swapped) is combinatorially valid
+# and has all 8 hexes inverted; the text says so as the JSON does.
+expect(0 "certified" generate grid 2 -o ${WORK}/g2m.vtk)
+file(READ ${WORK}/g2m.vtk vtk)
+set(id "([0-9]+)")
+string(REGEX REPLACE "\n8 ${id} ${id} ${id} ${id} ${id} ${id} ${id} ${id}" "\n8 \\5 \\6 \\7 \\8 \\1 \\2 \\3 \\4" mirrored "${vtk}")
+file(WRITE ${WORK}/mirrored.vtk "${mirrored}")
+expect(0 "valid: yes (combinatorial certificate); geometry: 8 of 8 hexes inverted, min scaled Jacobian -1" check ${WORK}/mirrored.vtk)
+expect_json(0 quality.inverted 8 check ${WORK}/mirrored.vtk --json)
+expect_json(0 quality.min_scaled_jacobian -1 check ${WORK}/mirrored.vtk --json)
+expect(0 "valid: yes (combinatorial certificate); geometry: 0 of 8 hexes inverted, min scaled Jacobian 1" check ${WORK}/g2m.vtk)
+expect(1 "valid: no, 34 violations; geometry: none (no coordinates)" check ${V}/suzuki2005_table1_20hex.nas)

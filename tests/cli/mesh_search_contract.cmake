@@ -31,7 +31,7 @@ expect(5 "hex limit 6" mesh ${N}/tetragonal_trapezohedron.txt -o ${WORK}/spindle
 expect(3 "open boundary" mesh ${CORPUS}/invalid/open_boundary.txt -o ${WORK}/bad.vtk --strategy search)
 expect(2 "unknown strategy" mesh ${N}/cube.txt -o ${WORK}/bad.vtk --strategy shelling)
 expect(2 "must be 0 or more, not -3" mesh ${N}/cube.txt -o ${WORK}/bad.vtk --max-hexes -3)
-expect(2 "not a number: soon" mesh ${N}/cube.txt -o ${WORK}/bad.vtk --time-limit soon)
+expect(2 "--time-limit: not a finite number: soon" mesh ${N}/cube.txt -o ${WORK}/bad.vtk --time-limit soon)
 expect(2 "not a hex mesh format" mesh ${N}/cube.txt -o ${WORK}/bad.obj --strategy search)
 foreach(f odd.vtk not3.vtk spindle.vtk bad.vtk)
   if(EXISTS ${WORK}/${f})
