@@ -6,7 +6,7 @@ if(HEXCOMB_LIBFUZZER AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HEXCOMB_LIBFUZZER needs clang (e.g. CXX=clang++-14)")
 endif()
 
-set(HEXCOMB_FUZZ_TARGETS surface_read hex_read gmap_ops pipeline)
+set(HEXCOMB_FUZZ_TARGETS surface_read hex_read gmap_ops pipeline report)
 foreach(name ${HEXCOMB_FUZZ_TARGETS})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE hexcomb::hexcomb)
@@ -27,3 +27,9 @@ foreach(name ${HEXCOMB_FUZZ_TARGETS})
     set_tests_properties(fuzz:${name} PROPERTIES LABELS fuzz)
   endif()
 endforeach()
+
+# The report target tests the CLI's own JSON printing: it compiles that one
+# unit of the CLI in, not the rest of the program.
+target_sources(fuzz_report PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/report.cpp)
+target_include_directories(fuzz_report PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+target_link_libraries(fuzz_report PRIVATE nlohmann_json::nlohmann_json)

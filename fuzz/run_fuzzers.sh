@@ -14,7 +14,7 @@ if ! command -v "$CLANG" > /dev/null; then
 fi
 BUILD=${FUZZ_BUILD_DIR:-build-ci-fuzz}
 SECONDS_EACH=${FUZZ_SECONDS:-60}
-TARGETS=(surface_read hex_read gmap_ops pipeline)
+TARGETS=(surface_read hex_read gmap_ops pipeline report)
 
 CXX=$CLANG cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXCOMB_LIBFUZZER=ON -DHEXCOMB_SANITIZE=ON \
   -DHEXCOMB_BUILD_TESTS=OFF > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
