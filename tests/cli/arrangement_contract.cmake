@@ -9,8 +9,8 @@ expect(0 "8 hexes" mesh ${N}/cube_2x2x2.txt --strategy arrangement --no-geometry
 expect(0 "by arrangement, certified" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry -o ${WORK}/grid3.vtk)
 # --json lists the surfaces as inserted: the grid's six slices are layers; the
 # sweep input has one surface inserted as a cut through its self-crossing chord.
-expect(0 "\"kind\": \"layer\"" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry --json -o ${WORK}/grid3j.vtk)
-expect(0 "\"chord_self_intersections\": 2" mesh ${CORPUS}/arrangement/sweep_3x3x2.txt --strategy arrangement --no-geometry --json -o ${WORK}/sweep.vtk)
+expect_json(0 surfaces.0.kind "layer" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry --json -o ${WORK}/grid3j.vtk)
+expect_json(0 surfaces.3.chord_self_intersections 2 mesh ${CORPUS}/arrangement/sweep_3x3x2.txt --strategy arrangement --no-geometry --json -o ${WORK}/sweep.vtk)
 # Schneiders' pyramid: no order of collapses reaches the cube (its 24-chord
 # alone is left), so the 24-chord's surface gets a self-intersection column
 # between two base points of identical type (composition by base points).
@@ -31,6 +31,6 @@ expect(2 "" mesh ${N}/schneiders_pyramid.txt --strategy arrangement --column-sea
 expect(2 "--arrangement-time-limit: not a finite number: 1e999" mesh ${N}/schneiders_pyramid.txt --strategy arrangement --arrangement-time-limit 1e999 --no-geometry -o ${WORK}/pyramid_inf.vtk)
 # hexcomb bench search --strategy arrangement: the same figures for the
 # arrangement strategy, with how many meshes came from composition.
-expect(0 "\"by_composition\": 1" bench search --strategy arrangement ${N}/schneiders_pyramid.txt)
-expect(0 "\"benchmark\": \"arrangement\"" bench search --strategy arrangement ${N}/cube_2x2x2.txt)
+expect_json(0 sizes.0.by_composition 1 bench search --strategy arrangement ${N}/schneiders_pyramid.txt)
+expect_json(0 benchmark "arrangement" bench search --strategy arrangement ${N}/cube_2x2x2.txt)
 expect(2 "" bench search --strategy sideways ${N}/cube.txt)

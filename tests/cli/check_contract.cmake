@@ -9,9 +9,9 @@ expect(0 "certified" generate grid 3 -o ${WORK}/g3.msh --surface ${WORK}/g3.txt)
 expect(0 "valid: yes" check ${WORK}/g3.msh --boundary ${WORK}/g3.txt)
 expect(0 "sheets: 9 (9 disks, 0 closed, 0 self-intersecting, 0 non-orientable)" check ${WORK}/g3.msh)
 expect(0 "hex chords: 27 (0 closed, 0 self-intersecting)" check ${WORK}/g3.msh)
-expect(0 "\"boundary_ids\": \"vertex\"" check ${WORK}/g3.msh --boundary ${WORK}/g3.txt --json)
+expect_json(0 boundary_ids "vertex" check ${WORK}/g3.msh --boundary ${WORK}/g3.txt --json)
 expect(0 "certified" generate grid 2 -o ${WORK}/g2.vtk --surface ${WORK}/g2.txt)
-expect(0 "\"valid\": true" check ${WORK}/g2.vtk --json)
+expect_json(0 valid true check ${WORK}/g2.vtk --json)
 # The wrong boundary: exit 1.
 expect(1 "boundary mismatch" check ${WORK}/g2.vtk --boundary ${WORK}/g3.txt --boundary-ids vertex)
 expect(3 "unknown node" check ${WORK}/g2.vtk --boundary ${WORK}/g3.txt --boundary-ids node)
@@ -21,7 +21,7 @@ set(T ${V}/suzuki2005_table1_20hex.nas)
 expect(1 "valid: no, 34 violations" check ${T} --boundary ${V}/suzuki2005_table1_boundary.txt)
 expect(1 "read with node ids" check ${T} --boundary ${V}/suzuki2005_table1_boundary.txt)
 expect(1 "hex pairs sharing two or more faces: 8 (23,25) (24,26) (25,26) (27,28) (29,30) (31,32) (31,35) (32,36)" check ${T})
-expect(1 "\"violation_count\": 34" check ${T} --json)
+expect_json(1 violation_count 34 check ${T} --json)
 expect(1 "... and 29 more" check ${T} --max-violations 5)
 
 # Broken meshes, each with its rule.
@@ -30,7 +30,7 @@ expect(1 "vertex link: vertex 6: its link falls into 2 pieces" check ${V}/broken
 
 # Malformed files and usage.
 expect(3 "malformed_chexa.nas:2: bad card: CHEXA 1 has 7 grid points" check ${V}/malformed_chexa.nas)
-expect(3 "\"rule\": \"bad card\"" check ${V}/malformed_chexa.nas --json)
+expect_json(3 error.rule "bad card" check ${V}/malformed_chexa.nas --json)
 expect(3 "cannot open" check ${V}/does_not_exist.vtk)
 expect(3 "unknown format" check ${V}/suzuki2005_table1_boundary.txt)
 expect(2 "" check)

@@ -7,10 +7,10 @@ file(MAKE_DIRECTORY ${WORK})
 
 expect(0 "cube: 6 quads, 3 chords" chords ${N}/cube.txt)
 expect(0 "chord 0: length 24, 8 self-intersections, needs_decomposition" chords ${N}/schneiders_pyramid.txt)
-expect(0 "\"length\": 16" chords ${N}/tetragonal_trapezohedron.txt --json)
+expect_json(0 chords.0.length 16 chords ${N}/tetragonal_trapezohedron.txt --json)
 expect(0 "\"minimum_order\"" chords ${N}/tetragonal_trapezohedron.txt --json --window 3)
 expect(0 "\"orientable\": true" chords ${N}/schneiders_pyramid.txt --json)
-expect(0 "\"window\": null" chords ${CORPUS}/gmsh/torus_q100.txt --json)
+expect_json(0 window null chords ${CORPUS}/gmsh/torus_q100.txt --json)
 
 file(REMOVE ${WORK}/pyramid.svg)
 expect(0 "chords 0 and 1 cross in 8 quads" chords ${N}/schneiders_pyramid.txt --svg ${WORK}/pyramid.svg)
@@ -27,4 +27,4 @@ expect(4 "needs a sphere" chords ${CORPUS}/gmsh/torus_q100.txt --svg ${WORK}/tor
 if(EXISTS ${WORK}/torus.svg)
   message(FATAL_ERROR "a failed chords --svg left a file behind")
 endif()
-expect(0 "\"bench\": \"chords\"" bench chords --quads 2000 --repeat 1)
+expect_json(0 bench "chords" bench chords --quads 2000 --repeat 1)

@@ -6,7 +6,7 @@ include(${CMAKE_CURRENT_LIST_DIR}/expect.inc)
 set(N ${CORPUS}/named)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-expect(0 "\"positive_fraction\": 1.0" mesh ${N}/cube_3x3x3.obj --strategy arrangement -o ${WORK}/grid3.vtk --json)
+expect_json(0 quality.positive_fraction 1 mesh ${N}/cube_3x3x3.obj --strategy arrangement -o ${WORK}/grid3.vtk --json)
 file(READ ${WORK}/grid3.vtk vtk)
 foreach(text "CELL_DATA 27" "SCALARS sheet_i int 1" "SCALARS sheet_j int 1" "SCALARS sheet_k int 1"
              "SCALARS scaled_jacobian" "SCALARS strategy int 1" "POINT_DATA 64" "SCALARS boundary int 1")
@@ -16,11 +16,11 @@ foreach(text "CELL_DATA 27" "SCALARS sheet_i int 1" "SCALARS sheet_j int 1" "SCA
   endif()
 endforeach()
 # The file with its extra arrays reads back.
-expect(0 "\"inverted\": 0" check ${WORK}/grid3.vtk --json)
+expect_json(0 quality.inverted 0 check ${WORK}/grid3.vtk --json)
 # A surface without coordinates gets them on the sphere.
-expect(0 "\"boundary_on_sphere\": true" mesh ${N}/cube_2x2x2.txt --strategy arrangement -o ${WORK}/sphere.msh --json)
+expect_json(0 placement.boundary_on_sphere true mesh ${N}/cube_2x2x2.txt --strategy arrangement -o ${WORK}/sphere.msh --json)
 expect(0 "27 hexes drawn" render ${WORK}/grid3.vtk -o ${WORK}/grid3.png)
-expect(0 "\"hexes\": 27" render ${WORK}/grid3.vtk -o ${WORK}/grid3.svg --view cutaway --color sheet --json)
+expect_json(0 hexes 27 render ${WORK}/grid3.vtk -o ${WORK}/grid3.svg --view cutaway --color sheet --json)
 file(READ ${WORK}/grid3.svg svg)
 string(FIND "${svg}" "<polygon" at)
 if(at EQUAL -1)

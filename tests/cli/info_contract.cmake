@@ -19,21 +19,21 @@ expect(3 "wrong_quad_count.txt:7: wrong quad count" info ${I}/wrong_quad_count.t
 expect(3 "empty.txt: empty: the file holds no mesh" info ${I}/empty.txt)
 expect(3 "cannot open" info ${I}/does_not_exist.txt)
 expect(3 "unknown format" info ${CORPUS}/named/README.md)
-expect(3 "\"rule\": \"non-manifold edge\"" info ${I}/non_manifold_edge.txt --json)
+expect_json(3 error.rule "non-manifold edge" info ${I}/non_manifold_edge.txt --json)
 
 # Valid surfaces without a hex mesh: exit 4 with the reason.
 expect(4 "not a sphere (genus 1)" info ${CORPUS}/gmsh/torus_q100.txt)
 expect(4 "odd: 9 quads" info ${CORPUS}/named/smallest_odd_3conn_F09.txt)
 expect(4 "not 3-connected: vertex 2 has degree 2" info ${CORPUS}/named/k24_beachball.txt)
 expect(4 "not 3-connected: quads 1 and 4 share opposite corners 1 and 2" info ${CORPUS}/named/smallest_mindeg3_not3conn_F12.txt)
-expect(4 "\"hexable\": false" info ${CORPUS}/named/pillow_F2.txt --json)
+expect_json(4 hexable false info ${CORPUS}/named/pillow_F2.txt --json)
 expect(4 "18 meshes, 0 hexable" info ${CORPUS}/quadrangulations/q3c_F13.txt)
 
 # Hexable surfaces: exit 0, JSON facts.
-expect(0 "\"hexable\": true" info ${CORPUS}/named/schneiders_pyramid.obj --json)
-expect(0 "\"three_connected\": true" info ${CORPUS}/named/tetragonal_trapezohedron.txt --json)
+expect_json(0 hexable true info ${CORPUS}/named/schneiders_pyramid.obj --json)
+expect_json(0 three_connected true info ${CORPUS}/named/tetragonal_trapezohedron.txt --json)
 expect(0 "58 meshes, 58 hexable" info ${CORPUS}/quadrangulations/q3c_F14.txt)
-expect(0 "\"name\": \"plantri-q-F12-000003\"" info ${CORPUS}/quadrangulations/q3c_F12.txt --mesh 2 --json)
+expect_json(0 name "plantri-q-F12-000003" info ${CORPUS}/quadrangulations/q3c_F12.txt --mesh 2 --json)
 
 # Usage errors: exit 2.
 expect(2 "" info)

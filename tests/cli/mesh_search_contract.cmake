@@ -8,8 +8,8 @@ set(S ${CORPUS}/search)
 file(MAKE_DIRECTORY ${WORK})
 file(REMOVE ${WORK}/rd.vtk ${WORK}/rd.msh ${WORK}/odd.vtk ${WORK}/not3.vtk ${WORK}/spindle.vtk ${WORK}/bad.vtk)
 
-expect(0 "\"certified\": true" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --json --no-geometry)
-expect(0 "\"hexes\": 4" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --json --no-geometry)
+expect_json(0 certified true mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --json --no-geometry)
+expect_json(0 hexes 4 mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --json --no-geometry)
 expect(0 "\"nodes_explored\"" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.msh --strategy search --json --no-geometry)
 expect(0 "\"interior_vertices\"" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.msh --strategy search --json --no-geometry)
 expect(0 "4 hexes" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --no-geometry)
@@ -40,8 +40,8 @@ foreach(f odd.vtk not3.vtk spindle.vtk bad.vtk)
 endforeach()
 
 # The benchmark (one JSON object, per quad count) and the database generator.
-expect(0 "\"solved\": 2" bench search ${S}/small_meshes.txt --time-limit 5)
-expect(0 "\"benchmark\": \"search\"" bench search ${S}/small_meshes.txt --time-limit 5)
+expect_json(0 sizes.1.solved 2 bench search ${S}/small_meshes.txt --time-limit 5)
+expect_json(0 benchmark "search" bench search ${S}/small_meshes.txt --time-limit 5)
 expect(0 "17 meshes of 17 boundaries (largest 4 hexes)" generate search-database --max-hexes 4 -o ${WORK}/db.inc)
 # The pyramid: 38 hexes from the database's known meshes (the paper's
 # recipe), 48 by the search's own database without them.

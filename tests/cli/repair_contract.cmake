@@ -15,13 +15,13 @@ endif()
 # The written mesh reads back and is already valid: no pillow needed.
 expect(0 "74 hexes -> 74 hexes after 0 pillows"
        repair ${WORK}/table1.nas --boundary ${A}/suzuki2005_table1_boundary.txt -o ${WORK}/again.vtk)
-expect(0 "\"boundary_quads\": 16" repair ${A}/suzuki2005_table1_20hex.nas -o ${WORK}/table1.vtk --json)
-expect(0 "\"violations_before\": 34" repair ${A}/suzuki2005_table1_20hex.nas -o ${WORK}/table1.msh --json)
+expect_json(0 boundary_quads 16 repair ${A}/suzuki2005_table1_20hex.nas -o ${WORK}/table1.vtk --json)
+expect_json(0 violations_before 34 repair ${A}/suzuki2005_table1_20hex.nas -o ${WORK}/table1.msh --json)
 
 expect(1 "a malformed hex cannot be repaired" repair ${A}/repeated_node.nas -o ${WORK}/malformed.vtk)
 expect(4 "no valid hex mesh has this boundary: not 3-connected: vertex 5 has degree 2"
        repair ${A}/doublet_two_faces.nas -o ${WORK}/doublet.vtk)
-expect(4 "\"status\": \"no_boundary_mesh\"" repair ${A}/doublet_two_faces.nas -o ${WORK}/doublet.vtk --json)
+expect_json(4 status "no_boundary_mesh" repair ${A}/doublet_two_faces.nas -o ${WORK}/doublet.vtk --json)
 expect(3 "CHEXA 1 has 7 grid points" repair ${A}/chexa_seven_nodes.nas -o ${WORK}/seven.vtk)
 expect(3 "unknown node" repair ${A}/suzuki2005_table1_20hex.nas --boundary ${A}/schneiders_pyramid.txt -o ${WORK}/x.vtk)
 foreach(f malformed.vtk doublet.vtk seven.vtk x.vtk)

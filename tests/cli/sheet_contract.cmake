@@ -12,7 +12,7 @@ file(WRITE ${WORK}/parity.txt "# hexes whose cell (i, j, k) has an odd i + j + k
 expect(0 "8 hexes -> 27 (+12 along it, +6 in self-intersection columns, +1 at triple points), certified"
        sheet insert ${WORK}/g2.vtk --hexes ${WORK}/parity.txt -o ${WORK}/g3.vtk)
 expect(0 "valid: yes" check ${WORK}/g3.vtk)
-expect(0 "\"triple_hexes\": 1" sheet insert ${WORK}/g2.vtk --hexes ${WORK}/parity.txt -o ${WORK}/g3.msh --json)
+expect_json(0 triple_hexes 1 sheet insert ${WORK}/g2.vtk --hexes ${WORK}/parity.txt -o ${WORK}/g3.msh --json)
 expect(0 "sheet 0 collapsed, 27 hexes -> 18, certified" sheet collapse ${WORK}/g3.vtk --sheet 0 -o ${WORK}/g32.vtk)
 # Along the boundary: one hex's faces all become a sheet, a pillow around it.
 file(WRITE ${WORK}/one.txt "0\n")
@@ -38,7 +38,7 @@ endforeach()
 expect(0 "64 hexes" generate grid 4 -o ${WORK}/g4.vtk)
 expect(0 "64 hexes -> 130" sheet insert ${WORK}/g4.vtk --hexes ${CORPUS}/arrangement/klein_cut_grid4.txt -o ${WORK}/klein.vtk)
 expect(0 "1 sheets in scope, 1 counterexamples" check ${WORK}/klein.vtk)
-expect(0 "\"identical_iff_odd_euler_plus_triple_points\": true" check ${WORK}/klein.vtk --json)
+expect_json(0 sheet_claim.in_scope.0.identical_iff_odd_euler_plus_triple_points true check ${WORK}/klein.vtk --json)
 
 # Spanning surfaces of a one-chord sphere (the 8-quad plantri sphere, which
 # is the pyramid with its 8-chord collapsed): with 2 triple points every
@@ -58,5 +58,5 @@ expect(2 "" sheet spanning ${F08} --triple-points 3)
 expect(0 "columns taken out one after another: 1, leaving 34 hexes and 3 columns; put back: the same mesh"
        sheet columns ${CORPUS}/arrangement/schneiders_pyramid_recipe_38.vtk)
 expect(0 "the column passes hex 0 twice" sheet columns ${CORPUS}/arrangement/schneiders_pyramid_recipe_38.vtk)
-expect(0 "\"columns_taken_out\": 0" sheet columns ${CORPUS}/arrangement/suzuki2005_table1_20hex.nas --json)
+expect_json(0 decomposition.columns_taken_out 0 sheet columns ${CORPUS}/arrangement/suzuki2005_table1_20hex.nas --json)
 expect(3 "" sheet columns ${WORK}/junk.txt)
