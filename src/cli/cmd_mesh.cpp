@@ -41,10 +41,9 @@ int run(Mesh_cli_options o) {
   }
   // --arrangement-time-limit bounds composition as well as collapse orders.
   o.options.arrangement.composition.time_limit_seconds = o.options.arrangement.time_limit_seconds;
-  if (o.memory_limit_mb) {
-    limit_heap(*o.memory_limit_mb << 20);
-    o.options.search.memory_limit_mb = *o.memory_limit_mb;
-  }
+  // The limit bounds the work, not the writing and reporting after it.
+  Heap_cap heap_cap(o.memory_limit_mb);
+  if (o.memory_limit_mb) o.options.search.memory_limit_mb = *o.memory_limit_mb;
   const Quad_surface surface = load_surface(o.path, o.mesh);
   o.options.search.progress = isatty(STDERR_FILENO) != 0;
   o.options.progress = o.options.search.progress;
@@ -58,6 +57,7 @@ int run(Mesh_cli_options o) {
   const Sheet_analysis sheet_analysis = sheets(r.mesh);
   io::Hex_write_options write_options;
   write_options.vtk_fields = mesh_fields(r.mesh, sheet_analysis, r.strategy);
+  heap_cap.release();
   io::write_hex_mesh(o.output, r.mesh, write_options);
   if (common().json) {
     nlohmann::json j{{"input", o.path},

@@ -10,10 +10,14 @@
 namespace hexcomb::cli {
 namespace {
 std::atomic<std::size_t> heap_in_use{0};
-std::atomic<std::size_t> heap_cap{std::numeric_limits<std::size_t>::max()};
+std::atomic<std::size_t> heap_limit_bytes{std::numeric_limits<std::size_t>::max()};
 }  // namespace
 
-void limit_heap(std::size_t bytes) { heap_cap.store(bytes, std::memory_order_relaxed); }
+Heap_cap::Heap_cap(std::optional<std::size_t> mib) {
+  if (mib) heap_limit_bytes.store(*mib << 20, std::memory_order_relaxed);
+}
+
+void Heap_cap::release() { heap_limit_bytes.store(std::numeric_limits<std::size_t>::max(), std::memory_order_relaxed); }
 
 }  // namespace hexcomb::cli
 
@@ -23,7 +27,7 @@ void* operator new(std::size_t size) {
   void* p = std::malloc(size == 0 ? 1 : size);
   if (p == nullptr) throw std::bad_alloc();
   const std::size_t n = malloc_usable_size(p);
-  if (heap_in_use.fetch_add(n, std::memory_order_relaxed) + n > heap_cap.load(std::memory_order_relaxed)) {
+  if (heap_in_use.fetch_add(n, std::memory_order_relaxed) + n > heap_limit_bytes.load(std::memory_order_relaxed)) {
     heap_in_use.fetch_sub(n, std::memory_order_relaxed);
     std::free(p);
     throw std::bad_alloc();

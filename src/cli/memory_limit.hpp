@@ -8,9 +8,20 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 
 namespace hexcomb::cli {
 
-void limit_heap(std::size_t bytes);
+// Caps the heap at that many MiB (none: no cap) from construction until
+// release() or destruction, which frees the cap also while an exception
+// unwinds, so that reporting the failure is never starved.
+class Heap_cap {
+ public:
+  explicit Heap_cap(std::optional<std::size_t> mib);
+  ~Heap_cap() { release(); }
+  Heap_cap(const Heap_cap&) = delete;
+  Heap_cap& operator=(const Heap_cap&) = delete;
+  void release();
+};
 
 }  // namespace hexcomb::cli
