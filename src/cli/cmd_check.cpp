@@ -237,7 +237,7 @@ int run(const Check_options& o) {
 const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Check_options>();
   CLI::App* cmd = app.add_subcommand("check", "Certify a hex mesh (exit 0 valid, 1 invalid) and analyse it");
-  cmd->add_option("mesh", o->mesh, "Hex mesh (.vtk .msh .nas .bdf .dat .mesh, optionally .gz)")->required();
+  add_hex_mesh_argument(cmd, o->mesh);
   cmd->add_option("--boundary", o->boundary, "Quad surface the mesh boundary must equal vertex for vertex");
   cmd->add_option("--boundary-ids", o->ids,
                   "How the surface's vertex ids are read: vertex (the mesh's 0-based vertex ids), node (the file's "

@@ -238,7 +238,7 @@ int run_bench(const Bench_chords_options& o) {
 const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Chords_options>();
   auto* sub = app.add_subcommand("chords", "Chords (dual cycles), window orders, point types, circuits");
-  sub->add_option("SURFACE", o->path, "Surface file (.txt .obj .off .vtk .msh, optionally .gz)")->required();
+  add_surface_argument(sub, o->path);
   add_mesh_option(sub, o->mesh);
   sub->add_option("--window", o->window, "Window quad (default: the first quad that is no self-intersection)")
       ->check(non_negative());

@@ -109,7 +109,7 @@ int run(const Info_options& o) {
 const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Info_options>();
   auto* sub = app.add_subcommand("info", "Topology of a quad surface and whether a hex mesh can exist");
-  sub->add_option("SURFACE", o->path, "Surface file (.txt .obj .off .vtk .msh, optionally .gz)")->required();
+  add_surface_argument(sub, o->path);
   sub->add_option("--mesh", o->mesh, "Only the given mesh of a multi-mesh file (0-based)")->check(non_negative());
   add_json_flag(sub);
   sub->callback([o, &action] { action = [o] { return run(*o); }; });

@@ -112,7 +112,7 @@ int run(Mesh_cli_options o) {
 const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Mesh_cli_options>();
   auto* sub = app.add_subcommand("mesh", "Fill a quad surface with a certified all-hex mesh");
-  sub->add_option("SURFACE", o->path, "Quad surface (.txt corpus format, .obj, .off, .vtk, .msh)")->required();
+  add_surface_argument(sub, o->path);
   sub->add_option("-o,--output", o->output, "Output hex mesh (.vtk .msh .nas .mesh), written only on success")->required();
   sub->add_option("--strategy", o->strategy, "auto, search, construct or arrangement")->capture_default_str();
   sub->add_option("--time-limit", o->options.search.time_limit_seconds, "Search time limit in seconds")->capture_default_str()->check(non_negative());

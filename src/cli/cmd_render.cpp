@@ -87,7 +87,7 @@ int run(const Render_cli_options& o) {
 const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Render_cli_options>();
   auto* sub = app.add_subcommand("render", "Draw a hex mesh (exploded or cut away) to SVG or PNG");
-  sub->add_option("MESH", o->path, "Hex mesh (.vtk, .msh, .nas, .mesh)")->required();
+  add_hex_mesh_argument(sub, o->path);
   sub->add_option("-o,--output", o->output, "Picture to write (.svg or .png)")->required();
   sub->add_option("--view", o->view, "exploded (default) or cutaway (the quarter facing the viewer removed)")
       ->check(CLI::IsMember({"exploded", "cutaway"}));

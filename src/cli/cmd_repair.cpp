@@ -107,7 +107,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Repair_cli_options>();
   auto* sub = app.add_subcommand(
       "repair", "Pillow an invalid hex mesh (cylinder insertion) until it certifies, keeping its boundary quads");
-  sub->add_option("MESH", o->mesh_path, "Hex mesh (.vtk .msh .nas/.bdf/.dat .mesh, optionally .gz)")->required();
+  add_hex_mesh_argument(sub, o->mesh_path);
   sub->add_option("--boundary", o->boundary_path,
                   "Quad surface the result must be bounded by (ids: NASTRAN/Gmsh/MEDIT node ids, VTK point indices)");
   sub->add_option("-o,--output", o->output, "Output hex mesh, written only when the repaired mesh certifies")->required();

@@ -321,7 +321,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   {
     auto o = std::make_shared<Sheet_cli_options>();
     auto* sub = group->add_subcommand("collapse", "Remove a sheet (contract every edge crossing it); written only if it certifies");
-    sub->add_option("MESH", o->mesh_path, "Hex mesh (.vtk .msh .nas/.bdf/.dat .mesh, optionally .gz)")->required();
+    add_hex_mesh_argument(sub, o->mesh_path);
     sub->add_option("--sheet", o->sheet, "Sheet index, as `hexcomb check --json` lists them")->required()->check(non_negative());
     sub->add_option("-o,--output", o->output, "Output hex mesh")->required();
     add_json_flag(sub);
@@ -331,7 +331,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     auto o = std::make_shared<Sheet_cli_options>();
     auto* sub = group->add_subcommand(
         "insert", "Insert a sheet along the interface of a set of hexes (self-intersecting where it crosses itself)");
-    sub->add_option("MESH", o->mesh_path, "Hex mesh (.vtk .msh .nas/.bdf/.dat .mesh, optionally .gz)")->required();
+    add_hex_mesh_argument(sub, o->mesh_path);
     sub->add_option("--hexes", o->hexes_path, "File of hex indices (0-based) on one side of the new sheet")->required();
     sub->add_flag("--along-boundary", o->along_boundary,
                   "Let the sheet run under the set's boundary quads too (a pillow there) instead of ending on the boundary");
@@ -343,7 +343,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     auto o = std::make_shared<Spanning_cli_options>();
     auto* sub = group->add_subcommand(
         "spanning", "List the interior surfaces spanning the single chord of a quad sphere (as hex complexes with a collar)");
-    sub->add_option("SURFACE", o->surface_path, "Surface file (.txt .obj .off .vtk .msh, optionally .gz)")->required();
+    add_surface_argument(sub, o->surface_path);
     add_mesh_option(sub, o->mesh);
     sub->add_option("--triple-points", o->spanning.triple_points, "Triple points of the surface (1 or 2)")
         ->capture_default_str()->check(CLI::Range(1, 2));
@@ -356,7 +356,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     auto o = std::make_shared<Sheet_cli_options>();
     auto* sub = group->add_subcommand(
         "columns", "List the columns along which sheets meet themselves; take them out one after another and put them back");
-    sub->add_option("MESH", o->mesh_path, "Hex mesh (.vtk .msh .nas/.bdf/.dat .mesh, optionally .gz)")->required();
+    add_hex_mesh_argument(sub, o->mesh_path);
     add_json_flag(sub);
     sub->callback([o, &action] { action = [o] { return run_columns(*o); }; });
   }

@@ -47,6 +47,10 @@ CLI::Validator finite_number();
 
 // The --json flag of a command.
 void add_json_flag(CLI::App* sub);
+// The required input argument of a command: a hex mesh (MESH) or a quad
+// surface (SURFACE) in any format the readers read.
+void add_hex_mesh_argument(CLI::App* sub, std::string& path);
+void add_surface_argument(CLI::App* sub, std::string& path);
 
 // Options every command shares.
 struct Common_options {

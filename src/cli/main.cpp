@@ -69,6 +69,14 @@ CLI::Validator finite_number() {
 
 void add_json_flag(CLI::App* sub) { sub->add_flag("--json", common().json, "Print one JSON object on stdout"); }
 
+void add_hex_mesh_argument(CLI::App* sub, std::string& path) {
+  sub->add_option("MESH", path, "Hex mesh (.vtk .msh .nas .bdf .dat .mesh, optionally .gz)")->required();
+}
+
+void add_surface_argument(CLI::App* sub, std::string& path) {
+  sub->add_option("SURFACE", path, "Quad surface (.txt .obj .off .vtk .msh, optionally .gz)")->required();
+}
+
 CLI::App* bench_command(CLI::App& app) {
   return group(app, "bench", "Benchmarks with JSON output (seconds, peak memory)");
 }
