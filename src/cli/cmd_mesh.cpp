@@ -2,6 +2,9 @@
 // [--json] [--time-limit S] [--max-hexes N] [--mesh K]: a certified hex mesh
 // bounded by the surface, written in the format of OUT's extension.
 #include "command.hpp"
+#include "memory_limit.hpp"
+#include "output.hpp"
+#include "report.hpp"
 #include "mesh_fields.hpp"
 #include "quality_json.hpp"
 #include "surface_input.hpp"
@@ -19,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace hexcomb::cli {
 namespace {
@@ -29,6 +33,7 @@ struct Mesh_cli_options {
   std::string strategy = "auto";
   std::size_t mesh = 0;
   std::string known_meshes;
+  std::optional<std::size_t> memory_limit_mb;
   Mesh_options options;
 };
 
@@ -56,8 +61,7 @@ std::string provenance_text(const Mesh_result& r, const std::string& known_meshe
 }
 
 int run(Mesh_cli_options o) {
-  if (io::hex_format_of(o.output).empty())
-    throw Failure{exit_usage, fmt::format("{}: not a hex mesh format (use .vtk, .msh, .nas or .mesh)", o.output)};
+  check_hex_output(o.output, {o.path});
   try {
     o.options.strategy = strategy_from_string(o.strategy);
   } catch (const std::invalid_argument& e) {
@@ -65,6 +69,9 @@ int run(Mesh_cli_options o) {
   }
   // --arrangement-time-limit bounds composition as well as collapse orders.
   o.options.arrangement.composition.time_limit_seconds = o.options.arrangement.time_limit_seconds;
+  // The limit bounds the work, not the writing and reporting after it.
+  Heap_cap heap_cap(o.memory_limit_mb);
+  if (o.memory_limit_mb) o.options.search.memory_limit_mb = *o.memory_limit_mb;
   if (!o.known_meshes.empty()) o.options.search.known_meshes = read_known_meshes(o.known_meshes);
   const Quad_surface surface = load_surface(o.path, o.mesh);
   o.options.search.progress = isatty(STDERR_FILENO) != 0;
@@ -79,6 +86,7 @@ int run(Mesh_cli_options o) {
   const Sheet_analysis sheet_analysis = sheets(r.mesh);
   io::Hex_write_options write_options;
   write_options.vtk_fields = mesh_fields(r.mesh, sheet_analysis, r.strategy);
+  heap_cap.release();
   io::write_hex_mesh(o.output, r.mesh, write_options);
   if (common().json) {
     nlohmann::json j{{"input", o.path},
@@ -125,7 +133,7 @@ int run(Mesh_cli_options o) {
       j["surfaces"] = std::move(surfaces);
     }
     j["quality"] = quality_json(r.mesh, sheet_analysis);
-    std::cout << j.dump(2) << '\n';
+    print_json(j);
   } else {
     fmt::print("{}: {} hexes ({} interior vertices) {}, certified, in {:.2f} s; written to {}\n", surface.name(),
                r.mesh.hex_count(), r.interior_vertices, provenance_text(r, o.known_meshes), r.seconds, o.output);
@@ -136,7 +144,7 @@ int run(Mesh_cli_options o) {
 const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Mesh_cli_options>();
   auto* sub = app.add_subcommand("mesh", "Fill a quad surface with a certified all-hex mesh");
-  sub->add_option("SURFACE", o->path, "Quad surface (.txt corpus format, .obj, .off, .vtk, .msh)")->required();
+  add_surface_argument(sub, o->path);
   sub->add_option("-o,--output", o->output, "Output hex mesh (.vtk .msh .nas .mesh), written only on success")->required();
   sub->add_option("--strategy", o->strategy, "auto, search, construct or arrangement")->capture_default_str();
   sub->add_option("--time-limit", o->options.search.time_limit_seconds, "Search time limit in seconds")->capture_default_str()->check(non_negative());
@@ -165,14 +173,18 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
                   "meshes this many seconds until one opens (0 = not)")
       ->capture_default_str()->check(non_negative());
   sub->add_option("--node-limit", o->options.search.node_limit, "Search nodes at most (0 = no limit)")->capture_default_str()->check(non_negative());
-  sub->add_option("--memory-limit", o->options.search.memory_limit_mb, "Search memory in MiB")->capture_default_str()->check(non_negative());
+  sub->add_option("--memory-limit", o->memory_limit_mb,
+                  "Heap the command may allocate, in MiB (past it: exit 5, memory limit; the search's cache takes up "
+                  "to half; default: no limit)")
+      ->check(non_negative())
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
   sub->add_flag("--no-geometry", [o](std::int64_t) { o->options.place_vertices = false; },
                 "Do not place interior vertices (combinatorial output, boundary points only)");
   sub->add_option("--max-placement-hexes", o->options.max_placement_hexes,
                   "Place interior vertices only for meshes of at most this many hexes")
       ->capture_default_str()->check(non_negative());
   add_mesh_option(sub, o->mesh);
-  sub->add_flag("--json", common().json, "Print one JSON object on stdout");
+  add_json_flag(sub);
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 });
 

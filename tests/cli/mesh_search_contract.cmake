@@ -8,8 +8,8 @@ set(S ${CORPUS}/search)
 file(MAKE_DIRECTORY ${WORK})
 file(REMOVE ${WORK}/rd.vtk ${WORK}/rd.msh ${WORK}/odd.vtk ${WORK}/not3.vtk ${WORK}/spindle.vtk ${WORK}/bad.vtk)
 
-expect(0 "\"certified\": true" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --json --no-geometry)
-expect(0 "\"hexes\": 4" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --json --no-geometry)
+expect_json(0 certified true mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --json --no-geometry)
+expect_json(0 hexes 4 mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --json --no-geometry)
 expect(0 "\"nodes_explored\"" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.msh --strategy search --json --no-geometry)
 expect(0 "\"interior_vertices\"" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.msh --strategy search --json --no-geometry)
 expect(0 "4 hexes" mesh ${S}/small_meshes.txt --mesh 2 -o ${WORK}/rd.vtk --strategy search --no-geometry)
@@ -31,7 +31,7 @@ expect(5 "hex limit 6" mesh ${N}/tetragonal_trapezohedron.txt -o ${WORK}/spindle
 expect(3 "open boundary" mesh ${CORPUS}/invalid/open_boundary.txt -o ${WORK}/bad.vtk --strategy search)
 expect(2 "unknown strategy" mesh ${N}/cube.txt -o ${WORK}/bad.vtk --strategy shelling)
 expect(2 "must be 0 or more, not -3" mesh ${N}/cube.txt -o ${WORK}/bad.vtk --max-hexes -3)
-expect(2 "not a number: soon" mesh ${N}/cube.txt -o ${WORK}/bad.vtk --time-limit soon)
+expect(2 "--time-limit: not a finite number: soon" mesh ${N}/cube.txt -o ${WORK}/bad.vtk --time-limit soon)
 expect(2 "not a hex mesh format" mesh ${N}/cube.txt -o ${WORK}/bad.obj --strategy search)
 foreach(f odd.vtk not3.vtk spindle.vtk bad.vtk)
   if(EXISTS ${WORK}/${f})
@@ -40,20 +40,22 @@ foreach(f odd.vtk not3.vtk spindle.vtk bad.vtk)
 endforeach()
 
 # The benchmark (one JSON object, per quad count) and the database generator.
-expect(0 "\"solved\": 2" bench search ${S}/small_meshes.txt --time-limit 5)
-expect(0 "\"benchmark\": \"search\"" bench search ${S}/small_meshes.txt --time-limit 5)
+expect_json(0 sizes.1.solved 2 bench search ${S}/small_meshes.txt --time-limit 5)
+expect_json(0 benchmark "search" bench search ${S}/small_meshes.txt --time-limit 5)
 expect(0 "17 meshes of 17 boundaries (largest 4 hexes)" generate search-database --max-hexes 4 -o ${WORK}/db.inc)
 # The pyramid: 48 hexes by the search, which places 4 and ends on a 44-hex
 # mesh the generator grew; given the paper's recipe's 38 hexes as a known
 # mesh, that mesh at the first node, named as such.
 expect(0 "48 hexes (47 interior vertices) by search (4 hexes placed by the search, 44 from a stored mesh of the grown database)"
        mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry)
-expect(0 "\"source\": \"search and grown database\"" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry --json)
-expect(0 "\"stored_hexes\": 44" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry --json)
+expect_json(0 source "search and grown database" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry --json)
+expect_json(0 stored_hexes 44 mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid48.vtk --no-geometry --json)
 expect(0 "1 meshes of 1 boundaries" generate known-meshes ${CORPUS}/arrangement/schneiders_pyramid_recipe_38.vtk -o ${WORK}/known.db)
 expect(0 "from the database's known meshes (${WORK}/known.db), no hex searched"
        mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid38.vtk --no-geometry --known-meshes ${WORK}/known.db)
-expect(0 "\"source\": \"known mesh\"" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid38.vtk --no-geometry --json
-       --known-meshes ${WORK}/known.db)
-file(WRITE ${WORK}/not_known.db "hexcomb-mesh-database 1 1 1 1\n8 8 1 0 1 2 3 4 5 6 9\n")
-expect(3 "not a known-meshes file" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid_bad.vtk --known-meshes ${WORK}/not_known.db)
+expect_json(0 source "known mesh" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid38.vtk --no-geometry --json
+            --known-meshes ${WORK}/known.db)
+expect_json(0 hexes 38 mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid38.vtk --no-geometry --json
+            --known-meshes ${WORK}/known.db)
+file(WRITE ${WORK}/not_known.db "hexcomb-mesh-database 1 1 1 1\n8 8 1 0 1 2 3 4 5 6 6\n")
+expect(3 "not a known-meshes file: mesh database: mesh 1 is not a valid mesh" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid_bad.vtk --known-meshes ${WORK}/not_known.db)
