@@ -12,12 +12,13 @@ if ! command -v "$CLANG" > /dev/null; then
   echo "fuzz: $CLANG not found, libFuzzer runs skipped (the seed corpora run under ctest)"
   exit 0
 fi
-BUILD=${FUZZ_BUILD_DIR:-build-ci-fuzz}
+# The sanitized test suite (scripts/test-sanitized.sh) reuses this tree.
+BUILD=${SANITIZE_BUILD_DIR:-build-sanitize}
 SECONDS_EACH=${FUZZ_SECONDS:-60}
 TARGETS=(surface_read hex_read gmap_ops pipeline report)
 
 CXX=$CLANG cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXCOMB_LIBFUZZER=ON -DHEXCOMB_SANITIZE=ON \
-  -DHEXCOMB_BUILD_TESTS=OFF > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
+  > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
 cmake --build "$BUILD" -j2 --target "${TARGETS[@]/#/fuzz_}"
 
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1

@@ -308,8 +308,10 @@ void check_insertion(std::size_t nx, std::size_t ny, std::size_t nz, const std::
       }
   }
   REQUIRE(quad_side.size() == inner.boundary->quad_count());
+  // Bounded by its node and candidate budgets, not by the clock: the same
+  // search must succeed in a sanitizer build, which runs it 20 times slower.
   Surface_insertion_options options;
-  options.time_limit_seconds = 20;
+  options.time_limit_seconds = 600;
   const std::optional<Inserted_surface> ins = insert_surface(*inner.mesh, *inner.boundary, quad_side, s, options);
   REQUIRE(ins);
   CHECK(ins->certified);

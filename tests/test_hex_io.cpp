@@ -228,11 +228,14 @@ TEST_CASE("MEDIT and NASTRAN refuse other volume cells as VTK and MSH do, and sk
   CHECK(refusal(write_text("empty_tets.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n"
                                               "0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\nTetrahedra\n0\nHexahedra\n1\n"
                                               "1 2 3 4 5 6 7 8 0\nEnd\n")) == std::pair{std::string("accepted"), std::size_t{0}});
+  // Skipped, not silently: the file says how many cells it left out (2
+  // quadrilaterals, a triangle and an edge; 2 CQUAD4, a CTRIA3 and a CBAR).
   for (const char* file : {"io/grid211_boundary_faces.mesh", "io/grid211_shells.nas"}) {
     CAPTURE(file);
     const io::Hex_mesh_file f = io::read_hex_mesh(corpus_file(file));
     CHECK(f.mesh.hex_count() == 2);
     CHECK(f.mesh.vertex_count() == 12);
+    CHECK(f.skipped_cells == 4);
     CHECK(certify(f.mesh).valid());
   }
 }

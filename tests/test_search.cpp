@@ -100,7 +100,10 @@ TEST_CASE("pyramid reduces to the spindle's boundary with 4 hexes (research-algo
     std::sort(b.begin(), b.end());
     return a == b;
   };
-  for (const auto& [type, hex] : steps) {
+  for (const auto& step : steps) {
+    // Not a structured binding: clang 14 cannot capture those in a lambda.
+    const Move_type type = step.first;
+    const Hex& hex = step.second;
     std::vector<Move> moves;
     c.moves(moves);
     const auto it = std::find_if(moves.begin(), moves.end(), [&](const Move& m) {

@@ -113,9 +113,12 @@ std::string write_bytes(const std::string& name, const std::string& bytes) {
 }  // namespace
 
 TEST_CASE("a UTF-8 byte order mark at the start is skipped in every text surface format") {
-  for (auto [with_bom, plain] : {std::pair{"io/bom_cube.txt", "named/cube.txt"}, {"io/bom_cube.obj", "named/cube.obj"},
-                                 {"io/bom_cube.off", "io/cube.off"}, {"io/bom_cube.vtk", "io/cube_ugrid.vtk"},
-                                 {"io/bom_cube.msh", "io/cube_v41.msh"}}) {
+  for (const auto& files : {std::pair{"io/bom_cube.txt", "named/cube.txt"}, {"io/bom_cube.obj", "named/cube.obj"},
+                             {"io/bom_cube.off", "io/cube.off"}, {"io/bom_cube.vtk", "io/cube_ugrid.vtk"},
+                             {"io/bom_cube.msh", "io/cube_v41.msh"}}) {
+    // Not a structured binding: clang 14 cannot capture those in INFO.
+    const char* with_bom = files.first;
+    const char* plain = files.second;
     INFO(std::string(with_bom));
     const Quad_soup a = io::read_surface(corpus(with_bom));
     const Quad_soup b = io::read_surface(corpus(plain));
@@ -126,9 +129,11 @@ TEST_CASE("a UTF-8 byte order mark at the start is skipped in every text surface
 }
 
 TEST_CASE("NaN, infinite and overflowing coordinates are refused with the rule and the line, in text and binary") {
-  for (auto [file, line] : {std::pair{"invalid/nan_coordinate.obj", 4}, {"invalid/overflow_coordinate.obj", 4},
-                            {"invalid/inf_coordinate.off", 10}, {"invalid/nan_coordinate.vtk", 6},
-                            {"invalid/nan_coordinate_binary.vtk", 5}, {"invalid/inf_coordinate.msh", 7}}) {
+  for (const auto& at : {std::pair{"invalid/nan_coordinate.obj", 4}, {"invalid/overflow_coordinate.obj", 4},
+                         {"invalid/inf_coordinate.off", 10}, {"invalid/nan_coordinate.vtk", 6},
+                         {"invalid/nan_coordinate_binary.vtk", 5}, {"invalid/inf_coordinate.msh", 7}}) {
+    const char* file = at.first;
+    const int line = at.second;
     INFO(std::string(file));
     CHECK(refusal(corpus(file)) == std::pair{std::string("non-finite coordinate"), std::size_t(line)});
   }

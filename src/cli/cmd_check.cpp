@@ -104,6 +104,7 @@ int run(const Check_options& o) {
     j["format"] = file.format;
     j["valid"] = cert.valid();
     j["hexes"] = mesh.hex_count();
+    j["skipped_cells"] = file.skipped_cells;
     j["vertices"] = mesh.vertex_count();
     j["has_points"] = mesh.has_points();
     j["boundary_quads"] = boundary_quads;
@@ -202,6 +203,9 @@ int run(const Check_options& o) {
   } else {
     fmt::print("{}: {} hexes, {} vertices, {} boundary quads{}\n", o.mesh, mesh.hex_count(), mesh.vertex_count(),
                boundary_quads, surface ? fmt::format(" (boundary {} read with {} ids)", o.boundary, to_string(used)) : "");
+    if (file.skipped_cells > 0)
+      fmt::print("  skipped: {} cells of dimension 0 to 2 in the file (faces, edges, points), not part of the mesh\n",
+                 file.skipped_cells);
     if (cert.valid()) fmt::print("  valid: yes (combinatorial certificate); {}\n", geometry_verdict(mesh));
     else fmt::print("  valid: no, {} violations; {}\n", cert.violation_count, geometry_verdict(mesh));
     for (const Hex_violation& v : cert.violations) {

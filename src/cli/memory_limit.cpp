@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <limits>
@@ -21,10 +22,14 @@ void Heap_cap::release() { heap_limit_bytes.store(std::numeric_limits<std::size_
 
 }  // namespace hexcomb::cli
 
-// libstdc++'s array, nothrow and sized forms call these two.
-void* operator new(std::size_t size) {
+// Every replaceable form is defined here, not only the two that libstdc++'s
+// own array and nothrow forms call: a sanitizer runtime replaces each form
+// by itself, and a block from one of its forms freed by one of these would
+// be a mismatch.  Alignment beyond the default goes through aligned_alloc.
+namespace {
+
+void* counted(void* p) {
   using namespace hexcomb::cli;
-  void* p = std::malloc(size == 0 ? 1 : size);
   if (p == nullptr) throw std::bad_alloc();
   const std::size_t n = malloc_usable_size(p);
   if (heap_in_use.fetch_add(n, std::memory_order_relaxed) + n > heap_limit_bytes.load(std::memory_order_relaxed)) {
@@ -35,10 +40,49 @@ void* operator new(std::size_t size) {
   return p;
 }
 
-void operator delete(void* p) noexcept {
+void uncounted(void* p) noexcept {
   if (p == nullptr) return;
   hexcomb::cli::heap_in_use.fetch_sub(malloc_usable_size(p), std::memory_order_relaxed);
   std::free(p);
 }
 
-void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
+void* allocate(std::size_t size) { return counted(std::malloc(size == 0 ? 1 : size)); }
+
+void* allocate(std::size_t size, std::align_val_t align) {
+  const auto a = static_cast<std::size_t>(align);
+  // aligned_alloc wants a size that is a non-zero multiple of the alignment.
+  return counted(std::aligned_alloc(a, std::max(a, (size + a - 1) / a * a)));
+}
+
+template <class... Align>
+void* allocate_nothrow(std::size_t size, Align... align) noexcept {
+  try {
+    return allocate(size, align...);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) { return allocate(size); }
+void* operator new[](std::size_t size) { return allocate(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return allocate_nothrow(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return allocate_nothrow(size); }
+void* operator new(std::size_t size, std::align_val_t a) { return allocate(size, a); }
+void* operator new[](std::size_t size, std::align_val_t a) { return allocate(size, a); }
+void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept { return allocate_nothrow(size, a); }
+void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept { return allocate_nothrow(size, a); }
+
+void operator delete(void* p) noexcept { uncounted(p); }
+void operator delete[](void* p) noexcept { uncounted(p); }
+void operator delete(void* p, std::size_t) noexcept { uncounted(p); }
+void operator delete[](void* p, std::size_t) noexcept { uncounted(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { uncounted(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { uncounted(p); }
+void operator delete(void* p, std::align_val_t) noexcept { uncounted(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { uncounted(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { uncounted(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { uncounted(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { uncounted(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { uncounted(p); }

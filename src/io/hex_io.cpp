@@ -39,7 +39,7 @@ Hex_mesh_file read_hex_mesh(const std::string& path, const Read_options& options
   Hex_list list = read_hex_list(path, options);
   if (list.hexes.empty()) throw Input_error(path, 0, "empty", "the file holds no hexahedron");
   return {Hex_mesh::from_hexes(std::move(list.hexes), list.vertex_count, std::move(list.points)), hex_format_of(path),
-          std::move(list.node_ids), std::move(list.element_ids), std::move(list.element_lines)};
+          std::move(list.node_ids), std::move(list.element_ids), std::move(list.element_lines), list.skipped_cells};
 }
 
 namespace {

@@ -53,6 +53,11 @@ const std::map<std::string, int, std::less<>>& skipped_sections() {
   return s;
 }
 
+// The skipped sections that hold cells (the others annotate them).
+bool is_cell_section(std::string_view keyword) {
+  return keyword == "Edges" || keyword == "Triangles" || keyword == "Quadrilaterals";
+}
+
 // The volume cell sections other than Hexahedra: a hex mesh holds none.
 bool is_other_volume_section(std::string_view keyword) {
   return keyword == "Tetrahedra" || keyword == "Prisms" || keyword == "Pentahedra" || keyword == "Pyramids";
@@ -119,6 +124,7 @@ Hex_list read_medit(const std::string& path, const Read_options& options) {
     } else if (auto it = skipped_sections().find(tok); it != skipped_sections().end()) {
       const std::size_t n = count("item count");
       for (std::size_t k = 0; k < n * static_cast<std::size_t>(it->second); ++k) in.expect("section data");
+      if (is_cell_section(it->first)) out.skipped_cells += n;
     } else {
       r.fail("unsupported", fmt::format("MEDIT keyword {}", quote_token(tok)));
     }

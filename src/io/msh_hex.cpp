@@ -22,7 +22,10 @@ Hex_list read_msh_hexes(const std::string& path, const Read_options& options) {
   out.points = std::move(data.points);
   for (std::size_t tag : data.node_tags) out.node_ids.push_back(static_cast<std::int64_t>(tag));
   for (const Msh_element& e : data.elements) {
-    if (!is_volume_type(e.type)) continue;
+    if (!is_volume_type(e.type)) {
+      ++out.skipped_cells;
+      continue;
+    }
     if (e.type != 5)
       throw Input_error(path, e.line, "not a hex",
                         fmt::format("element {} has Gmsh type {}; hex meshes need type 5 (8-node hexahedron)", e.tag,

@@ -139,6 +139,13 @@ bool is_other_solid(const std::string& keyword) {
   return std::find(solids.begin(), solids.end(), keyword) != solids.end();
 }
 
+// The shell and line elements: cells of dimension 1 and 2, skipped and counted.
+bool is_shell_or_line(const std::string& keyword) {
+  static const std::array<std::string_view, 13> cells{"CQUAD4", "CQUAD8", "CQUADR", "CQUAD",  "CTRIA3", "CTRIA6", "CTRIAR",
+                                                      "CSHEAR", "CBAR",   "CBEAM",  "CROD",   "CONROD", "CTUBE"};
+  return std::find(cells.begin(), cells.end(), keyword) != cells.end();
+}
+
 }  // namespace
 
 Hex_list read_nastran(const std::string& path, const Read_options& options) {
@@ -177,6 +184,7 @@ Hex_list read_nastran(const std::string& path, const Read_options& options) {
   for (const Card& c : cards) {
     if (is_other_solid(c.keyword))
       fail_at(path, c.line, "not a hex", fmt::format("{} element; hex meshes need CHEXA", c.keyword));
+    if (is_shell_or_line(c.keyword)) ++out.skipped_cells;
     if (c.keyword != "CHEXA") continue;
     const std::int64_t eid = integer_field(path, c, 0, "an element id");
     std::size_t grids = 0;

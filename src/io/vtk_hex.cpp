@@ -21,7 +21,10 @@ Hex_list read_vtk_hexes(const std::string& path, const Read_options& options) {
   for (std::size_t v = 0; v < out.vertex_count; ++v) out.node_ids.push_back(static_cast<std::int64_t>(v));
   for (std::size_t c = 0; c < data.cells.size(); ++c) {
     const Vtk_cell& cell = data.cells[c];
-    if (cell.type <= 9) continue;  // points, lines and polygons: not volume cells
+    if (cell.type <= 9) {  // points, lines and polygons: not volume cells
+      ++out.skipped_cells;
+      continue;
+    }
     if ((cell.type != 12 && cell.type != 11) || cell.nodes.size() != 8)
       throw Input_error(path, data.cells_line, "not a hex",
                         fmt::format("cell {} has VTK type {} with {} points; hex meshes need type 12 (or 11)", c,

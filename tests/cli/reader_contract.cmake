@@ -48,3 +48,8 @@ endforeach()
 foreach(f bom_grid211.mesh bom_grid211.nas)
   expect(0 "valid: yes" check ${IO}/${f})
 endforeach()
+
+# Cells of dimension 0 to 2 beside the hexes are left out, and check says how many.
+expect(0 "skipped: 4 cells of dimension 0 to 2 in the file" check ${CORPUS}/io/grid211_shells.nas)
+expect_json(0 skipped_cells 4 check ${CORPUS}/io/grid211_boundary_faces.mesh --json)
+expect_json(0 skipped_cells 0 check ${CORPUS}/io/bom_grid211.nas --json)

@@ -21,6 +21,7 @@ struct Hex_mesh_file {
   std::vector<std::int64_t> node_ids;      // the file's id of each vertex (see hex_list.hpp)
   std::vector<std::int64_t> element_ids;   // the file's id of each hex
   std::vector<std::size_t> element_lines;  // source line of each hex, 0 when unknown
+  std::size_t skipped_cells = 0;           // cells of dimension 0 to 2 (hex_list.hpp)
 };
 
 // The raw hexes of a file by extension; throws Input_error.

@@ -21,6 +21,11 @@ struct Hex_list {
   std::vector<std::int64_t> node_ids;
   std::vector<std::int64_t> element_ids;
   std::vector<std::size_t> element_lines;   // source line of each hex, 0 when unknown
+  // Cells of dimension 0 to 2 in the file (boundary faces, edges, points:
+  // VTK types up to 9, MSH points/lines/faces, MEDIT Edges/Triangles/
+  // Quadrilaterals, NASTRAN shell and line elements), not part of the mesh.
+  // Counted, so that a reader of the result can tell they were left out.
+  std::size_t skipped_cells = 0;
 };
 
 }  // namespace hexcomb::io
