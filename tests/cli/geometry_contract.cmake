@@ -37,3 +37,11 @@ foreach(f grid3.jpg missing.png)
     message(FATAL_ERROR "a failed render wrote ${f}")
   endif()
 endforeach()
+# The pyramid's default mesh (48 hexes by search) places with no hex inverted
+# or degenerate: its minimum scaled Jacobian is above 0.05 (0.0876 measured).
+expect_json(0 placement.inverted_hexes 0 mesh ${N}/schneiders_pyramid.obj -o ${WORK}/pyramid_placed.vtk --json)
+execute_process(COMMAND ${HEXCOMB} check ${WORK}/pyramid_placed.vtk --json OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+string(JSON min_sj GET "${out}" quality min_scaled_jacobian)
+if(NOT rc EQUAL 0 OR min_sj LESS_EQUAL 0.05)
+  message(FATAL_ERROR "the pyramid's default mesh places with min scaled Jacobian ${min_sj} (exit ${rc})")
+endif()
