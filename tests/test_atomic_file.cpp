@@ -134,6 +134,9 @@ TEST_CASE("a signal during the write removes the temporary file, then ends the p
     const pid_t child = fork();
     REQUIRE(child >= 0);
     if (child == 0) {
+      // A shell may start the test with SIGINT or SIGHUP ignored, and an
+      // ignored signal stays ignored: the default action is what is tested.
+      std::signal(sig, SIG_DFL);
       io::write_atomically((dir / "out.txt").string(), [sig](std::ostream& out) {
         out << "partial" << std::flush;
         std::raise(sig);
@@ -146,4 +149,27 @@ TEST_CASE("a signal during the write removes the temporary file, then ends the p
     CHECK(WTERMSIG(status) == sig);
     CHECK(files_in(dir) == 0);
   }
+}
+
+namespace {
+extern "C" void exit_seven(int) { _exit(7); }
+}  // namespace
+
+TEST_CASE("a signal during the write reaches the program's own handler after the temporary file is removed") {
+  const fs::path dir = scratch("own_handler");
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::signal(SIGINT, exit_seven);
+    io::write_atomically((dir / "out.txt").string(), [](std::ostream& out) {
+      out << "partial" << std::flush;
+      std::raise(SIGINT);
+    });
+    _exit(0);  // not reached: the program's handler exits with 7
+  }
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 7);
+  CHECK(files_in(dir) == 0);
 }

@@ -139,6 +139,19 @@ TEST_CASE("NaN, infinite and overflowing coordinates are refused with the rule a
   }
 }
 
+TEST_CASE("a literal out of a double's range is judged by its value, not by its exponent's sign") {
+  // 1 followed by 700 zeros, times 1e-10, is 1e690: too large, although the
+  // exponent is negative; 0.(700 zeros)1 times 1e10 is tiny and reads as 0.
+  const std::string cube = "v 0 0 0\nv 0 0 1\nv 0 1 0\nv 0 1 1\nv 1 0 0\nv 1 0 1\nv 1 1 0\nv 1 1 1\n"
+                           "f 2 4 3 1\nf 5 7 8 6\nf 1 5 6 2\nf 3 4 8 7\nf 1 3 7 5\nf 2 6 8 4\n";
+  const std::string huge = "1" + std::string(700, '0') + "e-10";
+  const std::string tiny = "0." + std::string(700, '0') + "1e+10";
+  CHECK(refusal(write_bytes("huge_mantissa.obj", "v 0 0 " + huge + "\n" + cube)) ==
+        std::pair{std::string("non-finite coordinate"), std::size_t{1}});
+  const Quad_soup read = io::read_surface(write_bytes("tiny_mantissa.obj", "v 0 0 " + tiny + "\n" + cube));
+  CHECK(read.points.front()[2] == 0.0);
+}
+
 TEST_CASE("an endless stream of zeros (/dev/zero) is binary data on line 1, not a hang") {
   const auto zero = scratch() / "zero.obj";
   std::filesystem::remove(zero);
@@ -161,7 +174,7 @@ TEST_CASE("Read_options caps the line length and the input size, decompressed by
   CHECK(refusal(at_cap, options) == std::pair{std::string("accepted"), std::size_t{0}});
   CHECK(refusal(past_cap, options) == std::pair{std::string("line too long"), std::size_t{2}});
   CHECK(io::Read_options{}.max_line_bytes == std::size_t{256} << 20);
-  CHECK(io::Read_options{}.max_input_bytes == std::uint64_t{4} << 30);
+  CHECK(io::Read_options{}.max_input_bytes == std::uint64_t{1} << 30);
 
   const auto cube_size = std::filesystem::file_size(corpus("named/cube.obj"));
   options = {};
@@ -170,7 +183,7 @@ TEST_CASE("Read_options caps the line length and the input size, decompressed by
   options.max_input_bytes = cube_size - 1;
   CHECK(refusal(corpus("named/cube.obj"), options).first == "input too large");
   // 8 KiB of gzip holding 8 MiB of blank lines: read whole by default, stopped
-  // at a 1 MiB cap (a gzip bomb stops the same way at the default 4 GiB).
+  // at a 1 MiB cap (a gzip bomb stops the same way at the default 1 GiB).
   CHECK(io::read_surfaces(corpus("io/blank_lines_8MiB.txt.gz")).empty());
   options.max_input_bytes = std::uint64_t{1} << 20;
   CHECK(refusal(corpus("io/blank_lines_8MiB.txt.gz"), options) == std::pair{std::string("input too large"), std::size_t{1048577}});

@@ -11,6 +11,7 @@
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/input_error.hpp"
+#include "hexcomb/io/line_reader.hpp"
 #include "hexcomb/strategy/mesh_database.hpp"
 #include "hexcomb/strategy/mesher.hpp"
 
@@ -19,10 +20,10 @@
 
 #include <unistd.h>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 namespace hexcomb::cli {
 namespace {
@@ -40,8 +41,11 @@ struct Mesh_cli_options {
 // A known-meshes file (`hexcomb generate known-meshes`), each mesh certified
 // as it is read: the file comes from outside the library.
 std::shared_ptr<const Mesh_database> read_known_meshes(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw io::Input_error(path, 0, "cannot open", "no such readable file");
+  // Through the line reader, for its caps on size and lines (and gzip).
+  io::Line_reader reader(path);
+  std::string text, line;
+  while (reader.next(line)) (text += line) += '\n';
+  std::istringstream in(text);
   try {
     return std::make_shared<const Mesh_database>(Mesh_database::read(in, true));
   } catch (const std::runtime_error& e) {
@@ -61,7 +65,8 @@ std::string provenance_text(const Mesh_result& r, const std::string& known_meshe
 }
 
 int run(Mesh_cli_options o) {
-  check_hex_output(o.output, {o.path});
+  check_hex_output(o.output, o.known_meshes.empty() ? std::vector<std::string>{o.path}
+                                                     : std::vector<std::string>{o.path, o.known_meshes});
   try {
     o.options.strategy = strategy_from_string(o.strategy);
   } catch (const std::invalid_argument& e) {

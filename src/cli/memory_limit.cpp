@@ -23,10 +23,26 @@ void Heap_cap::release() { heap_limit_bytes.store(std::numeric_limits<std::size_
 }  // namespace hexcomb::cli
 
 // Every replaceable form is defined here, not only the two that libstdc++'s
-// own array and nothrow forms call: a sanitizer runtime replaces each form
-// by itself, and a block from one of its forms freed by one of these would
-// be a mismatch.  Alignment beyond the default goes through aligned_alloc.
+// own array and nothrow forms call: a sanitizer runtime defines every form
+// itself, and with only some of them replaced a block from one of its forms
+// would be freed by one of these (a mismatch).  With all of them here the
+// sanitizer's forms are not used at all: it still checks the malloc and free
+// underneath, not new/delete pairing, and its malloc_usable_size is the size
+// asked for, which counts the same.  Alignment beyond the default goes
+// through aligned_alloc.
 namespace {
+
+// One allocation, retried through the new-handler as the standard asks of a
+// replacement; null when there is none left to try.
+template <class Allocate>
+void* with_new_handler(Allocate allocate) {
+  for (;;) {
+    if (void* p = allocate()) return p;
+    const std::new_handler handler = std::get_new_handler();
+    if (handler == nullptr) return nullptr;
+    handler();
+  }
+}
 
 void* counted(void* p) {
   using namespace hexcomb::cli;
@@ -46,12 +62,16 @@ void uncounted(void* p) noexcept {
   std::free(p);
 }
 
-void* allocate(std::size_t size) { return counted(std::malloc(size == 0 ? 1 : size)); }
+void* allocate(std::size_t size) {
+  return counted(with_new_handler([&] { return std::malloc(size == 0 ? 1 : size); }));
+}
 
 void* allocate(std::size_t size, std::align_val_t align) {
   const auto a = static_cast<std::size_t>(align);
+  if (size > std::numeric_limits<std::size_t>::max() - a) throw std::bad_alloc();
   // aligned_alloc wants a size that is a non-zero multiple of the alignment.
-  return counted(std::aligned_alloc(a, std::max(a, (size + a - 1) / a * a)));
+  const std::size_t rounded = std::max(a, (size + a - 1) / a * a);
+  return counted(with_new_handler([&] { return std::aligned_alloc(a, rounded); }));
 }
 
 template <class... Align>

@@ -23,14 +23,31 @@ namespace {
 constexpr std::array<int, 3> cleanup_signals{SIGINT, SIGTERM, SIGHUP};
 
 // The temporary file being written, for the signal handler, which may neither
-// allocate nor take locks: a static buffer and a flag.
+// allocate nor take locks: a static buffer and a flag, and the handlers that
+// were installed before (one output at a time).
 char temp_path[PATH_MAX + 16];
 volatile std::sig_atomic_t temp_exists = 0;
+std::array<struct sigaction, cleanup_signals.size()> previous_actions{};
 
-extern "C" void remove_temporary_and_reraise(int sig) {
+// Removes the temporary file, then does what the signal did before: the
+// program's own handler runs (a library must not take Ctrl-C from its
+// caller), and a default action is taken by re-raising the signal.
+extern "C" void remove_temporary_and_pass_on(int sig, siginfo_t* info, void* context) {
   if (temp_exists) unlink(temp_path);
-  std::signal(sig, SIG_DFL);
-  std::raise(sig);
+  temp_exists = 0;
+  for (std::size_t i = 0; i < cleanup_signals.size(); ++i) {
+    if (cleanup_signals[i] != sig) continue;
+    const struct sigaction& before = previous_actions[i];
+    if (before.sa_flags & SA_SIGINFO) {
+      before.sa_sigaction(sig, info, context);
+    } else if (before.sa_handler != SIG_DFL && before.sa_handler != SIG_IGN) {
+      before.sa_handler(sig);
+    } else {
+      sigaction(sig, &before, nullptr);
+      std::raise(sig);
+    }
+    return;
+  }
 }
 
 // Holds the cleanup signals back for its lifetime, so that the handler never
@@ -89,8 +106,10 @@ mode_t replaceable_mode(const std::string& path, const std::filesystem::path& ta
 // onto the target by commit(), and on the cleanup signals meanwhile.
 class Temporary_file {
  public:
-  Temporary_file(const std::string& path, const std::filesystem::path& target) : path_(path) {
-    const std::string pattern = target.string() + ".tmpXXXXXX";
+  // kind names the file: ".tmp" for the output being written, ".probe" for
+  // check_writable's, so that the one is never taken for the other.
+  Temporary_file(const std::string& path, const std::filesystem::path& target, const char* kind = ".tmp") : path_(path) {
+    const std::string pattern = target.string() + kind + "XXXXXX";
     if (pattern.size() >= sizeof temp_path) throw Output_error(path, "the path is too long");
     Signals_held held;
     if (temp_exists) throw std::logic_error("write_atomically: one output at a time");
@@ -101,10 +120,12 @@ class Temporary_file {
     // A signal someone chose to ignore (nohup) stays ignored.
     for (std::size_t i = 0; i < cleanup_signals.size(); ++i) {
       struct sigaction cleanup {};
-      cleanup.sa_handler = remove_temporary_and_reraise;
+      cleanup.sa_sigaction = remove_temporary_and_pass_on;
+      cleanup.sa_flags = SA_SIGINFO;
       sigemptyset(&cleanup.sa_mask);
-      sigaction(cleanup_signals[i], nullptr, &previous_[i]);
-      if (previous_[i].sa_handler != SIG_IGN) sigaction(cleanup_signals[i], &cleanup, nullptr);
+      sigaction(cleanup_signals[i], nullptr, &previous_actions[i]);
+      const bool ignored = !(previous_actions[i].sa_flags & SA_SIGINFO) && previous_actions[i].sa_handler == SIG_IGN;
+      if (!ignored) sigaction(cleanup_signals[i], &cleanup, nullptr);
     }
   }
   ~Temporary_file() {
@@ -112,7 +133,7 @@ class Temporary_file {
     if (fd_ >= 0) close(fd_);
     if (temp_exists) unlink(temp_path);
     temp_exists = 0;
-    for (std::size_t i = 0; i < cleanup_signals.size(); ++i) sigaction(cleanup_signals[i], &previous_[i], nullptr);
+    for (std::size_t i = 0; i < cleanup_signals.size(); ++i) sigaction(cleanup_signals[i], &previous_actions[i], nullptr);
   }
   Temporary_file(const Temporary_file&) = delete;
   Temporary_file& operator=(const Temporary_file&) = delete;
@@ -124,12 +145,17 @@ class Temporary_file {
     Signals_held held;
     if (std::rename(temp_path, target.c_str()) != 0) throw Output_error(path_, error_text(errno));
     temp_exists = 0;
+    // The rename itself lasts only once the directory entry is on disk.
+    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
+    if (const int d = open(dir.c_str(), O_RDONLY | O_DIRECTORY); d >= 0) {
+      fsync(d);
+      close(d);
+    }
   }
 
  private:
   std::string path_;
   int fd_ = -1;
-  std::array<struct sigaction, cleanup_signals.size()> previous_{};
 };
 
 }  // namespace
@@ -149,7 +175,7 @@ std::filesystem::path output_target(const std::string& path) {
 void check_writable(const std::string& path) {
   const std::filesystem::path target = output_target(path);
   replaceable_mode(path, target);
-  Temporary_file probe(path, target);
+  Temporary_file probe(path, target, ".probe");
 }
 
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -25,12 +26,13 @@ std::string size_text(std::uint64_t bytes) {
 }
 
 // Whether a literal std::from_chars finds out of range is too large for a
-// double (rather than too small, which reads as 0): its exponent is positive,
-// or without one its integer part is not zero.
+// double (rather than too small, which reads as 0).  Its digits and exponent
+// together decide (1 followed by 700 zeros and e-10 is 1e690), so strtod,
+// which rounds an overflow to infinity, judges it (the program keeps the
+// "C" locale, so the decimal point is '.').
 bool overflows(std::string_view token) {
-  const std::size_t e = token.find_first_of("eE");
-  if (e == std::string_view::npos) return token.find_first_of("123456789") < token.find('.');
-  return e + 1 < token.size() && token[e + 1] != '-';
+  const std::string copy(token);
+  return std::isinf(std::strtod(copy.c_str(), nullptr));
 }
 
 }  // namespace

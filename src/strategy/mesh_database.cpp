@@ -257,6 +257,10 @@ Mesh_database Mesh_database::read(std::istream& in, bool certify_each) {
       if (!c.valid())
         throw std::runtime_error(fmt::format("mesh database: mesh {} is not a valid mesh: {}", i + 1,
                                              c.violations.empty() ? std::string() : c.violations.front().detail));
+      // A file from outside may number its vertices any way: relabel by the
+      // canonical form, as the search's placement of a stored mesh assumes.
+      db.insert(one_hex_faces(m.hexes), m.hexes, m.vertex_count);
+      continue;
     }
     const Canonical_form form = canonical_form(one_hex_faces(m.hexes), false);
     db.insert_canonical(form.code, std::move(m));

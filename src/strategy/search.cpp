@@ -219,7 +219,8 @@ class Searcher {
   void remember(const std::u16string& key, std::size_t budget) {
     // The table is a cache: when it would outgrow the memory limit, start afresh.
     const std::size_t bytes = key.size() * sizeof(char16_t) + 64;
-    if ((table_bytes_ + bytes) / (1024 * 1024) >= options_.memory_limit_mb / 2) {
+    // Half the limit, and at least a MiB, so that a tiny limit still caches.
+    if ((table_bytes_ + bytes) / (1024 * 1024) >= std::max<std::size_t>(1, options_.memory_limit_mb / 2)) {
       table_.clear();
       table_bytes_ = 0;
     }

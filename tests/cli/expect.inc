@@ -109,6 +109,15 @@ function(expect_error code rule)
   if(json_error OR NOT keys EQUAL 1)
     fail_run("stdout is not one object with one key: ${json_error}" ${ARGN})
   endif()
+  # CMake's parser stops after the first value: a second object printed after
+  # it would pass unseen.  The printer indents, so the outermost braces are the
+  # only ones at the start of a line: exactly one opening, one closing, last.
+  string(REGEX MATCHALL "(^|\n)[{}]" outermost "${out}")
+  string(STRIP "${out}" stripped)
+  list(LENGTH outermost braces)
+  if(NOT braces EQUAL 2 OR NOT stripped MATCHES "}$")
+    fail_run("stdout holds more than one JSON object" ${ARGN})
+  endif()
   string(JSON n ERROR_VARIABLE json_error LENGTH "${out}" error)
   if(json_error OR NOT n EQUAL 7)
     fail_run("the error object has ${n} keys, expected 7 ${json_error}" ${ARGN})

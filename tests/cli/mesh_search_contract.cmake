@@ -59,3 +59,13 @@ expect_json(0 hexes 38 mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/py
             --known-meshes ${WORK}/known.db)
 file(WRITE ${WORK}/not_known.db "hexcomb-mesh-database 1 1 1 1\n8 8 1 0 1 2 3 4 5 6 6\n")
 expect(3 "not a known-meshes file: mesh database: mesh 1 is not a valid mesh" mesh ${CORPUS}/named/schneiders_pyramid.txt -o ${WORK}/pyramid_bad.vtk --known-meshes ${WORK}/not_known.db)
+# The known-meshes file is read with the readers' caps, and is an input the
+# output may not overwrite.
+expect(3 "/dev/zero:1: binary data in a text file" mesh ${N}/cube.txt -o ${WORK}/cube_k.vtk --known-meshes /dev/zero)
+file(COPY_FILE ${WORK}/known.db ${WORK}/known_db.vtk)
+expect(2 "is the input file" mesh ${N}/cube.txt -o ${WORK}/known_db.vtk --known-meshes ${WORK}/known_db.vtk)
+file(READ ${WORK}/known.db known_before)
+file(READ ${WORK}/known_db.vtk known_after)
+if(NOT known_before STREQUAL known_after)
+  message(FATAL_ERROR "the known-meshes file was overwritten by the output")
+endif()

@@ -10,7 +10,7 @@ set(ODD ${CORPUS}/named/smallest_odd_3conn_F09.txt)
 
 # No temporary file is left in the work directory.
 function(expect_no_temporary)
-  file(GLOB left ${WORK}/*.tmp*)
+  file(GLOB left ${WORK}/*.tmp* ${WORK}/*.probe*)
   if(left)
     message(FATAL_ERROR "temporary files left: ${left}")
   endif()

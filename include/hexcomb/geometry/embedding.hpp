@@ -27,7 +27,8 @@ struct Placement_report {
   Untangle_report ascent;
   double seconds = 0;
   // The placement produced a coordinate that is not a finite number and was
-  // undone: the points are those given (final describes them).
+  // undone: the points are those given (final describes them; harmonic,
+  // untangle and ascent describe the attempt that was undone).
   bool undone = false;
 };
 

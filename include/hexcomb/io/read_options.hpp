@@ -10,8 +10,10 @@ namespace hexcomb::io {
 
 struct Read_options {
   // Bytes a reader takes from a file, counted after gzip decompression; past
-  // them the file is refused with rule "input too large".
-  std::uint64_t max_input_bytes = std::uint64_t{4} << 30;  // 4 GiB
+  // them the file is refused with rule "input too large".  The cap bounds
+  // memory too: a gigabyte of the shortest vertex lines ("v 0 0 0") is about
+  // 134M points, some 3 GB once read.
+  std::uint64_t max_input_bytes = std::uint64_t{1} << 30;  // 1 GiB
   // Bytes on one text line, without its end of line; past them the file is
   // refused with rule "line too long".  Generous because some writers put
   // every coordinate of a VTK file on one line; binary sections are not lines.
