@@ -31,32 +31,65 @@ if(HEXCOMB_LIBFUZZER)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# The library: every translation unit under src/ except the command-line front end.
-file(GLOB_RECURSE HEXCOMB_LIBRARY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER HEXCOMB_LIBRARY_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(hexcomb STATIC ${HEXCOMB_LIBRARY_SOURCES})
-add_library(hexcomb::hexcomb ALIAS hexcomb)
-if(HEXCOMB_SANITIZE)
-  # A sanitized static library needs the sanitizer runtimes wherever it is
-  # linked, including projects that find an installed copy.
-  target_link_options(hexcomb INTERFACE -fsanitize=address,undefined)
-endif()
-target_include_directories(hexcomb PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(hexcomb PRIVATE ${HEXCOMB_WARNINGS})
-# Header-only dependencies stay out of the exported link interface.
-target_link_libraries(hexcomb PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:Boost::boost>)
+# The library: one static library per layer (src/<layer>/*.cpp), each linking
+# only the layers it may use (cmake/HexcombLayers.cmake), and the umbrella
+# hexcomb::hexcomb that programs and find_package users link.
+include(cmake/HexcombLayers.cmake)
+foreach(layer ${HEXCOMB_LAYERS})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS src/${layer}/*.cpp)
+  add_library(hexcomb_${layer} STATIC ${sources})
+  add_library(hexcomb::${layer} ALIAS hexcomb_${layer})
+  set_target_properties(hexcomb_${layer} PROPERTIES EXPORT_NAME ${layer})
+  target_include_directories(hexcomb_${layer} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(hexcomb_${layer} PRIVATE ${HEXCOMB_WARNINGS})
+  # PUBLIC: a layer's headers include the layers below it.
+  foreach(used ${HEXCOMB_LAYER_USES_${layer}})
+    target_link_libraries(hexcomb_${layer} PUBLIC hexcomb_${used})
+  endforeach()
+  target_link_libraries(hexcomb_${layer} PUBLIC fmt::fmt)
+  if(HEXCOMB_SANITIZE)
+    # A sanitized static library needs the sanitizer runtimes wherever it is
+    # linked, including projects that find an installed copy.
+    target_link_options(hexcomb_${layer} INTERFACE -fsanitize=address,undefined)
+  endif()
+endforeach()
+# Outside libraries go to the layers that use them; header-only ones stay out
+# of the exported link interface.
+target_link_libraries(hexcomb_io PRIVATE ZLIB::ZLIB)
+target_link_libraries(hexcomb_geometry PRIVATE ZLIB::ZLIB)
 if(TARGET Eigen3::Eigen)
-  target_link_libraries(hexcomb PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
-  target_compile_definitions(hexcomb PRIVATE HEXCOMB_HAVE_EIGEN=1)
+  target_link_libraries(hexcomb_geometry PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
+  target_compile_definitions(hexcomb_geometry PRIVATE HEXCOMB_HAVE_EIGEN=1)
 endif()
+
+# The layering is checked before any layer compiles: a file that includes a
+# layer it may not use fails the build, naming file, line and layer
+# (cmake/check_layers.cmake; re-run when a header or source changes).
+file(GLOB_RECURSE HEXCOMB_LAYERED_FILES CONFIGURE_DEPENDS
+     include/hexcomb/*.hpp include/hexcomb/*.h src/*.hpp src/*.h src/*.cpp)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hexcomb_layers.checked
+  COMMAND ${CMAKE_COMMAND} -DHEXCOMB_SOURCE_ROOT=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/hexcomb_layers.checked
+  DEPENDS cmake/check_layers.cmake cmake/HexcombLayers.cmake ${HEXCOMB_LAYERED_FILES}
+  COMMENT "Checking that each layer includes only the layers it may use"
+  VERBATIM)
+add_custom_target(hexcomb_layers_check DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/hexcomb_layers.checked)
+foreach(layer ${HEXCOMB_LAYERS})
+  add_dependencies(hexcomb_${layer} hexcomb_layers_check)
+endforeach()
+
+add_library(hexcomb INTERFACE)
+add_library(hexcomb::hexcomb ALIAS hexcomb)
+target_link_libraries(hexcomb INTERFACE hexcomb_strategy hexcomb_io)
 
 # The command-line tool.
 file(GLOB HEXCOMB_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(hexcomb_cli ${HEXCOMB_CLI_SOURCES})
 set_target_properties(hexcomb_cli PROPERTIES OUTPUT_NAME hexcomb)
 target_compile_options(hexcomb_cli PRIVATE ${HEXCOMB_WARNINGS})
+add_dependencies(hexcomb_cli hexcomb_layers_check)
 target_link_libraries(hexcomb_cli PRIVATE hexcomb::hexcomb nlohmann_json::nlohmann_json CLI11::CLI11)
 # CLI11 and nlohmann-json dominate the front end's compile time; every
 # subcommand file includes both.
@@ -75,7 +108,8 @@ endif()
 
 # Installation: find_package(hexcomb) then link hexcomb::hexcomb.
 include(CMakePackageConfigHelpers)
-install(TARGETS hexcomb EXPORT hexcombTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+list(TRANSFORM HEXCOMB_LAYERS PREPEND hexcomb_ OUTPUT_VARIABLE HEXCOMB_LAYER_TARGETS)
+install(TARGETS hexcomb ${HEXCOMB_LAYER_TARGETS} EXPORT hexcombTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS hexcomb_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/hexcomb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT hexcombTargets NAMESPACE hexcomb:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexcomb)

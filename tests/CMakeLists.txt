@@ -12,7 +12,9 @@ function(hexcomb_add_test_program src prefix label)
   target_link_libraries(${target} PRIVATE hexcomb::hexcomb doctest::doctest)
   target_compile_definitions(${target} PRIVATE HEXCOMB_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus"
                                                HEXCOMB_CLI="$<TARGET_FILE:hexcomb_cli>")
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # src/ for the library's internal headers ("strategy/cavity.hpp"), which
+  # are not installed.
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   add_dependencies(${target} hexcomb_cli)
   # A test without the outside program it needs says so (needs_program.hpp):
   # skipped, not passed.
@@ -42,6 +44,15 @@ foreach(script ${HEXCOMB_CLI_TESTS})
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${name} -P ${script})
   set_tests_properties(cli:${name} PROPERTIES LABELS cli)
 endforeach()
+
+# The layering (cmake/HexcombLayers.cmake): the tree keeps it, and the check
+# fails, naming file, line and layer, on a fixture tree that breaks it.
+add_test(NAME layers:includes
+         COMMAND ${CMAKE_COMMAND} -DHEXCOMB_SOURCE_ROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME layers:upward_include_fails
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+                 -DFIXTURE=${CMAKE_CURRENT_SOURCE_DIR}/layers/upward -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/expect_violations.cmake)
+set_tests_properties(layers:includes layers:upward_include_fails PROPERTIES LABELS layers)
 
 # find_package(hexcomb) from an installed tree works for a downstream project.
 add_test(NAME install:find_package

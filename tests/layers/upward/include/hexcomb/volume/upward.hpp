@@ -1,0 +1,4 @@
+// Fixture: volume reaching up into strategy.
+#pragma once
+#include "hexcomb/volume/hex_mesh.hpp"
+#include "hexcomb/strategy/mesher.hpp"
