@@ -11,7 +11,6 @@
 #include "hexcomb/repair/repair.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
 #include "hexcomb/strategy/arrangement_claim.hpp"
-#include "hexcomb/strategy/arrangement_complex.hpp"
 #include "hexcomb/strategy/mesher.hpp"
 #include "hexcomb/strategy/surface_insertion.hpp"
 #include "hexcomb/surface/chord_analysis.hpp"
@@ -20,6 +19,7 @@
 #include "hexcomb/volume/sheet_inflation.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/sheets.hpp"
+#include "strategy/arrangement_complex.hpp"
 
 using namespace hexcomb;
 

@@ -7,8 +7,8 @@
 #include "hexcomb/strategy/buffer_templates.hpp"
 #include "hexcomb/strategy/construct.hpp"
 #include "hexcomb/surface/random_surface.hpp"
-#include "hexcomb/strategy/construct_core.hpp"
 #include "hexcomb/volume/certificate.hpp"
+#include "strategy/construct_core.hpp"
 
 #include <doctest/doctest.h>
 

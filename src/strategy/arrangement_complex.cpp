@@ -1,4 +1,4 @@
-#include "hexcomb/strategy/arrangement_complex.hpp"
+#include "arrangement_complex.hpp"
 
 #include "hexcomb/volume/reference_hex.hpp"
 

@@ -1,4 +1,4 @@
-#include "hexcomb/strategy/cavity.hpp"
+#include "cavity.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,6 +1,6 @@
 #include "hexcomb/strategy/cavity_canonical.hpp"
 
-#include "hexcomb/strategy/cavity.hpp"
+#include "cavity.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,7 +1,7 @@
 #include "hexcomb/strategy/construct.hpp"
 
+#include "construct_core.hpp"
 #include "hexcomb/strategy/buffer_templates.hpp"
-#include "hexcomb/strategy/construct_core.hpp"
 
 #include <optional>
 #include <stdexcept>

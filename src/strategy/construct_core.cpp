@@ -1,4 +1,4 @@
-#include "hexcomb/strategy/construct_core.hpp"
+#include "construct_core.hpp"
 
 namespace hexcomb::construct {
 namespace {

@@ -1,6 +1,6 @@
 #include "hexcomb/strategy/mesh_database.hpp"
 
-#include "hexcomb/strategy/cavity.hpp"
+#include "cavity.hpp"
 #include "hexcomb/volume/certificate.hpp"
 
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 #include "hexcomb/strategy/search.hpp"
 
-#include "hexcomb/strategy/cavity.hpp"
+#include "cavity.hpp"
 #include "hexcomb/strategy/cavity_canonical.hpp"
 #include "hexcomb/strategy/mesh_database.hpp"
 #include "hexcomb/strategy/search_detail.hpp"
