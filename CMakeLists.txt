@@ -34,7 +34,7 @@ endif()
 # The library: one static library per layer (src/<layer>/*.cpp), each linking
 # only the layers it may use (cmake/HexcombLayers.cmake), and the umbrella
 # hexcomb::hexcomb that programs and find_package users link.
-include(cmake/HexcombLayers.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/HexcombLayers.cmake)
 foreach(layer ${HEXCOMB_LAYERS})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS src/${layer}/*.cpp)
   add_library(hexcomb_${layer} STATIC ${sources})
@@ -72,7 +72,8 @@ file(GLOB_RECURSE HEXCOMB_LAYERED_FILES CONFIGURE_DEPENDS
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hexcomb_layers.checked
   COMMAND ${CMAKE_COMMAND} -DHEXCOMB_SOURCE_ROOT=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake
   COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/hexcomb_layers.checked
-  DEPENDS cmake/check_layers.cmake cmake/HexcombLayers.cmake ${HEXCOMB_LAYERED_FILES}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake ${CMAKE_CURRENT_SOURCE_DIR}/cmake/HexcombLayers.cmake
+          ${HEXCOMB_LAYERED_FILES}
   COMMENT "Checking that each layer includes only the layers it may use"
   VERBATIM)
 add_custom_target(hexcomb_layers_check DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/hexcomb_layers.checked)
