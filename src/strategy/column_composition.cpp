@@ -228,7 +228,7 @@ class Composer {
         for (int pc = 0; pc < 2; ++pc)
           for (int qc = 0; qc < 2; ++qc) {
             if (out_of_time()) return false;
-            smoothing(Attempt{c, t, pc, qc}, Inner::first);
+            smoothing(Attempt{c, t, pc, qc, 0, {}}, Inner::first);
           }
     }
     return true;
