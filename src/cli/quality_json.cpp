@@ -44,7 +44,7 @@ nlohmann::json quality_json(const Hex_mesh& mesh) { return quality_json(mesh, sh
 std::string geometry_verdict(const Hex_mesh& mesh) {
   if (!mesh.has_points()) return "geometry: none (no coordinates)";
   const geometry::Quality_summary q = geometry::summarize_quality(geometry::scaled_jacobians(mesh.hexes(), mesh.points()));
-  return fmt::format("geometry: {} of {} hexes inverted, min scaled Jacobian {}", q.inverted, q.hexes, q.min);
+  return fmt::format("geometry: {} of {} hexes inverted, min scaled Jacobian {:.4g}", q.inverted, q.hexes, q.min);
 }
 
 }  // namespace hexcomb::cli
