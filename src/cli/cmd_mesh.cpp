@@ -85,7 +85,7 @@ int run(Mesh_cli_options o) {
     try {
       return mesh_surface(surface, o.options);
     } catch (const Mesh_failure& f) {
-      throw Failure{f.status(), f.what()};
+      throw Failure{f.status(), f.what(), f.rule()};
     }
   }();
   const Sheet_analysis sheet_analysis = sheets(r.mesh);

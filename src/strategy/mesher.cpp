@@ -139,7 +139,8 @@ std::string source_of(const Mesh_result& r) {
 Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& options) {
   const auto start = Clock::now();
   if (const auto problems = hexability_problems(surface); !problems.empty())
-    throw Mesh_failure(4, fmt::format("{}: no hex mesh exists: {}", surface.name(), problems.front().message()));
+    throw Mesh_failure(4, fmt::format("{}: no hex mesh exists: {}", surface.name(), problems.front().message()),
+                       to_string(problems.front().rule));
   switch (options.strategy) {
     case Strategy::search: return certified(surface, run_search(surface, options.search), "search", options, start);
     case Strategy::construct: return constructed(surface, options, start);
