@@ -67,8 +67,9 @@ int run(const Info_options& o) {
   if (soups.empty()) throw io::Input_error(o.path, 0, "empty", "the file holds no mesh");
   const bool single = soups.size() == 1;
   const bool json = common().json;
-  // Multi-mesh files (plantri lists hold 10^5 meshes) are streamed: one JSON
-  // object per mesh inside the "meshes" array, so memory stays flat.
+  // Multi-mesh files (plantri lists hold 10^5 meshes): the soups are all read,
+  // but each mesh's JSON object is printed as soon as it is made, inside the
+  // "meshes" array, so the output never has to be held whole.
   if (json && !single) std::cout << "{\"file\": " << json_text(o.path, -1) << ", \"meshes\": [\n";
   int code = exit_ok;
   std::size_t hexable = 0;
