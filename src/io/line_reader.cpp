@@ -147,29 +147,37 @@ std::string quote_token(std::string_view token) {
   return fmt::format("'{}...' ({} bytes)", token.substr(0, shown), token.size());
 }
 
+namespace {
+
+// The whole token as a T, or the rule "expected <kind>"; out_of_range is
+// left to the caller where a value out of range means something of its own.
+template <class T>
+std::errc parse_whole(const Location& where, std::string_view token, std::string_view what, const char* kind, T& value,
+                      bool out_of_range_ok = false) {
+  const char* end = token.data() + token.size();
+  const auto [p, ec] = std::from_chars(token.data(), end, value);
+  if (p != end || (ec != std::errc() && !(out_of_range_ok && ec == std::errc::result_out_of_range)))
+    where.fail(fmt::format("expected {}", kind), fmt::format("{} is {}", what, quote_token(token)));
+  return ec;
+}
+
+}  // namespace
+
 std::int64_t to_integer(const Location& where, std::string_view token, std::string_view what) {
   std::int64_t value = 0;
-  const char* end = token.data() + token.size();
-  auto [p, ec] = std::from_chars(token.data(), end, value);
-  if (ec != std::errc() || p != end) where.fail("expected an integer", fmt::format("{} is {}", what, quote_token(token)));
+  parse_whole(where, token, what, "an integer", value);
   return value;
 }
 
 double to_real(const Location& where, std::string_view token, std::string_view what) {
   double value = 0;
-  const char* end = token.data() + token.size();
-  auto [p, ec] = std::from_chars(token.data(), end, value);
-  if (ec != std::errc() || p != end) where.fail("expected a number", fmt::format("{} is {}", what, quote_token(token)));
+  parse_whole(where, token, what, "a number", value);
   return value;
 }
 
 double to_coordinate(const Location& where, std::string_view token, std::string_view what) {
   double value = 0;
-  const char* end = token.data() + token.size();
-  auto [p, ec] = std::from_chars(token.data(), end, value);
-  if (p != end || (ec != std::errc() && ec != std::errc::result_out_of_range))
-    where.fail("expected a number", fmt::format("{} is {}", what, quote_token(token)));
-  if (ec == std::errc::result_out_of_range) {
+  if (parse_whole(where, token, what, "a number", value, true) == std::errc::result_out_of_range) {
     if (overflows(token))
       where.fail("non-finite coordinate", fmt::format("{} is {}, beyond the range of a double", what, quote_token(token)));
     return 0.0;
