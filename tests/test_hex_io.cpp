@@ -5,6 +5,7 @@
 
 #include "needs_program.hpp"
 
+#include "hexcomb/io/atomic_file.hpp"
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/msh_hex.hpp"
@@ -167,7 +168,7 @@ TEST_CASE("malformed hex files name the file, the line and the rule") {
             .first == "not a hex");
   CHECK(rule_of(write_text("empty.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n")).first == "empty");
   CHECK(rule_of(write_text("x.stl", "solid\n")).first == "unknown format");
-  CHECK_THROWS_AS(io::write_hex_mesh((scratch() / "x.obj").string(), hex_grid(1, 1, 1)), io::Input_error);
+  CHECK_THROWS_AS(io::write_hex_mesh((scratch() / "x.obj").string(), hex_grid(1, 1, 1)), io::Output_error);
 }
 
 TEST_CASE("VTK voxels are read in hexahedron order") {
@@ -264,4 +265,15 @@ TEST_CASE("hex readers stop at once on /dev/zero and say a directory is one") {
   const auto dir = std::filesystem::current_path() / "hex_io_folder.vtk";
   std::filesystem::create_directories(dir);
   CHECK(refusal(dir.string()) == std::pair{std::string("is a directory"), std::size_t{0}});
+}
+
+TEST_CASE("write_hex_mesh refuses, as an output error, a name it writes no format for") {
+  const Hex_mesh g = bent_grid();
+  for (const char* name : {"g.vtk.gz", "g.stl", "g.obj"}) {
+    CAPTURE(name);
+    CHECK(io::writable_hex_format(name).empty());
+    CHECK_THROWS_AS(io::write_hex_mesh((scratch() / name).string(), g), io::Output_error);
+    CHECK_FALSE(std::filesystem::exists(scratch() / name));
+  }
+  CHECK(io::writable_hex_format("g.dat") == "nastran");
 }

@@ -24,9 +24,8 @@ void check_output(const std::string& output, const std::vector<std::string>& inp
 }
 
 void check_hex_output(const std::string& output, const std::vector<std::string>& inputs) {
-  if (io::hex_format_of(output).empty() || output.ends_with(".gz") || output.ends_with(".GZ"))
-    throw Failure{exit_usage,
-                  fmt::format("{}: not a hex mesh format (use .vtk, .msh, .nas, .bdf or .mesh, uncompressed)", output)};
+  if (io::writable_hex_format(output).empty())
+    throw Failure{exit_usage, fmt::format("{}: not a hex mesh format (use {})", output, io::writable_hex_formats)};
   check_output(output, inputs);
 }
 

@@ -89,13 +89,14 @@ Quad_soup surface_in_mesh_ids(Quad_soup surface, const Hex_mesh_file& file, Surf
   return surface;
 }
 
+std::string writable_hex_format(const std::string& path) {
+  if (path.ends_with(".gz") || path.ends_with(".GZ")) return {};
+  return hex_format_of(path);
+}
+
 void write_hex_mesh(const std::string& path, const Hex_mesh& mesh, const Hex_write_options& options) {
-  const std::string f = hex_format_of(path);
-  const bool gz = path.size() > 3 && (path.ends_with(".gz") || path.ends_with(".GZ"));
-  if (f.empty() || gz)
-    throw Input_error(path, 0, "unknown format",
-                      fmt::format("cannot write hex meshes as '{}' (use .vtk .msh .nas .bdf .mesh, uncompressed)",
-                                  std::filesystem::path(path).filename().string()));
+  const std::string f = writable_hex_format(path);
+  if (f.empty()) throw Output_error(path, fmt::format("not a hex mesh format (use {})", writable_hex_formats));
   write_atomically(path, [&](std::ostream& out) {
     if (f == "vtk") write_vtk_hexes(out, mesh, options.vtk_fields);
     else if (f == "msh") write_msh_hexes(out, mesh, options.msh_version);

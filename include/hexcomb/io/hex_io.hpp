@@ -52,5 +52,10 @@ Quad_soup surface_in_mesh_ids(Quad_soup surface, const Hex_mesh_file& file, Surf
 
 // "vtk", "msh", "nastran", "medit", or "" for an extension that is no hex format.
 std::string hex_format_of(const std::string& path);
+// The format write_hex_mesh writes for path, or "" where it writes none: no
+// hex format, or a compressed name (hex meshes are written uncompressed).
+std::string writable_hex_format(const std::string& path);
+// What the formats write_hex_mesh writes are, for messages.
+inline constexpr const char* writable_hex_formats = ".vtk, .msh, .nas, .bdf, .dat or .mesh, uncompressed";
 
 }  // namespace hexcomb::io
