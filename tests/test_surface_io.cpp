@@ -3,6 +3,7 @@
 // with a rule and a line.
 #include "corpus_path.hpp"
 
+#include "hexcomb/io/atomic_file.hpp"
 #include "hexcomb/io/corpus_text.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/surface_io.hpp"
@@ -82,7 +83,10 @@ TEST_CASE("written surfaces read back identically (corpus text, OBJ, OFF)") {
     CHECK(back.vertex_count == pyramid.vertex_count);
     if (std::string(ext) != ".txt") CHECK(back.points == pyramid.points);
   }
-  CHECK_THROWS_AS(io::write_surface((dir / "pyramid.stl").string(), pyramid), io::Input_error);
+  CHECK_THROWS_AS(io::write_surface((dir / "pyramid.stl").string(), pyramid), io::Output_error);
+  // A compressed name would get uncompressed text: refused, nothing written.
+  CHECK_THROWS_AS(io::write_surface((dir / "pyramid.obj.gz").string(), pyramid), io::Output_error);
+  CHECK_FALSE(std::filesystem::exists(dir / "pyramid.obj.gz"));
   CHECK_FALSE(std::filesystem::exists(dir / "pyramid.stl"));
 }
 

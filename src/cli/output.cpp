@@ -30,9 +30,8 @@ void check_hex_output(const std::string& output, const std::vector<std::string>&
 }
 
 void check_surface_output(const std::string& output, const std::vector<std::string>& inputs) {
-  const std::string f = io::format_of(output);
-  if ((f != "txt" && f != "obj" && f != "off") || output.ends_with(".gz") || output.ends_with(".GZ"))
-    throw Failure{exit_usage, fmt::format("{}: not a surface format (use .txt, .obj or .off, uncompressed)", output)};
+  if (io::writable_surface_format(output).empty())
+    throw Failure{exit_usage, fmt::format("{}: not a surface format (use {})", output, io::writable_surface_formats)};
   check_output(output, inputs);
 }
 

@@ -43,10 +43,15 @@ Quad_soup read_surface(const std::string& path, std::size_t index, const Read_op
   return std::move(all[index]);
 }
 
-void write_surface(const std::string& path, const Quad_soup& soup) {
+std::string writable_surface_format(const std::string& path) {
+  if (path.ends_with(".gz") || path.ends_with(".GZ")) return {};
   const std::string f = format_of(path);
-  if (f != "txt" && f != "obj" && f != "off")
-    throw Input_error(path, 0, "unknown format", fmt::format("cannot write surfaces as '.{}' (use .txt .obj .off)", f));
+  return f == "txt" || f == "obj" || f == "off" ? f : std::string();
+}
+
+void write_surface(const std::string& path, const Quad_soup& soup) {
+  const std::string f = writable_surface_format(path);
+  if (f.empty()) throw Output_error(path, fmt::format("not a surface format (use {})", writable_surface_formats));
   write_atomically(path, [&](std::ostream& out) {
     if (f == "txt") write_corpus_text(out, soup);
     else if (f == "obj") write_obj(out, soup);
