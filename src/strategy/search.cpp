@@ -32,7 +32,11 @@ struct Limit_reached {
 class Searcher {
  public:
   Searcher(const Quad_surface& surface, const Search_options& options, const Mesh_database& db)
-      : options_(options), db_(db), known_(options.known_meshes.get()), cavity_(surface.quads(), surface.vertex_count()), start_(Clock::now()) {
+      : options_(options),
+        db_(db),
+        known_(options.known_meshes.get()),
+        cavity_(surface.quads(), surface.vertex_count()),
+        start_(Clock::now()) {
     const Canonical_form root = canonical_form(cavity_.alive_faces(), true);
     // The root surface's automorphisms, from labelling 0 to each other one.
     for (std::size_t l = 1; l < root.labellings.size(); ++l)
@@ -250,15 +254,6 @@ class Searcher {
 };
 
 }  // namespace
-
-const char* to_string(Mesh_store store) {
-  switch (store) {
-    case Mesh_store::none: return "none";
-    case Mesh_store::grown_database: return "grown database";
-    case Mesh_store::known_meshes: return "known meshes";
-  }
-  return "?";
-}
 
 Search_result search_hexes(const Quad_surface& surface, const Search_options& options) {
   return search_hexes(surface, options, Mesh_database::builtin());

@@ -25,7 +25,6 @@ class Mesh_database;
 // grows from the cube (`hexcomb generate search-database`), or one of the
 // known meshes a caller supplied (found some other way).
 enum class Mesh_store { none, grown_database, known_meshes };
-const char* to_string(Mesh_store store);
 
 struct Search_options {
   double time_limit_seconds = 10;
