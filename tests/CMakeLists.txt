@@ -11,7 +11,8 @@ function(hexcomb_add_test_program src prefix label)
   add_executable(${target} ${src} $<TARGET_OBJECTS:hexcomb_doctest_main>)
   target_link_libraries(${target} PRIVATE hexcomb::hexcomb doctest::doctest)
   target_compile_definitions(${target} PRIVATE HEXCOMB_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus"
-                                               HEXCOMB_CLI="$<TARGET_FILE:hexcomb_cli>")
+                                               HEXCOMB_CLI="$<TARGET_FILE:hexcomb_cli>"
+                                               HEXCOMB_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
   # src/ for the library's internal headers ("strategy/cavity.hpp"), which
   # are not installed.
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -1,6 +1,8 @@
 // io::write_atomically: all or nothing, through symbolic links, never over a
 // file this user may not write, and no temporary file left by a failure or
 // by a signal during the write.
+#include "scratch.hpp"
+
 #include "hexcomb/io/atomic_file.hpp"
 
 #include <doctest/doctest.h>
@@ -22,7 +24,7 @@ namespace {
 
 // A fresh directory per test case.
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "hexcomb_atomic_file" / name;
+  const fs::path dir = test::scratch_dir("atomic_file/" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include "needs_program.hpp"
+#include "scratch.hpp"
 
 #include "hexcomb/io/atomic_file.hpp"
 #include "hexcomb/io/hex_io.hpp"
@@ -21,16 +22,8 @@ using namespace hexcomb;
 
 namespace {
 
-std::filesystem::path scratch() {
-  const auto dir = std::filesystem::temp_directory_path() / "hexcomb_hex_io";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-std::string write_text(const std::string& name, const std::string& text) {
-  const auto p = scratch() / name;
-  std::ofstream(p) << text;
-  return p.string();
-}
+std::filesystem::path scratch() { return test::scratch_dir("hex_io"); }
+std::string write_text(const std::string& name, const std::string& text) { return test::write_file(scratch(), name, text); }
 std::string corpus(const std::string& name) { return std::string(HEXCOMB_CORPUS_DIR) + "/volume/" + name; }
 
 // A grid with irrational coordinates, to see that they survive exactly.
@@ -258,11 +251,11 @@ TEST_CASE("MEDIT and NASTRAN files starting with a UTF-8 byte order mark read as
 }
 
 TEST_CASE("hex readers stop at once on /dev/zero and say a directory is one") {
-  const auto zero = std::filesystem::current_path() / "hex_io_zero.nas";
+  const auto zero = scratch() / "zero.nas";
   std::filesystem::remove(zero);
   std::filesystem::create_symlink("/dev/zero", zero);
   CHECK(refusal(zero.string()) == std::pair{std::string("binary data in a text file"), std::size_t{1}});
-  const auto dir = std::filesystem::current_path() / "hex_io_folder.vtk";
+  const auto dir = scratch() / "folder.vtk";
   std::filesystem::create_directories(dir);
   CHECK(refusal(dir.string()) == std::pair{std::string("is a directory"), std::size_t{0}});
 }

@@ -2,6 +2,7 @@
 // hostile input (NaN, endless streams, directories, NUL bytes) is refused
 // with a rule and a line.
 #include "corpus_path.hpp"
+#include "scratch.hpp"
 
 #include "hexcomb/io/atomic_file.hpp"
 #include "hexcomb/io/corpus_text.hpp"
@@ -102,16 +103,9 @@ std::pair<std::string, std::size_t> refusal(const std::string& path, const io::R
   return {"accepted", 0};
 }
 
-// A scratch folder in the build tree (the working directory of the tests).
-std::filesystem::path scratch() {
-  const auto dir = std::filesystem::current_path() / "surface_io_scratch";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch() { return test::scratch_dir("surface_io"); }
 std::string write_bytes(const std::string& name, const std::string& bytes) {
-  const auto p = scratch() / name;
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p.string();
+  return test::write_file(scratch(), name, bytes);
 }
 
 }  // namespace
