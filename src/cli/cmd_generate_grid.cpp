@@ -24,9 +24,8 @@ namespace {
 
 struct Grid_options {
   std::size_t n = 2;
-  std::string output;
+  Hex_output output;
   std::string surface;
-  double msh_version = 4.1;
 };
 
 // The same mesh with its boundary vertices renumbered 0..B-1 (in their old
@@ -49,8 +48,8 @@ Hex_mesh boundary_first(const Hex_mesh& mesh) {
 }
 
 int run(const Grid_options& o) {
-  if (!o.output.empty()) check_hex_output(o.output, {});
-  if (!o.surface.empty()) check_surface_output(o.surface, {o.output});
+  if (!o.output.path.empty()) check_hex_output(o.output, {});
+  if (!o.surface.empty()) check_surface_output(o.surface, {o.output.path});
   const Hex_mesh grid = boundary_first(hex_grid(o.n, o.n, o.n));
   Quad_soup boundary = grid.boundary();
   boundary.vertex_count = 0;  // the boundary's own vertices: the first ids
@@ -61,7 +60,7 @@ int run(const Grid_options& o) {
   // The generator is a producer of results like any strategy: certified first.
   const Certificate cert = certify(grid, &boundary, 1);
   if (!cert.valid()) throw Failure{exit_check_failed, "internal error: the grid does not certify: " + cert.violations.front().detail};
-  if (!o.output.empty()) io::write_hex_mesh(o.output, grid, {o.msh_version});
+  if (!o.output.path.empty()) write_hex_output(o.output, grid);
   if (!o.surface.empty()) io::write_surface(o.surface, boundary);
   if (common().json) {
     print_json(nlohmann::json{{"n", o.n},
@@ -69,13 +68,13 @@ int run(const Grid_options& o) {
                                 {"vertices", grid.vertex_count()},
                                 {"boundary_quads", boundary.quads.size()},
                                 {"valid", true},
-                                {"output", o.output},
+                                {"output", o.output.path},
                                 {"surface", o.surface}});
-  } else if (o.output.empty()) {
+  } else if (o.output.path.empty()) {
     fmt::print("grid {0}x{0}x{0}: {1} hexes, {2} vertices, {3} boundary quads, certified (no -o given, nothing written)\n",
                o.n, grid.hex_count(), grid.vertex_count(), boundary.quads.size());
   } else {
-    fmt::print("{0}: grid {2}x{2}x{2}, {1} hexes, certified\n", o.output, grid.hex_count(), o.n);
+    fmt::print("{0}: grid {2}x{2}x{2}, {1} hexes, certified\n", o.output.path, grid.hex_count(), o.n);
   }
   return exit_ok;
 }
@@ -84,9 +83,9 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Grid_options>();
   CLI::App* cmd = generate_command(app)->add_subcommand("grid", "The N x N x N grid of unit cubes as a hex mesh");
   cmd->add_option("n", o->n, "Cubes along each axis")->required()->check(CLI::Range(1, 160));
-  cmd->add_option("-o,--output", o->output, "Hex mesh file (.vtk .msh .nas .bdf .mesh)");
+  add_hex_output(cmd, o->output, "Hex mesh file", false);
   cmd->add_option("--surface", o->surface, "Also write the boundary quad surface (.txt .obj .off), on the mesh's vertex ids (boundary first)");
-  cmd->add_option("--msh-version", o->msh_version, "MSH version for .msh output")->check(CLI::IsMember({2.2, 4.1}))->default_val(4.1);
+  cmd->add_option("--msh-version", o->output.msh_version, "MSH version for .msh output")->check(CLI::IsMember({2.2, 4.1}))->default_val(4.1);
   add_json_flag(cmd);
   cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 });

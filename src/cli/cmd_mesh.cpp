@@ -30,7 +30,7 @@ namespace {
 
 struct Mesh_cli_options {
   std::string path;
-  std::string output;
+  Hex_output output;
   std::string strategy = "auto";
   std::size_t mesh = 0;
   std::string known_meshes;
@@ -92,7 +92,7 @@ int run(Mesh_cli_options o) {
   io::Hex_write_options write_options;
   write_options.vtk_fields = mesh_fields(r.mesh, sheet_analysis, r.strategy);
   heap_cap.release();
-  io::write_hex_mesh(o.output, r.mesh, write_options);
+  write_hex_output(o.output, r.mesh, write_options);
   if (common().json) {
     nlohmann::json j{{"input", o.path},
                      {"name", surface.name()},
@@ -106,7 +106,7 @@ int run(Mesh_cli_options o) {
                      {"seconds", r.seconds},
                      {"nodes_explored", r.nodes_explored},
                      {"certified", r.certificate.valid()},
-                     {"output", o.output}};
+                     {"output", o.output.path}};
     if (r.placement) {
       j["placement"] = {{"boundary_on_sphere", r.placement->boundary_on_sphere},
                         {"min_scaled_jacobian", r.placement->final.min},
@@ -141,7 +141,7 @@ int run(Mesh_cli_options o) {
     print_json(j);
   } else {
     fmt::print("{}: {} hexes ({} interior vertices) {}, certified, in {:.2f} s; written to {}\n", surface.name(),
-               r.mesh.hex_count(), r.interior_vertices, provenance_text(r, o.known_meshes), r.seconds, o.output);
+               r.mesh.hex_count(), r.interior_vertices, provenance_text(r, o.known_meshes), r.seconds, o.output.path);
   }
   return exit_ok;
 }
@@ -150,7 +150,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Mesh_cli_options>();
   auto* sub = app.add_subcommand("mesh", "Fill a quad surface with a certified all-hex mesh");
   add_surface_argument(sub, o->path);
-  sub->add_option("-o,--output", o->output, "Output hex mesh (.vtk .msh .nas .mesh), written only on success")->required();
+  add_hex_output(sub, o->output, "Output hex mesh, written only on success");
   sub->add_option("--strategy", o->strategy, "auto, search, construct or arrangement")->capture_default_str();
   sub->add_option("--time-limit", o->options.search.time_limit_seconds, "Search time limit in seconds")->capture_default_str()->check(non_negative());
   sub->add_option("--max-hexes", o->options.search.max_hexes, "Largest mesh the search looks for")->capture_default_str()->check(non_negative());

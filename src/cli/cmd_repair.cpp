@@ -23,7 +23,7 @@ namespace {
 struct Repair_cli_options {
   std::string mesh_path;
   std::string boundary_path;
-  std::string output;
+  Hex_output output;
   Repair_options repair;
 };
 
@@ -69,7 +69,7 @@ int run(Repair_cli_options o) {
     };
   const Repair_result r = repair(file.mesh, boundary ? &*boundary : nullptr, o.repair);
   const std::size_t violations_before = r.steps.empty() ? r.certificate.violation_count : r.steps.front().violations_before;
-  if (r.ok()) io::write_hex_mesh(o.output, *r.mesh);
+  if (r.ok()) write_hex_output(o.output, *r.mesh);
 
   if (common().json) {
     nlohmann::json steps = nlohmann::json::array();
@@ -88,7 +88,7 @@ int run(Repair_cli_options o) {
       j["hexes"] = r.mesh->hex_count();
       j["vertices"] = r.mesh->vertex_count();
       j["boundary_quads"] = r.mesh->boundary().quads.size();
-      j["output"] = o.output;
+      j["output"] = o.output.path;
     } else {
       j["reason"] = r.reason;
       j["violations"] = r.certificate.violation_count;
@@ -97,7 +97,7 @@ int run(Repair_cli_options o) {
   } else if (r.ok()) {
     fmt::print("{}: {} hexes -> {} hexes after {} pillows, certified, {} boundary quads; written to {}\n",
                o.mesh_path, r.hexes_before, r.mesh->hex_count(), r.steps.size(), r.mesh->boundary().quads.size(),
-               o.output);
+               o.output.path);
   }
   if (!r.ok()) fmt::print(stderr, "hexcomb: {}: cannot repair: {}\n", o.mesh_path, r.reason);
   return exit_code(r.status);
@@ -110,7 +110,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   add_hex_mesh_argument(sub, o->mesh_path);
   sub->add_option("--boundary", o->boundary_path,
                   "Quad surface the result must be bounded by (ids: NASTRAN/Gmsh/MEDIT node ids, VTK point indices)");
-  sub->add_option("-o,--output", o->output, "Output hex mesh, written only when the repaired mesh certifies")->required();
+  add_hex_output(sub, o->output, "Output hex mesh, written only when the repaired mesh certifies");
   sub->add_option("--max-pillows", o->repair.max_pillows, "Pillow layers inserted at most")->capture_default_str()->check(non_negative());
   sub->add_option("--max-hexes", o->repair.max_hexes, "Largest repaired mesh allowed")->capture_default_str()->check(non_negative());
   sub->add_option("--time-limit", o->repair.time_limit_seconds, "Seconds")->capture_default_str()->check(non_negative());

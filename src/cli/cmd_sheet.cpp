@@ -49,7 +49,7 @@ namespace {
 
 struct Sheet_cli_options {
   std::string mesh_path;
-  std::string output;
+  Hex_output output;
   std::size_t sheet = 0;
   std::string hexes_path;
   bool along_boundary = false;
@@ -76,13 +76,13 @@ Hex_mesh compacted(std::vector<Hex> hexes, std::size_t vertex_count, const std::
 }
 
 // Certifies and writes, or fails with exit 1 and the first violation.
-Certificate certified_write(const Hex_mesh& m, const std::string& output, const std::string& what) {
+Certificate certified_write(const Hex_mesh& m, const Hex_output& output, const std::string& what) {
   Certificate c = certify(m, nullptr, 1);
   if (!c.valid())
     throw Failure{exit_check_failed,
                   fmt::format("{}: the result is not a valid hex mesh ({} violations; first: {}), nothing written", what,
                               c.violation_count, c.violations.front().detail)};
-  io::write_hex_mesh(output, m);
+  write_hex_output(output, m);
   return c;
 }
 
@@ -118,10 +118,10 @@ int run_collapse(const Sheet_cli_options& o) {
                                 {"hexes", m.hex_count()},
                                 {"boundary_quads", m.boundary().quads.size()},
                                 {"certified", true},
-                                {"output", o.output}});
+                                {"output", o.output.path}});
   } else {
     fmt::print("{}: sheet {} collapsed, {} hexes -> {}, certified; written to {}\n", o.mesh_path, o.sheet,
-               file.mesh.hex_count(), m.hex_count(), o.output);
+               file.mesh.hex_count(), m.hex_count(), o.output.path);
   }
   return exit_ok;
 }
@@ -175,12 +175,12 @@ int run_insert(const Sheet_cli_options& o) {
                                 {"boundary_quads", m.boundary().quads.size()},
                                 {"new_sheets", added},
                                 {"certified", true},
-                                {"output", o.output}});
+                                {"output", o.output.path}});
   } else {
     fmt::print("{}: sheet inserted, {} hexes -> {} (+{} along it, +{} in self-intersection columns, +{} at triple "
                "points), certified; written to {}\n",
                o.mesh_path, file.mesh.hex_count(), m.hex_count(), r.sheet->sheet_hexes, r.sheet->column_hexes,
-               r.sheet->triple_hexes, o.output);
+               r.sheet->triple_hexes, o.output.path);
   }
   return exit_ok;
 }
@@ -323,7 +323,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     auto* sub = group->add_subcommand("collapse", "Remove a sheet (contract every edge crossing it); written only if it certifies");
     add_hex_mesh_argument(sub, o->mesh_path);
     sub->add_option("--sheet", o->sheet, "Sheet index, as `hexcomb check --json` lists them")->required()->check(non_negative());
-    sub->add_option("-o,--output", o->output, "Output hex mesh")->required();
+    add_hex_output(sub, o->output, "Output hex mesh");
     add_json_flag(sub);
     sub->callback([o, &action] { action = [o] { return run_collapse(*o); }; });
   }
@@ -335,7 +335,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
     sub->add_option("--hexes", o->hexes_path, "File of hex indices (0-based) on one side of the new sheet")->required();
     sub->add_flag("--along-boundary", o->along_boundary,
                   "Let the sheet run under the set's boundary quads too (a pillow there) instead of ending on the boundary");
-    sub->add_option("-o,--output", o->output, "Output hex mesh")->required();
+    add_hex_output(sub, o->output, "Output hex mesh");
     add_json_flag(sub);
     sub->callback([o, &action] { action = [o] { return run_insert(*o); }; });
   }

@@ -23,10 +23,29 @@ void check_output(const std::string& output, const std::vector<std::string>& inp
   io::check_writable(output);
 }
 
-void check_hex_output(const std::string& output, const std::vector<std::string>& inputs) {
-  if (io::writable_hex_format(output).empty())
-    throw Failure{exit_usage, fmt::format("{}: not a hex mesh format (use {})", output, io::writable_hex_formats)};
-  check_output(output, inputs);
+namespace {
+io::Hex_write_options with_encoding(const Hex_output& output, io::Hex_write_options options) {
+  options.binary = output.binary;
+  options.msh_version = output.msh_version;
+  return options;
+}
+}  // namespace
+
+void add_hex_output(CLI::App* sub, Hex_output& output, const std::string& what, bool required) {
+  sub->add_option("-o,--output", output.path, what + " (.vtk .vtu .msh .nas .bdf .dat .mesh)")->required(required);
+  sub->add_flag("--binary", output.binary,
+                "Write .vtk as VTK legacy BINARY and .msh as MSH 4.1 binary (.vtu is always binary; NASTRAN and "
+                "MEDIT are text only)");
+}
+
+void check_hex_output(const Hex_output& output, const std::vector<std::string>& inputs) {
+  if (const std::string refusal = io::hex_write_refusal(output.path, with_encoding(output, {})); !refusal.empty())
+    throw Failure{exit_usage, fmt::format("{}: {}", output.path, refusal)};
+  check_output(output.path, inputs);
+}
+
+void write_hex_output(const Hex_output& output, const Hex_mesh& mesh, io::Hex_write_options options) {
+  io::write_hex_mesh(output.path, mesh, with_encoding(output, std::move(options)));
 }
 
 void check_surface_output(const std::string& output, const std::vector<std::string>& inputs) {

@@ -7,6 +7,7 @@
 #include "hexcomb/io/nastran.hpp"
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/io/vtk_hex.hpp"
+#include "hexcomb/io/vtu.hpp"
 
 #include <fmt/format.h>
 
@@ -19,6 +20,7 @@ namespace hexcomb::io {
 std::string hex_format_of(const std::string& path) {
   const std::string ext = format_of(path);
   if (ext == "vtk") return "vtk";
+  if (ext == "vtu") return "vtu";
   if (ext == "msh") return "msh";
   if (ext == "nas" || ext == "bdf" || ext == "dat") return "nastran";
   if (ext == "mesh") return "medit";
@@ -28,11 +30,12 @@ std::string hex_format_of(const std::string& path) {
 Hex_list read_hex_list(const std::string& path, const Read_options& options) {
   const std::string f = hex_format_of(path);
   if (f == "vtk") return read_vtk_hexes(path, options);
+  if (f == "vtu") return read_vtu_hexes(path, options);
   if (f == "msh") return read_msh_hexes(path, options);
   if (f == "nastran") return read_nastran(path, options);
   if (f == "medit") return read_medit(path, options);
   throw Input_error(path, 0, "unknown format",
-                    fmt::format("extension '.{}' (hex meshes: .vtk .msh .nas .bdf .dat .mesh, optionally .gz)", format_of(path)));
+                    fmt::format("extension '.{}' (hex meshes: .vtk .vtu .msh .nas .bdf .dat .mesh, optionally .gz)", format_of(path)));
 }
 
 Hex_mesh_file read_hex_mesh(const std::string& path, const Read_options& options) {
@@ -94,12 +97,25 @@ std::string writable_hex_format(const std::string& path) {
   return hex_format_of(path);
 }
 
-void write_hex_mesh(const std::string& path, const Hex_mesh& mesh, const Hex_write_options& options) {
+std::string hex_write_refusal(const std::string& path, const Hex_write_options& options) {
   const std::string f = writable_hex_format(path);
-  if (f.empty()) throw Output_error(path, fmt::format("not a hex mesh format (use {})", writable_hex_formats));
+  if (f.empty()) return fmt::format("not a hex mesh format (use {})", writable_hex_formats);
+  if (f == "msh" && options.msh_version != 2.2 && options.msh_version != 4.1)
+    return fmt::format("MSH version {} (2.2 or 4.1)", options.msh_version);
+  if (!options.binary) return {};
+  if (f == "nastran" || f == "medit")
+    return fmt::format("{} is written as text only (binary: .vtk, .msh or .vtu)", f == "nastran" ? "NASTRAN" : "MEDIT");
+  if (f == "msh" && options.msh_version != 4.1) return "binary MSH is written as version 4.1";
+  return {};
+}
+
+void write_hex_mesh(const std::string& path, const Hex_mesh& mesh, const Hex_write_options& options) {
+  if (const std::string refusal = hex_write_refusal(path, options); !refusal.empty()) throw Output_error(path, refusal);
+  const std::string f = writable_hex_format(path);
   write_atomically(path, [&](std::ostream& out) {
-    if (f == "vtk") write_vtk_hexes(out, mesh, options.vtk_fields);
-    else if (f == "msh") write_msh_hexes(out, mesh, options.msh_version);
+    if (f == "vtk") write_vtk_hexes(out, mesh, options.vtk_fields, options.binary);
+    else if (f == "vtu") write_vtu_hexes(out, mesh, options.vtk_fields);
+    else if (f == "msh") write_msh_hexes(out, mesh, options.msh_version, options.binary);
     else if (f == "nastran") write_nastran(out, mesh);
     else write_medit(out, mesh);
   });

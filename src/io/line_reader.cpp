@@ -124,6 +124,26 @@ bool Line_reader::read_bytes(char* out, std::size_t n) {
   return true;
 }
 
+bool Line_reader::skip_past(std::string_view marker) {
+  std::size_t matched = 0;
+  while (begin_ < end_ || fill()) {
+    const char c = buffer_[begin_++];
+    matched = c == marker[matched] ? matched + 1 : (c == marker[0] ? 1 : 0);
+    if (matched == marker.size()) return true;
+  }
+  return false;
+}
+
+std::string Line_reader::read_rest() {
+  std::string out(buffer_.get() + begin_, end_ - begin_);
+  begin_ = end_;
+  while (fill()) {
+    out.append(buffer_.get(), end_);
+    begin_ = end_;
+  }
+  return out;
+}
+
 void Line_reader::fail(const std::string& rule, const std::string& detail) const { location().fail(rule, detail); }
 
 std::vector<std::string_view> tokens(std::string_view line, bool comma_separated) {

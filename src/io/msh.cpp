@@ -1,9 +1,12 @@
 #include "hexcomb/io/msh.hpp"
 
 #include "hexcomb/io/line_reader.hpp"
+#include "binary_data.hpp"
 
 #include <fmt/format.h>
 
+#include <bit>
+#include <cmath>
 #include <filesystem>
 #include <unordered_map>
 
@@ -51,6 +54,45 @@ std::string_view first_token(const Line_reader& r, const std::vector<std::string
   return t[0];
 }
 
+// Values of a binary MSH 4.1 file in the byte order its endianness int
+// gave.  Lines mean nothing inside binary data: failures there name the byte.
+class Binary_in {
+ public:
+  explicit Binary_in(Line_reader& r) : r_(r) {}
+  void set_order(std::endian order) { order_ = order; }
+
+  [[noreturn]] void fail(const std::string& rule, const std::string& detail) const {
+    throw Input_error(r_.path(), 0, rule, fmt::format("{} (at byte {})", detail, r_.offset()));
+  }
+  template <class T>
+  T get(const char* what) {
+    char bytes[sizeof(T)];
+    if (!r_.read_bytes(bytes, sizeof bytes)) fail("truncated", fmt::format("end of binary data while reading {}", what));
+    return detail::from_bytes<T>(bytes, order_);
+  }
+  std::size_t count(const char* what) {
+    const auto n = get<std::uint64_t>(what);
+    if (n > (std::uint64_t{1} << 32)) fail("bad count", fmt::format("{} is {}", what, n));
+    return static_cast<std::size_t>(n);
+  }
+  int integer(const char* what) { return get<std::int32_t>(what); }
+  double coordinate(const char* what) {
+    const double x = get<double>(what);
+    if (!std::isfinite(x)) fail("non-finite coordinate", fmt::format("{} is {}", what, x));
+    return x;
+  }
+  // A binary section ends with a newline, then its $End line: anything else
+  // means a count that does not match the data.
+  void end_section(std::string& line, const char* end) {
+    if (!r_.next(line) || !tokens(line).empty() || !r_.next(line) || tokens(line).empty() || tokens(line)[0] != end)
+      fail("bad section", fmt::format("the binary data does not end where {} begins (a count does not match the data)", end));
+  }
+
+ private:
+  Line_reader& r_;
+  std::endian order_ = std::endian::native;
+};
+
 }  // namespace
 
 Msh_data read_msh(const std::string& path, const Read_options& options) {
@@ -65,12 +107,16 @@ Msh_data read_msh(const std::string& path, const Read_options& options) {
     data.points.push_back(p);
     data.node_tags.push_back(tag);
   };
-  auto vertex = [&](std::string_view tok) {
-    const auto tag = as_count(r, tok, "node tag");
+  bool binary = false;
+  Binary_in in(r);
+  auto vertex_of = [&](std::size_t tag) {
     auto it = vertex_of_tag.find(tag);
-    if (it == vertex_of_tag.end()) r.fail("index out of range", fmt::format("element uses unknown node {}", tag));
-    return it->second;
+    if (it != vertex_of_tag.end()) return it->second;
+    const std::string detail = fmt::format("element uses unknown node {}", tag);
+    if (binary) in.fail("index out of range", detail);
+    r.fail("index out of range", detail);
   };
+  auto vertex = [&](std::string_view tok) { return vertex_of(as_count(r, tok, "node tag")); };
   while (r.next(line)) {
     const auto head = tokens(line);
     if (head.empty()) continue;
@@ -78,10 +124,62 @@ Msh_data read_msh(const std::string& path, const Read_options& options) {
       auto t = expect_line(r, line, "$MeshFormat");
       if (t.size() < 3) r.fail("bad header", "expected 'version file-type data-size'");
       data.version = to_real(r, t[0], "version");
-      if (t[1] != "0") r.fail("unsupported", "binary MSH files are not supported; save as ASCII");
       if (data.version != 2.2 && data.version != 4.1 && data.version != 2.0 && data.version != 2.1)
         r.fail("unsupported", fmt::format("MSH version {} (supported: 2.2 and 4.1)", data.version));
+      if (t[1] != "0" && t[1] != "1") r.fail("bad header", fmt::format("file type {} (0 ASCII, 1 binary)", quote_token(t[1])));
+      binary = t[1] == "1";
+      if (binary) {
+        if (data.version != 4.1) r.fail("unsupported", fmt::format("binary MSH {} (binary is read in 4.1; save as 4.1 or ASCII)", data.version));
+        if (t[2] != "8") r.fail("unsupported", fmt::format("data size {} (binary MSH needs 8-byte sizes)", quote_token(t[2])));
+        // The int 1, written in the writer's byte order.
+        const auto one = in.get<std::uint32_t>("the endianness int");
+        if (one == 1) in.set_order(std::endian::native);
+        else if (one == detail::byteswap(std::uint32_t{1})) in.set_order(std::endian::native == std::endian::little ? std::endian::big : std::endian::little);
+        else in.fail("bad header", fmt::format("the endianness int is {}, not 1", one));
+      }
       have_format = true;
+    } else if (binary && head[0] == "$Nodes") {
+      const std::size_t blocks = in.count("block count");
+      for (int k = 0; k < 3; ++k) in.get<std::uint64_t>("node counts");
+      for (std::size_t b = 0; b < blocks; ++b) {
+        const int dim = in.integer("entity dimension");
+        in.integer("entity tag");
+        const bool parametric = in.integer("parametric flag") != 0;
+        const std::size_t n = in.count("nodes in block");
+        // Grown as read, as in ASCII.
+        std::vector<std::size_t> tags;
+        for (std::size_t k = 0; k < n; ++k) tags.push_back(in.count("node tag"));
+        for (std::size_t k = 0; k < n; ++k) {
+          const Point p{in.coordinate("x"), in.coordinate("y"), in.coordinate("z")};
+          for (int u = 0; parametric && u < dim; ++u) in.get<double>("parametric coordinate");
+          if (!vertex_of_tag.emplace(tags[k], static_cast<std::uint32_t>(data.points.size())).second)
+            in.fail("duplicated node", fmt::format("node tag {} appears twice", tags[k]));
+          data.points.push_back(p);
+          data.node_tags.push_back(tags[k]);
+        }
+      }
+      in.end_section(line, "$EndNodes");
+    } else if (binary && head[0] == "$Elements") {
+      const std::size_t blocks = in.count("block count");
+      for (int k = 0; k < 3; ++k) in.get<std::uint64_t>("element counts");
+      for (std::size_t b = 0; b < blocks; ++b) {
+        in.integer("entity dimension");
+        in.integer("entity tag");
+        const int type = in.integer("element type");
+        const std::size_t n = in.count("elements in block");
+        const int nodes = nodes_of_type(type);
+        if (nodes == 0) in.fail("unsupported", fmt::format("element type {}", type));
+        for (std::size_t k = 0; k < n; ++k) {
+          Msh_element e{type, in.count("element tag"), {}, 0};
+          for (int j = 0; j < nodes; ++j) e.nodes.push_back(vertex_of(in.count("node tag")));
+          data.elements.push_back(std::move(e));
+        }
+      }
+      in.end_section(line, "$EndElements");
+    } else if (binary && head[0].starts_with("$") && !head[0].starts_with("$End")) {
+      // $Entities, $NodeData, ... hold binary data too: skipped to their end.
+      const std::string end = "$End" + std::string(head[0].substr(1));
+      if (!r.skip_past(end)) in.fail("truncated", fmt::format("no {} after {}", end, head[0]));
     } else if (head[0] == "$Nodes") {
       if (!have_format) r.fail("bad header", "$Nodes before $MeshFormat");
       auto t = expect_line(r, line, "$Nodes");

@@ -2,6 +2,7 @@
 
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/msh.hpp"
+#include "binary_data.hpp"
 #include "text_out.hpp"
 
 #include <fmt/format.h>
@@ -39,9 +40,41 @@ Hex_list read_msh_hexes(const std::string& path, const Read_options& options) {
   return out;
 }
 
-void write_msh_hexes(std::ostream& out, const Hex_mesh& mesh, double version) {
+namespace {
+
+// MSH 4.1 binary: the ASCII layout's numbers in the machine's byte order
+// (the int 1 after the format line tells readers which), sizes and tags as
+// 8-byte unsigned integers, ints as 4 bytes.
+void write_binary(std::ostream& out, const Hex_mesh& mesh) {
+  const std::uint64_t nv = mesh.vertex_count(), n = mesh.hex_count();
+  detail::Binary_out b(out, std::endian::native);
+  b.text("$MeshFormat\n4.1 1 8\n");
+  b.put(std::int32_t{1});
+  b.text("\n$EndMeshFormat\n$Nodes\n");
+  for (std::uint64_t x : {std::uint64_t{1}, nv, std::uint64_t{1}, nv}) b.put(x);
+  for (std::int32_t x : {3, 1, 0}) b.put(x);
+  b.put(nv);
+  for (std::uint64_t v = 0; v < nv; ++v) b.put(v + 1);
+  for (std::size_t v = 0; v < nv; ++v)
+    for (double c : mesh.has_points() ? mesh.points()[v] : Point{0, 0, 0}) b.put(c);
+  b.text("\n$EndNodes\n$Elements\n");
+  for (std::uint64_t x : {std::uint64_t{1}, n, std::uint64_t{1}, n}) b.put(x);
+  for (std::int32_t x : {3, 1, 5}) b.put(x);
+  b.put(n);
+  for (std::uint64_t c = 0; c < n; ++c) {
+    b.put(c + 1);
+    for (Vertex_id v : mesh.hexes()[c]) b.put(std::uint64_t{v} + 1);
+  }
+  b.text("\n$EndElements\n");
+}
+
+}  // namespace
+
+void write_msh_hexes(std::ostream& out, const Hex_mesh& mesh, double version, bool binary) {
   if (version != 2.2 && version != 4.1)
     throw std::invalid_argument(fmt::format("MSH version {} (write 2.2 or 4.1)", version));
+  if (binary && version != 4.1) throw std::invalid_argument(fmt::format("binary MSH {} (binary is written as 4.1)", version));
+  if (binary) return write_binary(out, mesh);
   const bool v4 = version == 4.1;
   const std::size_t nv = mesh.vertex_count(), n = mesh.hex_count();
   detail::Text_out t(out);

@@ -7,6 +7,7 @@
 #include "hexcomb/io/obj.hpp"
 #include "hexcomb/io/off.hpp"
 #include "hexcomb/io/vtk_legacy.hpp"
+#include "hexcomb/io/vtu.hpp"
 
 #include <fmt/format.h>
 
@@ -30,9 +31,10 @@ std::vector<Quad_soup> read_surfaces(const std::string& path, const Read_options
   if (f == "obj") return {read_obj(path, options)};
   if (f == "off") return {read_off(path, options)};
   if (f == "vtk") return {read_vtk_surface(path, options)};
+  if (f == "vtu") return {read_vtu_surface(path, options)};
   if (f == "msh") return {read_msh_surface(path, options)};
   throw Input_error(path, 0, "unknown format",
-                    fmt::format("extension '.{}' (surfaces: .txt .obj .off .vtk .msh, optionally .gz)", f));
+                    fmt::format("extension '.{}' (surfaces: .txt .obj .off .vtk .vtu .msh, optionally .gz)", f));
 }
 
 Quad_soup read_surface(const std::string& path, std::size_t index, const Read_options& options) {

@@ -2,18 +2,24 @@
 
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/vtk_legacy.hpp"
+#include "binary_data.hpp"
 #include "text_out.hpp"
+#include "vtk_fields.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace hexcomb::io {
 
 Hex_list read_vtk_hexes(const std::string& path, const Read_options& options) {
-  Vtk_data data = read_vtk_legacy(path, options);
+  return vtk_hex_list(read_vtk_legacy(path, options), path);
+}
+
+Hex_list vtk_hex_list(Vtk_data data, const std::string& path) {
   Hex_list out;
   out.source = path;
   out.vertex_count = data.points.size();
@@ -41,24 +47,55 @@ Hex_list read_vtk_hexes(const std::string& path, const Read_options& options) {
   return out;
 }
 
+namespace detail {
+
+bool is_integral_field(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(), [](double v) { return v == std::floor(v) && std::abs(v) < 2e9; });
+}
+
+void check_fields(const Hex_mesh& mesh, const Vtk_fields& fields) {
+  auto check = [](const char* section, std::size_t count, const auto& list) {
+    for (const auto& [name, values] : list)
+      if (values.size() != count)
+        throw std::invalid_argument(
+            fmt::format("VTK {} '{}' has {} values for {} items", section, name, values.size(), count));
+  };
+  check("CELL_DATA", mesh.hex_count(), fields.cell_data);
+  check("POINT_DATA", mesh.vertex_count(), fields.point_data);
+}
+
+}  // namespace detail
+
 namespace {
-void write_fields(detail::Text_out& t, const char* section, std::size_t count,
-                  const std::vector<std::pair<std::string, std::vector<double>>>& fields) {
+
+void write_ascii_fields(detail::Text_out& t, const char* section, std::size_t count,
+                        const std::vector<std::pair<std::string, std::vector<double>>>& fields) {
   if (fields.empty()) return;
   t.print("{} {}\n", section, count);
   for (const auto& [name, values] : fields) {
-    if (values.size() != count)
-      throw std::invalid_argument(fmt::format("VTK {} '{}' has {} values for {} items", section, name, values.size(), count));
-    const bool integral = std::all_of(values.begin(), values.end(), [](double v) { return v == std::floor(v) && std::abs(v) < 2e9; });
+    const bool integral = detail::is_integral_field(values);
     t.print("SCALARS {} {} 1\nLOOKUP_TABLE default\n", name, integral ? "int" : "double");
     for (double v : values)
       if (integral) t.print("{}\n", static_cast<long long>(v));
       else t.print("{}\n", v);
   }
 }
-}  // namespace
 
-void write_vtk_hexes(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& fields) {
+void write_binary_fields(detail::Binary_out& b, const char* section, std::size_t count,
+                         const std::vector<std::pair<std::string, std::vector<double>>>& fields) {
+  if (fields.empty()) return;
+  b.text(fmt::format("{} {}\n", section, count));
+  for (const auto& [name, values] : fields) {
+    const bool integral = detail::is_integral_field(values);
+    b.text(fmt::format("SCALARS {} {} 1\nLOOKUP_TABLE default\n", name, integral ? "int" : "double"));
+    for (double v : values)
+      if (integral) b.put(static_cast<std::int32_t>(v));
+      else b.put(v);
+    b.text("\n");
+  }
+}
+
+void write_ascii(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& fields) {
   detail::Text_out t(out);
   const std::size_t n = mesh.hex_count();
   t.print("# vtk DataFile Version 4.2\nhexcomb hex mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n");
@@ -71,8 +108,41 @@ void write_vtk_hexes(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& 
   for (const Hex& h : mesh.hexes()) t.print("8 {} {} {} {} {} {} {} {}\n", h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7]);
   t.print("CELL_TYPES {}\n", n);
   for (std::size_t c = 0; c < n; ++c) t.print("12\n");
-  write_fields(t, "CELL_DATA", n, fields.cell_data);
-  write_fields(t, "POINT_DATA", mesh.vertex_count(), fields.point_data);
+  write_ascii_fields(t, "CELL_DATA", n, fields.cell_data);
+  write_ascii_fields(t, "POINT_DATA", mesh.vertex_count(), fields.point_data);
+}
+
+// The same layout in big-endian binary: doubles for points, int (32 bits)
+// for the CELLS counts and ids and for CELL_TYPES, each block followed by a
+// newline before the next keyword, as VTK writes it.
+void write_binary(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& fields) {
+  const std::size_t n = mesh.hex_count();
+  if (9 * n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
+      mesh.vertex_count() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::invalid_argument(fmt::format("{} hexes: too many for the 32-bit cell lists of binary VTK legacy", n));
+  detail::Binary_out b(out, std::endian::big);
+  b.text(fmt::format("# vtk DataFile Version 4.2\nhexcomb hex mesh\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS {} double\n",
+                     mesh.vertex_count()));
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    for (double c : mesh.has_points() ? mesh.points()[v] : Point{0, 0, 0}) b.put(c);
+  b.text(fmt::format("\nCELLS {} {}\n", n, 9 * n));
+  for (const Hex& h : mesh.hexes()) {
+    b.put(std::int32_t{8});
+    for (Vertex_id v : h) b.put(static_cast<std::int32_t>(v));
+  }
+  b.text(fmt::format("\nCELL_TYPES {}\n", n));
+  for (std::size_t c = 0; c < n; ++c) b.put(std::int32_t{12});
+  b.text("\n");
+  write_binary_fields(b, "CELL_DATA", n, fields.cell_data);
+  write_binary_fields(b, "POINT_DATA", mesh.vertex_count(), fields.point_data);
+}
+
+}  // namespace
+
+void write_vtk_hexes(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& fields, bool binary) {
+  detail::check_fields(mesh, fields);
+  if (binary) write_binary(out, mesh, fields);
+  else write_ascii(out, mesh, fields);
 }
 
 }  // namespace hexcomb::io

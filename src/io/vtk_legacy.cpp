@@ -1,6 +1,7 @@
 #include "hexcomb/io/vtk_legacy.hpp"
 
 #include "hexcomb/io/line_reader.hpp"
+#include "binary_data.hpp"
 
 #include <fmt/format.h>
 
@@ -32,34 +33,24 @@ class Value_stream {
 
   double coordinate(const std::string& type, const char* what) {
     if (!binary_) return to_coordinate(r_, next_token(what), what);
-    if (type == "float") return finite_coordinate(r_.location(), big_endian<float, std::uint32_t>(what), what);
-    if (type == "double") return finite_coordinate(r_.location(), big_endian<double, std::uint64_t>(what), what);
+    if (type == "float") return finite_coordinate(r_.location(), big_endian<float>(what), what);
+    if (type == "double") return finite_coordinate(r_.location(), big_endian<double>(what), what);
     r_.fail("unsupported", fmt::format("binary point type {}", quote_token(type)));
   }
   std::int64_t integer(const std::string& type, const char* what) {
     if (!binary_) return to_integer(r_, next_token(what), what);
-    if (type == "int" || type == "vtktypeint32") return big_endian<std::int32_t, std::uint32_t>(what);
+    if (type == "int" || type == "vtktypeint32") return big_endian<std::int32_t>(what);
     if (type == "long" || type == "vtktypeint64" || type == "vtkIdType")
-      return big_endian<std::int64_t, std::uint64_t>(what);
+      return big_endian<std::int64_t>(what);
     r_.fail("unsupported", fmt::format("binary integer type {}", quote_token(type)));
   }
 
  private:
-  template <typename T, typename U>
+  template <typename T>
   T big_endian(const char* what) {
-    U raw;
-    if (!r_.read_bytes(reinterpret_cast<char*>(&raw), sizeof raw))
-      r_.fail("truncated", fmt::format("end of binary data while reading {}", what));
-    if constexpr (std::endian::native == std::endian::little) raw = byteswap(raw);
-    T value;
-    std::memcpy(&value, &raw, sizeof value);
-    return value;
-  }
-  template <typename U>
-  static U byteswap(U x) {
-    U y = 0;
-    for (std::size_t i = 0; i < sizeof(U); ++i) y = static_cast<U>((y << 8) | ((x >> (8 * i)) & 0xff));
-    return y;
+    char bytes[sizeof(T)];
+    if (!r_.read_bytes(bytes, sizeof bytes)) r_.fail("truncated", fmt::format("end of binary data while reading {}", what));
+    return detail::from_bytes<T>(bytes, std::endian::big);
   }
 
   Line_reader& r_;
@@ -212,7 +203,10 @@ Vtk_data read_vtk_legacy(const std::string& path, const Read_options& options) {
 }
 
 Quad_soup read_vtk_surface(const std::string& path, const Read_options& options) {
-  Vtk_data data = read_vtk_legacy(path, options);
+  return vtk_surface(read_vtk_legacy(path, options), path);
+}
+
+Quad_soup vtk_surface(Vtk_data data, const std::string& path) {
   Quad_soup soup;
   soup.source = path;
   soup.name = std::filesystem::path(path).stem().string();

@@ -1,6 +1,9 @@
 // Reading and writing hex meshes, the format chosen by the extension: .vtk,
-// .msh, .nas / .bdf / .dat, .mesh, each optionally .gz for reading.  Reading
-// stops at the limits of Read_options (read_options.hpp).
+// .vtu, .msh, .nas / .bdf / .dat, .mesh, each optionally .gz for reading.
+// The readers tell ASCII from binary by the file's header (VTK's ASCII /
+// BINARY line, MSH's file type); writing is ASCII unless asked for binary,
+// except .vtu, always binary (appended raw).  Reading stops at the limits of
+// Read_options (read_options.hpp).
 #pragma once
 
 #include "hexcomb/io/read_options.hpp"
@@ -17,7 +20,7 @@ namespace hexcomb::io {
 
 struct Hex_mesh_file {
   Hex_mesh mesh;
-  std::string format;                      // "vtk", "msh", "nastran", "medit"
+  std::string format;                      // "vtk", "vtu", "msh", "nastran", "medit"
   std::vector<std::int64_t> node_ids;      // the file's id of each vertex (see hex_list.hpp)
   std::vector<std::int64_t> element_ids;   // the file's id of each hex
   std::vector<std::size_t> element_lines;  // source line of each hex, 0 when unknown
@@ -31,10 +34,18 @@ Hex_mesh_file read_hex_mesh(const std::string& path, const Read_options& options
 
 struct Hex_write_options {
   double msh_version = 4.1;  // 2.2 or 4.1
-  Vtk_fields vtk_fields{};   // cell and point data, .vtk only
+  Vtk_fields vtk_fields{};   // cell and point data, .vtk and .vtu only
+  // .vtk: BINARY (big-endian); .msh: 4.1 binary (this machine's byte order).
+  // .vtu is binary either way; NASTRAN and MEDIT have no binary writer.
+  bool binary = false;
 };
-// Writes by extension through io::write_atomically (nothing on failure).
+// Writes by extension through io::write_atomically (nothing on failure);
+// throws Output_error with hex_write_refusal's reason when there is one.
 void write_hex_mesh(const std::string& path, const Hex_mesh& mesh, const Hex_write_options& options = {});
+// Why write_hex_mesh writes nothing for path with these options (no hex
+// format, compressed, binary NASTRAN or MEDIT, binary MSH 2.2), or "" when
+// it writes it: one rule for the writer and the CLI's check before any work.
+std::string hex_write_refusal(const std::string& path, const Hex_write_options& options);
 
 // How the vertex ids of a boundary surface given with a hex mesh are read.
 enum class Surface_ids {
@@ -50,12 +61,12 @@ enum class Surface_ids {
 Quad_soup surface_in_mesh_ids(Quad_soup surface, const Hex_mesh_file& file, Surface_ids ids,
                               Surface_ids* used = nullptr);
 
-// "vtk", "msh", "nastran", "medit", or "" for an extension that is no hex format.
+// "vtk", "vtu", "msh", "nastran", "medit", or "" for an extension that is no hex format.
 std::string hex_format_of(const std::string& path);
 // The format write_hex_mesh writes for path, or "" where it writes none: no
 // hex format, or a compressed name (hex meshes are written uncompressed).
 std::string writable_hex_format(const std::string& path);
 // What the formats write_hex_mesh writes are, for messages.
-inline constexpr const char* writable_hex_formats = ".vtk, .msh, .nas, .bdf, .dat or .mesh, uncompressed";
+inline constexpr const char* writable_hex_formats = ".vtk, .vtu, .msh, .nas, .bdf, .dat or .mesh, uncompressed";
 
 }  // namespace hexcomb::io

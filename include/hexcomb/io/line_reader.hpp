@@ -43,6 +43,15 @@ class Line_reader {
   // Reads raw bytes (for binary sections, which may hold any byte); false
   // when fewer were available.
   bool read_bytes(char* out, std::size_t n);
+  // Skips bytes up to and including the first occurrence of marker (which
+  // must not repeat its first byte later, as in "\n$EndNodes"); false when
+  // the file ends first.  For sections of binary files a reader passes over.
+  bool skip_past(std::string_view marker);
+  // The rest of the file as bytes, within Read_options::max_input_bytes.
+  std::string read_rest();
+  // Bytes taken from the (decompressed) file so far, for messages about
+  // binary data, where lines mean nothing.
+  std::uint64_t offset() const { return bytes_read_ - (end_ - begin_); }
 
   [[noreturn]] void fail(const std::string& rule, const std::string& detail) const;
 

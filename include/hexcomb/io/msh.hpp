@@ -1,5 +1,8 @@
-// Gmsh MSH files, ASCII versions 2.2 and 4.1: nodes and elements.  Node tags
-// are renumbered to 0-based vertex ids in the order the nodes appear.
+// Gmsh MSH files, ASCII versions 2.2 and 4.1 and binary 4.1 (either byte
+// order): nodes and elements.  Node tags are renumbered to 0-based vertex ids
+// in the order the nodes appear.  In a binary file the other sections
+// ($Entities, $NodeData, ...) are skipped to their $End line, and a failure
+// inside binary data names the byte offset instead of a line.
 #pragma once
 
 #include "hexcomb/io/read_options.hpp"

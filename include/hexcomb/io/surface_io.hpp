@@ -1,5 +1,6 @@
 // Reading and writing quad surfaces, the format chosen by the extension: .txt
-// (corpus, several meshes), .obj, .off, .vtk, .msh, any of them with .gz.
+// (corpus, several meshes), .obj, .off, .vtk, .vtu, .msh, any of them with
+// .gz.
 // Reading stops at the limits of Read_options (read_options.hpp).
 #pragma once
 

@@ -26,5 +26,7 @@ struct Vtk_data {
 Vtk_data read_vtk_legacy(const std::string& path, const Read_options& options = {});
 // The quads of a VTK file as a surface; any other 2D cell is "not a quad".
 Quad_soup read_vtk_surface(const std::string& path, const Read_options& options = {});
+// The same from data already read from path (the VTU reader's too).
+Quad_soup vtk_surface(Vtk_data data, const std::string& path);
 
 }  // namespace hexcomb::io
