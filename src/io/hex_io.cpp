@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace hexcomb::io {
@@ -112,13 +113,16 @@ std::string hex_write_refusal(const std::string& path, const Hex_write_options& 
 void write_hex_mesh(const std::string& path, const Hex_mesh& mesh, const Hex_write_options& options) {
   if (const std::string refusal = hex_write_refusal(path, options); !refusal.empty()) throw Output_error(path, refusal);
   const std::string f = writable_hex_format(path);
-  write_atomically(path, [&](std::ostream& out) {
-    if (f == "vtk") write_vtk_hexes(out, mesh, options.vtk_fields, options.binary);
-    else if (f == "vtu") write_vtu_hexes(out, mesh, options.vtk_fields);
-    else if (f == "msh") write_msh_hexes(out, mesh, options.msh_version, options.binary);
-    else if (f == "nastran") write_nastran(out, mesh);
-    else write_medit(out, mesh);
-  });
+  write_atomically(path, [&](std::ostream& out) { write_hex_mesh(out, f, mesh, options); });
+}
+
+void write_hex_mesh(std::ostream& out, const std::string& format, const Hex_mesh& mesh, const Hex_write_options& options) {
+  if (format == "vtk") write_vtk_hexes(out, mesh, options.vtk_fields, options.binary);
+  else if (format == "vtu") write_vtu_hexes(out, mesh, options.vtk_fields);
+  else if (format == "msh") write_msh_hexes(out, mesh, options.msh_version, options.binary);
+  else if (format == "nastran") write_nastran(out, mesh);
+  else if (format == "medit") write_medit(out, mesh);
+  else throw std::invalid_argument(fmt::format("no hex mesh format '{}'", format));
 }
 
 }  // namespace hexcomb::io

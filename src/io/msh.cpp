@@ -84,7 +84,8 @@ class Binary_in {
   // A binary section ends with a newline, then its $End line: anything else
   // means a count that does not match the data.
   void end_section(std::string& line, const char* end) {
-    if (!r_.next(line) || !tokens(line).empty() || !r_.next(line) || tokens(line).empty() || tokens(line)[0] != end)
+    char newline = 0;
+    if (!r_.read_bytes(&newline, 1) || newline != '\n' || !r_.next(line) || tokens(line).empty() || tokens(line)[0] != end)
       fail("bad section", fmt::format("the binary data does not end where {} begins (a count does not match the data)", end));
   }
 

@@ -233,10 +233,12 @@ Data_array Vtu_reader::data_array(const Xml_tag& tag) {
     a.offset = *offset;
   }
   if (!tag.self_closing) {
-    const std::size_t close = text_.find("</DataArray", tag.end);
-    if (close == std::string::npos) fail(tag.line, "bad XML", "<DataArray> is not closed");
-    a.content = std::string_view(text_).substr(tag.end, close - tag.end);
-    pos_ = close;
+    // The values come first; VTK may follow them with child elements
+    // (InformationKey), which the tag loop then passes over.
+    const std::size_t child = text_.find('<', tag.end);
+    if (child == std::string::npos) fail(tag.line, "bad XML", "<DataArray> is not closed");
+    a.content = std::string_view(text_).substr(tag.end, child - tag.end);
+    pos_ = child;
   }
   return a;
 }

@@ -13,6 +13,7 @@
 #include "hexcomb/volume/hex_mesh.hpp"
 
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ void write_hex_mesh(const std::string& path, const Hex_mesh& mesh, const Hex_wri
 // format, compressed, binary NASTRAN or MEDIT, binary MSH 2.2), or "" when
 // it writes it: one rule for the writer and the CLI's check before any work.
 std::string hex_write_refusal(const std::string& path, const Hex_write_options& options);
+// The same content on a stream, the format named as hex_format_of names it
+// ("vtk", "vtu", "msh", "nastran", "medit"; std::invalid_argument otherwise).
+void write_hex_mesh(std::ostream& out, const std::string& format, const Hex_mesh& mesh,
+                    const Hex_write_options& options = {});
 
 // How the vertex ids of a boundary surface given with a hex mesh are read.
 enum class Surface_ids {
