@@ -1,5 +1,6 @@
 // Every hex-mesh reader on raw bytes.  The first byte picks the format (VTK
-// legacy, Gmsh MSH, NASTRAN, MEDIT); the rest is the file, gzip or not.  A
+// legacy, Gmsh MSH, NASTRAN, MEDIT, VTU; the first two ASCII or binary by
+// their headers); the rest is the file, gzip or not.  A
 // malformed file must end in io::Input_error; a readable one becomes a
 // Hex_mesh whose certificate and boundary are computed without failing.
 // Anything else (another exception, a crash, a leak, a hang) is a bug.
@@ -10,6 +11,7 @@
 #include "hexcomb/io/msh_hex.hpp"
 #include "hexcomb/io/nastran.hpp"
 #include "hexcomb/io/vtk_hex.hpp"
+#include "hexcomb/io/vtu.hpp"
 #include "hexcomb/volume/certificate.hpp"
 
 using namespace hexcomb;
@@ -17,11 +19,12 @@ using namespace hexcomb;
 namespace {
 
 io::Hex_list read(std::uint8_t format, const std::string& path) {
-  switch (format % 4) {
+  switch (format % 5) {
     case 0: return io::read_vtk_hexes(path);
     case 1: return io::read_msh_hexes(path);
     case 2: return io::read_nastran(path);
-    default: return io::read_medit(path);
+    case 3: return io::read_medit(path);
+    default: return io::read_vtu_hexes(path);
   }
 }
 

@@ -1,5 +1,5 @@
 // Every surface reader on raw bytes.  The first byte picks the format (corpus
-// text, OBJ, OFF, VTK legacy, Gmsh MSH); the rest is the file, gzip or not.
+// text, OBJ, OFF, VTK legacy, Gmsh MSH, VTU); the rest is the file, gzip or not.
 // A malformed file must end in io::Input_error, a well-formed one that is no
 // valid surface in Surface_error; anything else (another exception, a crash,
 // a leak, a hang) is a bug.  Valid surfaces are also summarized and written
@@ -12,6 +12,7 @@
 #include "hexcomb/io/obj.hpp"
 #include "hexcomb/io/off.hpp"
 #include "hexcomb/io/vtk_legacy.hpp"
+#include "hexcomb/io/vtu.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/surface/surface_summary.hpp"
 
@@ -23,12 +24,13 @@ using namespace hexcomb;
 namespace {
 
 std::vector<Quad_soup> read(std::uint8_t format, const std::string& path) {
-  switch (format % 5) {
+  switch (format % 6) {
     case 0: return io::read_corpus_text(path);
     case 1: return {io::read_obj(path)};
     case 2: return {io::read_off(path)};
     case 3: return {io::read_vtk_surface(path)};
-    default: return {io::read_msh_surface(path)};
+    case 4: return {io::read_msh_surface(path)};
+    default: return {io::read_vtu_surface(path)};
   }
 }
 

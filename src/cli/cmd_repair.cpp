@@ -32,7 +32,7 @@ struct Repair_cli_options {
 // ids, as in the paper's Table 1; for VTK they are the 0-based point indices.
 Quad_soup boundary_in_mesh_ids(const std::string& path, const io::Hex_mesh_file& file) {
   Quad_soup soup = io::read_surface(path, 0);
-  if (file.format == "vtk") return soup;
+  if (file.format == "vtk" || file.format == "vtu") return soup;
   std::unordered_map<std::int64_t, Vertex_id> vertex_of_node;
   for (std::size_t v = 0; v < file.node_ids.size(); ++v) vertex_of_node[file.node_ids[v]] = static_cast<Vertex_id>(v);
   for (std::size_t q = 0; q < soup.quads.size(); ++q)
