@@ -70,7 +70,9 @@ std::string bytes_of(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
 }
-std::string write_bytes(const std::string& name, const std::string& bytes) { return test::write_file(scratch(), name, bytes); }
+std::string write_bytes(const std::string& name, const std::string& bytes) {
+  return test::write_file(scratch(), name, bytes);
+}
 
 // The file hexcomb writes for mesh under name, as bytes.
 std::string written(const std::string& name, const Hex_mesh& mesh, bool binary = true) {
@@ -98,7 +100,9 @@ std::pair<std::string, std::size_t> refusal(const std::string& path, const io::R
   }
   return {"accepted", 0};
 }
-std::string rule_of(const std::string& name, const std::string& bytes) { return refusal(write_bytes(name, bytes)).first; }
+std::string rule_of(const std::string& name, const std::string& bytes) {
+  return refusal(write_bytes(name, bytes)).first;
+}
 
 }  // namespace
 
@@ -200,7 +204,8 @@ TEST_CASE("malformed VTU: truncated, lying headers and counts, bad offsets and i
   const Hex_mesh g = hex_grid(2, 1, 1);  // 12 points, 2 hexes
   const std::string good = written("g.vtu", g);
   const std::size_t data = good.find('_', good.find("<AppendedData")) + 1;
-  const std::size_t points_at = data, connectivity_at = points_at + 8 + 24 * 12, offsets_at = connectivity_at + 8 + 64 * 2;
+  const std::size_t points_at = data, connectivity_at = points_at + 8 + 24 * 12,
+                    offsets_at = connectivity_at + 8 + 64 * 2;
   REQUIRE(refusal(write_bytes("good.vtu", good)).first == "accepted");
 
   CHECK(rule_of("cut.vtu", good.substr(0, points_at + 100)) == "truncated");
@@ -251,7 +256,8 @@ TEST_CASE("malformed VTU: truncated, lying headers and counts, bad offsets and i
   CHECK(refusal((scratch() / "good.vtu").string(), small).first == "input too large");
 }
 
-TEST_CASE("malformed binary MSH 4.1: truncated, lying counts, a count the data does not end on, bad ids, NaN, endianness") {
+TEST_CASE(
+    "malformed binary MSH 4.1: truncated, lying counts, a count the data does not end on, bad ids, NaN, endianness") {
   const Hex_mesh g = hex_grid(2, 1, 1);
   const std::string good = written("g.msh", g);
   const std::size_t nodes = good.find("$Nodes\n") + 7;

@@ -49,9 +49,9 @@ struct Format {
   const char* format;
   bool binary;
 };
-constexpr Format formats[] = {{"vtk", "vtk", "vtk", false},         {"vtk-binary", "vtk", "vtk", true},
-                              {"vtu", "vtu", "vtu", true},          {"msh", "msh", "msh", false},
-                              {"msh-binary", "msh", "msh", true},   {"nas", "nas", "nastran", false},
+constexpr Format formats[] = {{"vtk", "vtk", "vtk", false},       {"vtk-binary", "vtk", "vtk", true},
+                              {"vtu", "vtu", "vtu", true},        {"msh", "msh", "msh", false},
+                              {"msh-binary", "msh", "msh", true}, {"nas", "nas", "nastran", false},
                               {"mesh", "mesh", "medit", false}};
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -65,7 +65,9 @@ int run(const Bench_write_options& o) {
     const Format* f = nullptr;
     for (const Format& x : formats)
       if (name == x.name) f = &x;
-    if (!f) throw Failure{exit_usage, fmt::format("--format {}: one of vtk, vtk-binary, vtu, msh, msh-binary, nas, mesh", name)};
+    if (!f)
+      throw Failure{exit_usage,
+                    fmt::format("--format {}: one of vtk, vtk-binary, vtu, msh, msh-binary, nas, mesh", name)};
     io::Hex_write_options options;
     options.binary = f->binary;
     Counting_buffer counter;
@@ -82,11 +84,11 @@ int run(const Bench_write_options& o) {
     runs.push_back({{"format", name}, {"bytes", bytes}, {"seconds_encode", encode}, {"seconds_write", write}});
   }
   print_json(nlohmann::json{{"bench", "write"},
-                              {"mesh", o.mesh.empty() ? fmt::format("grid {0}x{0}x{0}", o.n) : o.mesh},
-                              {"hexes", mesh.hex_count()},
-                              {"vertices", mesh.vertex_count()},
-                              {"runs", runs},
-                              {"peak_memory_bytes", peak_memory_bytes()}});
+                            {"mesh", o.mesh.empty() ? fmt::format("grid {0}x{0}x{0}", o.n) : o.mesh},
+                            {"hexes", mesh.hex_count()},
+                            {"vertices", mesh.vertex_count()},
+                            {"runs", runs},
+                            {"peak_memory_bytes", peak_memory_bytes()}});
   return exit_ok;
 }
 
@@ -95,8 +97,11 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   CLI::App* cmd = bench_command(app)->add_subcommand("write", "Write a grid or a mesh file in each hex mesh format");
   cmd->add_option("n", o->n, "Grid size N (N^3 hexes)")->check(CLI::Range(1, 200))->default_val(100);
   cmd->add_option("--mesh", o->mesh, "Write this hex mesh file instead of a grid");
-  cmd->add_option("--format", o->formats, "vtk, vtk-binary, vtu, msh, msh-binary, nas, mesh (repeatable; default: the first five)");
-  cmd->add_option("--dir", o->dir, "Directory the files are written to (and removed from)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--format", o->formats,
+                  "vtk, vtk-binary, vtu, msh, msh-binary, nas, mesh (repeatable; default: the first five)");
+  cmd->add_option("--dir", o->dir, "Directory the files are written to (and removed from)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 });
 

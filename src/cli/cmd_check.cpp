@@ -212,7 +212,9 @@ int run(const Check_options& o) {
       std::vector<std::int64_t> elements;
       for (std::size_t h : v.hexes) elements.push_back(file.element_ids[h]);
       fmt::print("  {}: {}{}\n", to_string(v.rule), v.detail,
-                 elements.empty() || file.format == "vtk" || file.format == "vtu" ? "" : fmt::format(" [elements {}]", fmt::join(elements, " ")));
+                 elements.empty() || file.format == "vtk" || file.format == "vtu"
+                     ? ""
+                     : fmt::format(" [elements {}]", fmt::join(elements, " ")));
     }
     if (cert.violations.size() < cert.violation_count)
       fmt::print("  ... and {} more (--max-violations)\n", cert.violation_count - cert.violations.size());

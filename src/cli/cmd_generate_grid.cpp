@@ -64,12 +64,12 @@ int run(const Grid_options& o) {
   if (!o.surface.empty()) io::write_surface(o.surface, boundary);
   if (common().json) {
     print_json(nlohmann::json{{"n", o.n},
-                                {"hexes", grid.hex_count()},
-                                {"vertices", grid.vertex_count()},
-                                {"boundary_quads", boundary.quads.size()},
-                                {"valid", true},
-                                {"output", o.output.path},
-                                {"surface", o.surface}});
+                              {"hexes", grid.hex_count()},
+                              {"vertices", grid.vertex_count()},
+                              {"boundary_quads", boundary.quads.size()},
+                              {"valid", true},
+                              {"output", o.output.path},
+                              {"surface", o.surface}});
   } else if (o.output.path.empty()) {
     fmt::print("grid {0}x{0}x{0}: {1} hexes, {2} vertices, {3} boundary quads, certified (no -o given, nothing written)\n",
                o.n, grid.hex_count(), grid.vertex_count(), boundary.quads.size());
@@ -85,7 +85,9 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   cmd->add_option("n", o->n, "Cubes along each axis")->required()->check(CLI::Range(1, 160));
   add_hex_output(cmd, o->output, "Hex mesh file", false);
   cmd->add_option("--surface", o->surface, "Also write the boundary quad surface (.txt .obj .off), on the mesh's vertex ids (boundary first)");
-  cmd->add_option("--msh-version", o->output.msh_version, "MSH version for .msh output")->check(CLI::IsMember({2.2, 4.1}))->default_val(4.1);
+  cmd->add_option("--msh-version", o->output.msh_version, "MSH version for .msh output")
+      ->check(CLI::IsMember({2.2, 4.1}))
+      ->default_val(4.1);
   add_json_flag(cmd);
   cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 });

@@ -95,9 +95,8 @@ int run(Repair_cli_options o) {
     }
     print_json(j);
   } else if (r.ok()) {
-    fmt::print("{}: {} hexes -> {} hexes after {} pillows, certified, {} boundary quads; written to {}\n",
-               o.mesh_path, r.hexes_before, r.mesh->hex_count(), r.steps.size(), r.mesh->boundary().quads.size(),
-               o.output.path);
+    fmt::print("{}: {} hexes -> {} hexes after {} pillows, certified, {} boundary quads; written to {}\n", o.mesh_path,
+               r.hexes_before, r.mesh->hex_count(), r.steps.size(), r.mesh->boundary().quads.size(), o.output.path);
   }
   if (!r.ok()) fmt::print(stderr, "hexcomb: {}: cannot repair: {}\n", o.mesh_path, r.reason);
   return exit_code(r.status);

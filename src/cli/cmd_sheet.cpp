@@ -112,13 +112,13 @@ int run_collapse(const Sheet_cli_options& o) {
   certified_write(m, o.output, o.mesh_path);
   if (common().json) {
     print_json(nlohmann::json{{"input", o.mesh_path},
-                                {"sheet", o.sheet},
-                                {"collapsed", sheet_json(a.sheets[o.sheet])},
-                                {"hexes_before", file.mesh.hex_count()},
-                                {"hexes", m.hex_count()},
-                                {"boundary_quads", m.boundary().quads.size()},
-                                {"certified", true},
-                                {"output", o.output.path}});
+                              {"sheet", o.sheet},
+                              {"collapsed", sheet_json(a.sheets[o.sheet])},
+                              {"hexes_before", file.mesh.hex_count()},
+                              {"hexes", m.hex_count()},
+                              {"boundary_quads", m.boundary().quads.size()},
+                              {"certified", true},
+                              {"output", o.output.path}});
   } else {
     fmt::print("{}: sheet {} collapsed, {} hexes -> {}, certified; written to {}\n", o.mesh_path, o.sheet,
                file.mesh.hex_count(), m.hex_count(), o.output.path);
@@ -167,20 +167,21 @@ int run_insert(const Sheet_cli_options& o) {
     for (std::uint32_t id : inflated_sheets(a, file.mesh.hex_count(), r.sheet->sheet_hexes))
       added.push_back(sheet_json(a.sheets[id]));
     print_json(nlohmann::json{{"input", o.mesh_path},
-                                {"hexes_before", file.mesh.hex_count()},
-                                {"sheet_hexes", r.sheet->sheet_hexes},
-                                {"column_hexes", r.sheet->column_hexes},
-                                {"triple_hexes", r.sheet->triple_hexes},
-                                {"hexes", m.hex_count()},
-                                {"boundary_quads", m.boundary().quads.size()},
-                                {"new_sheets", added},
-                                {"certified", true},
-                                {"output", o.output.path}});
+                              {"hexes_before", file.mesh.hex_count()},
+                              {"sheet_hexes", r.sheet->sheet_hexes},
+                              {"column_hexes", r.sheet->column_hexes},
+                              {"triple_hexes", r.sheet->triple_hexes},
+                              {"hexes", m.hex_count()},
+                              {"boundary_quads", m.boundary().quads.size()},
+                              {"new_sheets", added},
+                              {"certified", true},
+                              {"output", o.output.path}});
   } else {
-    fmt::print("{}: sheet inserted, {} hexes -> {} (+{} along it, +{} in self-intersection columns, +{} at triple "
-               "points), certified; written to {}\n",
-               o.mesh_path, file.mesh.hex_count(), m.hex_count(), r.sheet->sheet_hexes, r.sheet->column_hexes,
-               r.sheet->triple_hexes, o.output.path);
+    fmt::print(
+        "{}: sheet inserted, {} hexes -> {} (+{} along it, +{} in self-intersection columns, +{} at triple "
+        "points), certified; written to {}\n",
+        o.mesh_path, file.mesh.hex_count(), m.hex_count(), r.sheet->sheet_hexes, r.sheet->column_hexes,
+        r.sheet->triple_hexes, o.output.path);
   }
   return exit_ok;
 }

@@ -21,8 +21,8 @@ void check_output(const std::string& output, const std::vector<std::string>& inp
 // that writes one (mesh, repair, sheet insert and collapse, generate grid).
 struct Hex_output {
   std::string path;
-  bool binary = false;        // .vtk BINARY, .msh 4.1 binary (.vtu is binary anyway)
-  double msh_version = 4.1;   // generate grid's --msh-version
+  bool binary = false;       // .vtk BINARY, .msh 4.1 binary (.vtu is binary anyway)
+  double msh_version = 4.1;  // generate grid's --msh-version
 };
 // Adds -o,--output (described by what, required unless optional) and --binary.
 void add_hex_output(CLI::App* sub, Hex_output& output, const std::string& what, bool required = true);

@@ -36,7 +36,8 @@ Hex_list read_hex_list(const std::string& path, const Read_options& options) {
   if (f == "nastran") return read_nastran(path, options);
   if (f == "medit") return read_medit(path, options);
   throw Input_error(path, 0, "unknown format",
-                    fmt::format("extension '.{}' (hex meshes: .vtk .vtu .msh .nas .bdf .dat .mesh, optionally .gz)", format_of(path)));
+                    fmt::format("extension '.{}' (hex meshes: .vtk .vtu .msh .nas .bdf .dat .mesh, optionally .gz)",
+                                format_of(path)));
 }
 
 Hex_mesh_file read_hex_mesh(const std::string& path, const Read_options& options) {
@@ -116,13 +117,20 @@ void write_hex_mesh(const std::string& path, const Hex_mesh& mesh, const Hex_wri
   write_atomically(path, [&](std::ostream& out) { write_hex_mesh(out, f, mesh, options); });
 }
 
-void write_hex_mesh(std::ostream& out, const std::string& format, const Hex_mesh& mesh, const Hex_write_options& options) {
-  if (format == "vtk") write_vtk_hexes(out, mesh, options.vtk_fields, options.binary);
-  else if (format == "vtu") write_vtu_hexes(out, mesh, options.vtk_fields);
-  else if (format == "msh") write_msh_hexes(out, mesh, options.msh_version, options.binary);
-  else if (format == "nastran") write_nastran(out, mesh);
-  else if (format == "medit") write_medit(out, mesh);
-  else throw std::invalid_argument(fmt::format("no hex mesh format '{}'", format));
+void write_hex_mesh(std::ostream& out, const std::string& format, const Hex_mesh& mesh,
+                    const Hex_write_options& options) {
+  if (format == "vtk")
+    write_vtk_hexes(out, mesh, options.vtk_fields, options.binary);
+  else if (format == "vtu")
+    write_vtu_hexes(out, mesh, options.vtk_fields);
+  else if (format == "msh")
+    write_msh_hexes(out, mesh, options.msh_version, options.binary);
+  else if (format == "nastran")
+    write_nastran(out, mesh);
+  else if (format == "medit")
+    write_medit(out, mesh);
+  else
+    throw std::invalid_argument(fmt::format("no hex mesh format '{}'", format));
 }
 
 }  // namespace hexcomb::io

@@ -1,7 +1,7 @@
 #include "hexcomb/io/msh.hpp"
 
-#include "hexcomb/io/line_reader.hpp"
 #include "binary_data.hpp"
+#include "hexcomb/io/line_reader.hpp"
 
 #include <fmt/format.h>
 
@@ -67,7 +67,8 @@ class Binary_in {
   template <class T>
   T get(const char* what) {
     char bytes[sizeof(T)];
-    if (!r_.read_bytes(bytes, sizeof bytes)) fail("truncated", fmt::format("end of binary data while reading {}", what));
+    if (!r_.read_bytes(bytes, sizeof bytes))
+      fail("truncated", fmt::format("end of binary data while reading {}", what));
     return detail::from_bytes<T>(bytes, order_);
   }
   std::size_t count(const char* what) {
@@ -85,8 +86,10 @@ class Binary_in {
   // means a count that does not match the data.
   void end_section(std::string& line, const char* end) {
     char newline = 0;
-    if (!r_.read_bytes(&newline, 1) || newline != '\n' || !r_.next(line) || tokens(line).empty() || tokens(line)[0] != end)
-      fail("bad section", fmt::format("the binary data does not end where {} begins (a count does not match the data)", end));
+    if (!r_.read_bytes(&newline, 1) || newline != '\n' || !r_.next(line) || tokens(line).empty() ||
+        tokens(line)[0] != end)
+      fail("bad section",
+           fmt::format("the binary data does not end where {} begins (a count does not match the data)", end));
   }
 
  private:
@@ -127,16 +130,23 @@ Msh_data read_msh(const std::string& path, const Read_options& options) {
       data.version = to_real(r, t[0], "version");
       if (data.version != 2.2 && data.version != 4.1 && data.version != 2.0 && data.version != 2.1)
         r.fail("unsupported", fmt::format("MSH version {} (supported: 2.2 and 4.1)", data.version));
-      if (t[1] != "0" && t[1] != "1") r.fail("bad header", fmt::format("file type {} (0 ASCII, 1 binary)", quote_token(t[1])));
+      if (t[1] != "0" && t[1] != "1")
+        r.fail("bad header", fmt::format("file type {} (0 ASCII, 1 binary)", quote_token(t[1])));
       binary = t[1] == "1";
       if (binary) {
-        if (data.version != 4.1) r.fail("unsupported", fmt::format("binary MSH {} (binary is read in 4.1; save as 4.1 or ASCII)", data.version));
-        if (t[2] != "8") r.fail("unsupported", fmt::format("data size {} (binary MSH needs 8-byte sizes)", quote_token(t[2])));
+        if (data.version != 4.1)
+          r.fail("unsupported",
+                 fmt::format("binary MSH {} (binary is read in 4.1; save as 4.1 or ASCII)", data.version));
+        if (t[2] != "8")
+          r.fail("unsupported", fmt::format("data size {} (binary MSH needs 8-byte sizes)", quote_token(t[2])));
         // The int 1, written in the writer's byte order.
         const auto one = in.get<std::uint32_t>("the endianness int");
-        if (one == 1) in.set_order(std::endian::native);
-        else if (one == detail::byteswap(std::uint32_t{1})) in.set_order(std::endian::native == std::endian::little ? std::endian::big : std::endian::little);
-        else in.fail("bad header", fmt::format("the endianness int is {}, not 1", one));
+        if (one == 1)
+          in.set_order(std::endian::native);
+        else if (one == detail::byteswap(std::uint32_t{1}))
+          in.set_order(std::endian::native == std::endian::little ? std::endian::big : std::endian::little);
+        else
+          in.fail("bad header", fmt::format("the endianness int is {}, not 1", one));
       }
       have_format = true;
     } else if (binary && head[0] == "$Nodes") {

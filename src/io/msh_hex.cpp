@@ -1,8 +1,8 @@
 #include "hexcomb/io/msh_hex.hpp"
 
+#include "binary_data.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/msh.hpp"
-#include "binary_data.hpp"
 #include "text_out.hpp"
 
 #include <fmt/format.h>
@@ -73,7 +73,8 @@ void write_binary(std::ostream& out, const Hex_mesh& mesh) {
 void write_msh_hexes(std::ostream& out, const Hex_mesh& mesh, double version, bool binary) {
   if (version != 2.2 && version != 4.1)
     throw std::invalid_argument(fmt::format("MSH version {} (write 2.2 or 4.1)", version));
-  if (binary && version != 4.1) throw std::invalid_argument(fmt::format("binary MSH {} (binary is written as 4.1)", version));
+  if (binary && version != 4.1)
+    throw std::invalid_argument(fmt::format("binary MSH {} (binary is written as 4.1)", version));
   if (binary) return write_binary(out, mesh);
   const bool v4 = version == 4.1;
   const std::size_t nv = mesh.vertex_count(), n = mesh.hex_count();

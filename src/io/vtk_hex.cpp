@@ -1,8 +1,8 @@
 #include "hexcomb/io/vtk_hex.hpp"
 
+#include "binary_data.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/vtk_legacy.hpp"
-#include "binary_data.hpp"
 #include "text_out.hpp"
 #include "vtk_fields.hpp"
 
@@ -89,8 +89,10 @@ void write_binary_fields(detail::Binary_out& b, const char* section, std::size_t
     const bool integral = detail::is_integral_field(values);
     b.text(fmt::format("SCALARS {} {} 1\nLOOKUP_TABLE default\n", name, integral ? "int" : "double"));
     for (double v : values)
-      if (integral) b.put(static_cast<std::int32_t>(v));
-      else b.put(v);
+      if (integral)
+        b.put(static_cast<std::int32_t>(v));
+      else
+        b.put(v);
     b.text("\n");
   }
 }
@@ -121,8 +123,9 @@ void write_binary(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& fie
       mesh.vertex_count() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::invalid_argument(fmt::format("{} hexes: too many for the 32-bit cell lists of binary VTK legacy", n));
   detail::Binary_out b(out, std::endian::big);
-  b.text(fmt::format("# vtk DataFile Version 4.2\nhexcomb hex mesh\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS {} double\n",
-                     mesh.vertex_count()));
+  b.text(
+      fmt::format("# vtk DataFile Version 4.2\nhexcomb hex mesh\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS {} double\n",
+                  mesh.vertex_count()));
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
     for (double c : mesh.has_points() ? mesh.points()[v] : Point{0, 0, 0}) b.put(c);
   b.text(fmt::format("\nCELLS {} {}\n", n, 9 * n));
@@ -141,8 +144,10 @@ void write_binary(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& fie
 
 void write_vtk_hexes(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& fields, bool binary) {
   detail::check_fields(mesh, fields);
-  if (binary) write_binary(out, mesh, fields);
-  else write_ascii(out, mesh, fields);
+  if (binary)
+    write_binary(out, mesh, fields);
+  else
+    write_ascii(out, mesh, fields);
 }
 
 }  // namespace hexcomb::io

@@ -1,7 +1,7 @@
 #include "hexcomb/io/vtk_legacy.hpp"
 
-#include "hexcomb/io/line_reader.hpp"
 #include "binary_data.hpp"
+#include "hexcomb/io/line_reader.hpp"
 
 #include <fmt/format.h>
 
@@ -40,8 +40,7 @@ class Value_stream {
   std::int64_t integer(const std::string& type, const char* what) {
     if (!binary_) return to_integer(r_, next_token(what), what);
     if (type == "int" || type == "vtktypeint32") return big_endian<std::int32_t>(what);
-    if (type == "long" || type == "vtktypeint64" || type == "vtkIdType")
-      return big_endian<std::int64_t>(what);
+    if (type == "long" || type == "vtktypeint64" || type == "vtkIdType") return big_endian<std::int64_t>(what);
     r_.fail("unsupported", fmt::format("binary integer type {}", quote_token(type)));
   }
 
@@ -49,7 +48,8 @@ class Value_stream {
   template <typename T>
   T big_endian(const char* what) {
     char bytes[sizeof(T)];
-    if (!r_.read_bytes(bytes, sizeof bytes)) r_.fail("truncated", fmt::format("end of binary data while reading {}", what));
+    if (!r_.read_bytes(bytes, sizeof bytes))
+      r_.fail("truncated", fmt::format("end of binary data while reading {}", what));
     return detail::from_bytes<T>(bytes, std::endian::big);
   }
 

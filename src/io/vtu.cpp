@@ -1,7 +1,7 @@
 #include "hexcomb/io/vtu.hpp"
 
-#include "hexcomb/io/line_reader.hpp"
 #include "binary_data.hpp"
+#include "hexcomb/io/line_reader.hpp"
 #include "vtk_fields.hpp"
 
 #include <fmt/format.h>
@@ -19,10 +19,9 @@ enum class Scalar { int8, uint8, int16, uint16, int32, uint32, int64, uint64, fl
 
 std::optional<Scalar> scalar_of(std::string_view name) {
   static constexpr std::pair<std::string_view, Scalar> names[] = {
-      {"Int8", Scalar::int8},     {"UInt8", Scalar::uint8},     {"Int16", Scalar::int16},
-      {"UInt16", Scalar::uint16}, {"Int32", Scalar::int32},     {"UInt32", Scalar::uint32},
-      {"Int64", Scalar::int64},   {"UInt64", Scalar::uint64},   {"Float32", Scalar::float32},
-      {"Float64", Scalar::float64}};
+      {"Int8", Scalar::int8},       {"UInt8", Scalar::uint8},    {"Int16", Scalar::int16}, {"UInt16", Scalar::uint16},
+      {"Int32", Scalar::int32},     {"UInt32", Scalar::uint32},  {"Int64", Scalar::int64}, {"UInt64", Scalar::uint64},
+      {"Float32", Scalar::float32}, {"Float64", Scalar::float64}};
   for (const auto& [n, s] : names)
     if (n == name) return s;
   return std::nullopt;
@@ -30,9 +29,13 @@ std::optional<Scalar> scalar_of(std::string_view name) {
 
 std::size_t size_of(Scalar s) {
   switch (s) {
-    case Scalar::int8: case Scalar::uint8: return 1;
-    case Scalar::int16: case Scalar::uint16: return 2;
-    case Scalar::int32: case Scalar::uint32: case Scalar::float32: return 4;
+    case Scalar::int8:
+    case Scalar::uint8: return 1;
+    case Scalar::int16:
+    case Scalar::uint16: return 2;
+    case Scalar::int32:
+    case Scalar::uint32:
+    case Scalar::float32: return 4;
     default: return 8;
   }
 }
@@ -53,8 +56,10 @@ T value_at(const char* p, Scalar s, std::endian order) {
     case Scalar::uint64: {
       const auto v = detail::from_bytes<std::uint64_t>(p, order);
       // Past int64: an id no mesh has, refused as out of range by the caller.
-      if constexpr (std::is_integral_v<T>) return v > static_cast<std::uint64_t>(INT64_MAX) ? T{-1} : static_cast<T>(v);
-      else return static_cast<T>(v);
+      if constexpr (std::is_integral_v<T>)
+        return v > static_cast<std::uint64_t>(INT64_MAX) ? T{-1} : static_cast<T>(v);
+      else
+        return static_cast<T>(v);
     }
     case Scalar::float32: return static_cast<T>(detail::from_bytes<float>(p, order));
     default: return static_cast<T>(detail::from_bytes<double>(p, order));
@@ -170,9 +175,18 @@ bool Vtu_reader::next_tag(Xml_tag& tag) {
       pos_ = at + end.size();
     };
     const std::string_view rest = std::string_view(text_).substr(open);
-    if (rest.starts_with("<?")) { skip_to("?>"); continue; }
-    if (rest.starts_with("<!--")) { skip_to("-->"); continue; }
-    if (rest.starts_with("<!")) { skip_to(">"); continue; }
+    if (rest.starts_with("<?")) {
+      skip_to("?>");
+      continue;
+    }
+    if (rest.starts_with("<!--")) {
+      skip_to("-->");
+      continue;
+    }
+    if (rest.starts_with("<!")) {
+      skip_to(">");
+      continue;
+    }
     std::size_t i = open + 1;
     if (i < text_.size() && text_[i] == '/') tag.closing = true, ++i;
     const std::size_t name_begin = i;
@@ -199,7 +213,8 @@ bool Vtu_reader::next_tag(Xml_tag& tag) {
       if (i >= text_.size() || (text_[i] != '"' && text_[i] != '\''))
         fail(tag.line, "bad XML", fmt::format("attribute {} of <{}> is not quoted", quote_token(key), tag.name));
       const std::size_t close = text_.find(text_[i], i + 1);
-      if (close == std::string::npos) fail(tag.line, "bad XML", fmt::format("attribute {} is not closed", quote_token(key)));
+      if (close == std::string::npos)
+        fail(tag.line, "bad XML", fmt::format("attribute {} is not closed", quote_token(key)));
       tag.attributes.emplace_back(key, std::string_view(text_).substr(i + 1, close - i - 1));
       i = close + 1;
     }
@@ -254,17 +269,19 @@ std::string_view Vtu_reader::binary_bytes(const Data_array& a, std::string& stor
     if (!appended_) fail(a.line, "bad data", "an appended DataArray but no <AppendedData>");
     const std::int64_t offset = to_integer(Location{path_, a.line}, a.offset, "offset");
     if (offset < 0 || static_cast<std::uint64_t>(offset) > text_.size() - *appended_)
-      fail(a.line, "bad offset", fmt::format("offset {} is past the end of the appended data ({} bytes)", offset,
-                                             text_.size() - *appended_));
+      fail(a.line, "bad offset",
+           fmt::format("offset {} is past the end of the appended data ({} bytes)", offset, text_.size() - *appended_));
     block = std::string_view(text_).substr(*appended_ + static_cast<std::size_t>(offset));
   }
   if (block.size() < header_size_)
-    fail(a.line, "truncated", fmt::format("{} bytes where the array's {}-byte size header should be", block.size(), header_size_));
+    fail(a.line, "truncated",
+         fmt::format("{} bytes where the array's {}-byte size header should be", block.size(), header_size_));
   const std::uint64_t bytes = header_size_ == 8 ? detail::from_bytes<std::uint64_t>(block.data(), order_)
                                                 : detail::from_bytes<std::uint32_t>(block.data(), order_);
   block.remove_prefix(header_size_);
   if (bytes > block.size())
-    fail(a.line, "truncated", fmt::format("the array's header announces {} bytes, the file holds {}", bytes, block.size()));
+    fail(a.line, "truncated",
+         fmt::format("the array's header announces {} bytes, the file holds {}", bytes, block.size()));
   if (bytes % size_of(a.type) != 0)
     fail(a.line, "bad data size", fmt::format("{} bytes is no whole number of {}-byte values", bytes, size_of(a.type)));
   return block.substr(0, static_cast<std::size_t>(bytes));
@@ -288,7 +305,8 @@ std::vector<std::int64_t> Vtu_reader::integers(const Data_array& a, const char* 
   const std::string_view bytes = binary_bytes(a, storage);
   const std::size_t size = size_of(a.type);
   out.reserve(bytes.size() / size);
-  for (std::size_t i = 0; i < bytes.size(); i += size) out.push_back(value_at<std::int64_t>(bytes.data() + i, a.type, order_));
+  for (std::size_t i = 0; i < bytes.size(); i += size)
+    out.push_back(value_at<std::int64_t>(bytes.data() + i, a.type, order_));
   return out;
 }
 
@@ -331,7 +349,8 @@ Vtk_data Vtu_reader::read() {
       if (tag.name != "VTKFile") fail(tag.line, "bad header", "not a VTK XML file (no <VTKFile> element first)");
       file = true;
       if (tag.attribute("type") != "UnstructuredGrid")
-        fail(tag.line, "unsupported", fmt::format("VTK XML type {} (need UnstructuredGrid)", quote_token(tag.attribute("type").value_or(""))));
+        fail(tag.line, "unsupported",
+             fmt::format("VTK XML type {} (need UnstructuredGrid)", quote_token(tag.attribute("type").value_or(""))));
       if (const auto c = tag.attribute("compressor"); c && !c->empty())
         fail(tag.line, "unsupported",
              fmt::format("compressed data ({}); write the file uncompressed (ParaView: Compressor Type None)", *c));
@@ -356,14 +375,18 @@ Vtk_data Vtu_reader::read() {
       if (section == "Points" && !point_array) point_array = a;
       if (section == "Cells") {
         const auto name = tag.attribute("Name").value_or("");
-        if (name == "connectivity") connectivity = a;
-        else if (name == "offsets") offsets = a;
-        else if (name == "types") types = a;
+        if (name == "connectivity")
+          connectivity = a;
+        else if (name == "offsets")
+          offsets = a;
+        else if (name == "types")
+          types = a;
       }
     } else if (tag.name == "AppendedData") {
       const auto encoding = tag.attribute("encoding").value_or("base64");
       if (encoding != "raw")
-        fail(tag.line, "unsupported", fmt::format("appended data encoded as {} (hexcomb reads raw)", quote_token(encoding)));
+        fail(tag.line, "unsupported",
+             fmt::format("appended data encoded as {} (hexcomb reads raw)", quote_token(encoding)));
       std::size_t i = tag.end;
       while (i < text_.size() && (text_[i] == ' ' || text_[i] == '\n' || text_[i] == '\r' || text_[i] == '\t')) ++i;
       if (i >= text_.size() || text_[i] != '_') fail(tag.line, "bad data", "the appended data does not start with '_'");
@@ -381,7 +404,8 @@ Vtk_data Vtu_reader::read() {
   data.cells_line = cells_line;
   if (point_array) {
     if (point_array->components != 3)
-      fail(point_array->line, "bad data size", fmt::format("points with {} components (need 3)", point_array->components));
+      fail(point_array->line, "bad data size",
+           fmt::format("points with {} components (need 3)", point_array->components));
     const std::vector<double> xyz = coordinates(*point_array);
     if (xyz.size() != 3 * points)
       fail(point_array->line, "bad data size", fmt::format("{} coordinates for {} points", xyz.size(), points));
@@ -394,13 +418,17 @@ Vtk_data Vtu_reader::read() {
   const std::vector<std::int64_t> nodes = integers(*connectivity, "cell point");
   text_.clear();
   text_.shrink_to_fit();
-  if (ends.size() != cells) fail(offsets->line, "bad data size", fmt::format("{} offsets for {} cells", ends.size(), cells));
-  if (kinds.size() != cells) fail(types->line, "bad data size", fmt::format("{} types for {} cells", kinds.size(), cells));
+  if (ends.size() != cells)
+    fail(offsets->line, "bad data size", fmt::format("{} offsets for {} cells", ends.size(), cells));
+  if (kinds.size() != cells)
+    fail(types->line, "bad data size", fmt::format("{} types for {} cells", kinds.size(), cells));
   std::int64_t begin = 0;
   for (std::size_t c = 0; c < cells; ++c) {
     if (ends[c] < begin || static_cast<std::uint64_t>(ends[c]) > nodes.size())
-      fail(offsets->line, "bad offset", fmt::format("cell {} ends at {}, after {} and within {} ids", c, ends[c], begin, nodes.size()));
-    if (ends[c] - begin > 1024) fail(offsets->line, "bad cell", fmt::format("cell {} with {} points", c, ends[c] - begin));
+      fail(offsets->line, "bad offset",
+           fmt::format("cell {} ends at {}, after {} and within {} ids", c, ends[c], begin, nodes.size()));
+    if (ends[c] - begin > 1024)
+      fail(offsets->line, "bad cell", fmt::format("cell {} with {} points", c, ends[c] - begin));
     Vtk_cell cell{static_cast<int>(std::clamp<std::int64_t>(kinds[c], -1, 255)), {}};
     for (std::int64_t k = begin; k < ends[c]; ++k) {
       const std::int64_t v = nodes[static_cast<std::size_t>(k)];
@@ -419,11 +447,16 @@ Vtk_data Vtu_reader::read() {
 std::string xml_escaped(std::string_view s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -450,9 +483,9 @@ void write_vtu_hexes(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& 
   // names each block by where it starts.
   std::uint64_t offset = 0;
   auto array = [&](std::string_view type, std::string_view name, int components, std::uint64_t bytes) {
-    std::string xml = fmt::format(R"(<DataArray type="{}" Name="{}"{} format="appended" offset="{}"/>)", type,
-                                  xml_escaped(name), components > 1 ? fmt::format(R"( NumberOfComponents="{}")", components) : "",
-                                  offset);
+    std::string xml =
+        fmt::format(R"(<DataArray type="{}" Name="{}"{} format="appended" offset="{}"/>)", type, xml_escaped(name),
+                    components > 1 ? fmt::format(R"( NumberOfComponents="{}")", components) : "", offset);
     offset += 8 + bytes;
     return xml;
   };
@@ -486,8 +519,10 @@ void write_vtu_hexes(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& 
       const bool integral = detail::is_integral_field(values);
       b.put(count * (integral ? 4 : 8));
       for (double v : values)
-        if (integral) b.put(static_cast<std::int32_t>(v));
-        else b.put(v);
+        if (integral)
+          b.put(static_cast<std::int32_t>(v));
+        else
+          b.put(v);
     }
   };
   field_blocks(fields.point_data, nv);

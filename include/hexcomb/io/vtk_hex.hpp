@@ -4,8 +4,8 @@
 // in ASCII or in big-endian BINARY.
 #pragma once
 
-#include "hexcomb/io/read_options.hpp"
 #include "hexcomb/io/hex_list.hpp"
+#include "hexcomb/io/read_options.hpp"
 #include "hexcomb/io/vtk_legacy.hpp"
 
 #include <ostream>
@@ -33,6 +33,5 @@ struct Vtk_fields {
 // the wrong length.  binary: the BINARY encoding (32-bit cell lists, so at
 // most 2^31 / 9 hexes; std::invalid_argument beyond).
 void write_vtk_hexes(std::ostream& out, const Hex_mesh& mesh, const Vtk_fields& fields = {}, bool binary = false);
-
 
 }  // namespace hexcomb::io
