@@ -172,7 +172,7 @@ TEST_CASE("fields go into binary VTK and VTU, and the files still read as the me
   CHECK_FALSE(std::filesystem::exists(scratch() / "short.vtu"));
 }
 
-TEST_CASE("VTU files written by VTK 9.1 read the same in ASCII, inline base64 and appended raw; zlib is refused") {
+TEST_CASE("VTK 9.1's files read the same: VTU in ASCII, inline base64 and appended raw, legacy 5.1 binary; zlib is refused") {
   const io::Hex_mesh_file raw = io::read_hex_mesh(corpus("io/cube27_vtk9_raw.vtu"));
   CHECK(raw.mesh.hex_count() == 27);
   CHECK(raw.mesh.vertex_count() == 64);
@@ -185,6 +185,10 @@ TEST_CASE("VTU files written by VTK 9.1 read the same in ASCII, inline base64 an
   for (std::size_t v = 0; v < 64; ++v)
     for (int k = 0; k < 3; ++k) CHECK(std::abs(ascii.mesh.points()[v][k] - raw.mesh.points()[v][k]) < 1e-9);
   CHECK(refusal(corpus("io/cube27_vtk9_zlib.vtu")) == std::pair{std::string("unsupported"), std::size_t{2}});
+  // VTK 9.1's legacy writer: version 5.1, binary OFFSETS and CONNECTIVITY (vtktypeint64).
+  const io::Hex_mesh_file legacy = io::read_hex_mesh(corpus("io/cube27_vtk9_binary51.vtk"));
+  CHECK(legacy.mesh.hexes() == raw.mesh.hexes());
+  CHECK(same_bits(legacy.mesh.points(), raw.mesh.points()));
 }
 
 TEST_CASE("a VTU quad surface reads as the same surface as its VTK legacy original") {

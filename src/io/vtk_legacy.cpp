@@ -79,6 +79,9 @@ Vtk_data read_vtk_legacy(const std::string& path, const Read_options& options) {
   std::string line;
   if (!r.next(line) || line.find("vtk DataFile") == std::string::npos)
     r.fail("bad header", "not a VTK legacy file (first line must be '# vtk DataFile Version ...')");
+  // Version 5 lays cells out as OFFSETS and CONNECTIVITY arrays, which a
+  // binary file does not announce in any other way.
+  const bool version5 = line.find("Version 5") != std::string::npos;
   if (!r.next(line)) r.fail("truncated", "missing title line");
   if (!r.next(line)) r.fail("truncated", "missing ASCII/BINARY line");
   const std::string mode = upper(tokens(line).empty() ? "" : tokens(line)[0]);
@@ -143,8 +146,11 @@ Vtk_data read_vtk_legacy(const std::string& path, const Read_options& options) {
           }
           if (used != size) r.fail("bad cell data", fmt::format("{} values announced, {} read", size, used));
         }
+      } else if (version5) {
+        modern = true;
+        if (upper(values.next_token("OFFSETS")) != "OFFSETS") r.fail("bad cell data", "expected OFFSETS after CELLS");
       } else {
-        // Binary classic layout only (int32 counts and ids).
+        // Binary classic layout (int32 counts and ids).
         for (std::size_t c = 0; c < n; ++c) {
           const auto k = values.integer("int", "cell size");
           if (k < 0 || k > 1024) r.fail("bad cell", fmt::format("cell with {} points", k));
@@ -154,16 +160,17 @@ Vtk_data read_vtk_legacy(const std::string& path, const Read_options& options) {
         }
       }
       if (modern) {
-        values.next_token("offset type");
+        // The arrays' types name their binary width (vtktypeint64, ...);
+        // ASCII values are read as they are written.
+        const std::string offset_type(values.next_token("offset type"));
         std::vector<std::int64_t> offsets;
-        for (std::size_t c = 0; c < n; ++c) offsets.push_back(to_integer(r, values.next_token("offsets"), "offset"));
+        for (std::size_t c = 0; c < n; ++c) offsets.push_back(values.integer(offset_type, "offset"));
         if (upper(values.next_token("CONNECTIVITY")) != "CONNECTIVITY")
           r.fail("bad cell data", "expected CONNECTIVITY after OFFSETS");
-        values.next_token("connectivity type");
+        const std::string connectivity_type(values.next_token("connectivity type"));
         const std::size_t total = size;
         std::vector<std::uint32_t> conn;
-        for (std::size_t k = 0; k < total; ++k)
-          conn.push_back(node(to_integer(r, values.next_token("connectivity"), "cell point")));
+        for (std::size_t k = 0; k < total; ++k) conn.push_back(node(values.integer(connectivity_type, "cell point")));
         for (std::size_t c = 0; c + 1 < n; ++c) {
           if (offsets[c] < 0 || offsets[c + 1] < offsets[c] || static_cast<std::size_t>(offsets[c + 1]) > total)
             r.fail("bad cell data", "offsets out of order");

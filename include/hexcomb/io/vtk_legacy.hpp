@@ -1,4 +1,5 @@
-// VTK legacy files (ASCII and BINARY, versions up to 5.1): points and cells
+// VTK legacy files (ASCII and BINARY, versions up to 5.1, whose cells are
+// OFFSETS and CONNECTIVITY arrays, in binary too): points and cells
 // of POLYDATA (POLYGONS) and UNSTRUCTURED_GRID datasets.  The surface and the
 // hex-mesh readers select the cells they want from this.
 #pragma once
