@@ -172,7 +172,8 @@ TEST_CASE("fields go into binary VTK and VTU, and the files still read as the me
   CHECK_FALSE(std::filesystem::exists(scratch() / "short.vtu"));
 }
 
-TEST_CASE("VTK 9.1's files read the same: VTU in ASCII, inline base64 and appended raw, legacy 5.1 binary; zlib is refused") {
+TEST_CASE(
+    "VTK 9.1's files read the same: VTU in ASCII, inline base64 and appended raw, legacy 5.1 binary; zlib is refused") {
   const io::Hex_mesh_file raw = io::read_hex_mesh(corpus("io/cube27_vtk9_raw.vtu"));
   CHECK(raw.mesh.hex_count() == 27);
   CHECK(raw.mesh.vertex_count() == 64);

@@ -150,8 +150,11 @@ class Vtu_reader {
   // The bytes of a binary array after its header, inline (decoded into
   // storage) or appended (a view of the file).
   std::string_view binary_bytes(const Data_array& a, std::string& storage) const;
-  std::vector<std::int64_t> integers(const Data_array& a, const char* what) const;
-  std::vector<double> coordinates(const Data_array& a) const;
+  // The values of an array: exactly `expected` of them, else "bad data
+  // size", found before more are stored; int64 for ids and types, finite
+  // doubles for coordinates.
+  template <class T>
+  std::vector<T> values(const Data_array& a, const char* what, std::size_t expected) const;
 
   const std::string& path_;
   std::string text_;
@@ -287,50 +290,39 @@ std::string_view Vtu_reader::binary_bytes(const Data_array& a, std::string& stor
   return block.substr(0, static_cast<std::size_t>(bytes));
 }
 
-std::vector<std::int64_t> Vtu_reader::integers(const Data_array& a, const char* what) const {
-  if (is_real(a.type)) fail(a.line, "bad data type", fmt::format("{} in floating point", what));
-  std::vector<std::int64_t> out;
+template <class T>
+std::vector<T> Vtu_reader::values(const Data_array& a, const char* what, std::size_t expected) const {
+  constexpr bool real = std::is_floating_point_v<T>;
+  if (is_real(a.type) != real)
+    fail(a.line, "bad data type", fmt::format("{} values {}", what, real ? "not Float32 or Float64" : "in floating point"));
+  auto wrong_count = [&](std::size_t line, const std::string& found) {
+    fail(line, "bad data size", fmt::format("{} {} values where the counts give {}", found, what, expected));
+  };
+  std::vector<T> out;
   if (a.format == "ascii") {
     std::size_t line = a.line;
-    std::size_t from = 0;
-    while (from <= a.content.size()) {
+    for (std::size_t from = 0; from <= a.content.size(); ++line) {
       const std::size_t nl = std::min(a.content.find('\n', from), a.content.size());
-      for (std::string_view t : tokens(a.content.substr(from, nl - from)))
-        out.push_back(to_integer(Location{path_, line}, t, what));
-      from = nl + 1, ++line;
+      for (std::string_view t : tokens(a.content.substr(from, nl - from))) {
+        if (out.size() == expected) wrong_count(line, fmt::format("more than {}", expected));
+        if constexpr (real) out.push_back(to_coordinate(Location{path_, line}, t, what));
+        else out.push_back(to_integer(Location{path_, line}, t, what));
+      }
+      from = nl + 1;
     }
+    if (out.size() != expected) wrong_count(a.line, std::to_string(out.size()));
     return out;
   }
   std::string storage;
   const std::string_view bytes = binary_bytes(a, storage);
   const std::size_t size = size_of(a.type);
-  out.reserve(bytes.size() / size);
-  for (std::size_t i = 0; i < bytes.size(); i += size)
-    out.push_back(value_at<std::int64_t>(bytes.data() + i, a.type, order_));
-  return out;
-}
-
-std::vector<double> Vtu_reader::coordinates(const Data_array& a) const {
-  if (!is_real(a.type)) fail(a.line, "bad data type", "point coordinates are not Float32 or Float64");
-  std::vector<double> out;
-  if (a.format == "ascii") {
-    std::size_t line = a.line;
-    std::size_t from = 0;
-    while (from <= a.content.size()) {
-      const std::size_t nl = std::min(a.content.find('\n', from), a.content.size());
-      for (std::string_view t : tokens(a.content.substr(from, nl - from)))
-        out.push_back(to_coordinate(Location{path_, line}, t, "point coordinate"));
-      from = nl + 1, ++line;
-    }
-    return out;
+  if (bytes.size() / size != expected) wrong_count(a.line, std::to_string(bytes.size() / size));
+  out.reserve(expected);
+  for (std::size_t i = 0; i < bytes.size(); i += size) {
+    const T v = value_at<T>(bytes.data() + i, a.type, order_);
+    if constexpr (real) out.push_back(finite_coordinate(Location{path_, a.line}, v, what));
+    else out.push_back(v);
   }
-  std::string storage;
-  const std::string_view bytes = binary_bytes(a, storage);
-  const std::size_t size = size_of(a.type);
-  out.reserve(bytes.size() / size);
-  for (std::size_t i = 0; i < bytes.size(); i += size)
-    out.push_back(finite_coordinate(Location{path_, a.line}, value_at<double>(bytes.data() + i, a.type, order_),
-                                    "point coordinate"));
   return out;
 }
 
@@ -406,29 +398,28 @@ Vtk_data Vtu_reader::read() {
     if (point_array->components != 3)
       fail(point_array->line, "bad data size",
            fmt::format("points with {} components (need 3)", point_array->components));
-    const std::vector<double> xyz = coordinates(*point_array);
-    if (xyz.size() != 3 * points)
-      fail(point_array->line, "bad data size", fmt::format("{} coordinates for {} points", xyz.size(), points));
+    const std::vector<double> xyz = values<double>(*point_array, "point coordinate", 3 * points);
     data.points.resize(points);
     for (std::size_t v = 0; v < points; ++v) data.points[v] = {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
   }
   if (cells == 0) return data;
-  const std::vector<std::int64_t> ends = integers(*offsets, "offset");
-  const std::vector<std::int64_t> kinds = integers(*types, "cell type");
-  const std::vector<std::int64_t> nodes = integers(*connectivity, "cell point");
-  text_.clear();
-  text_.shrink_to_fit();
-  if (ends.size() != cells)
-    fail(offsets->line, "bad data size", fmt::format("{} offsets for {} cells", ends.size(), cells));
-  if (kinds.size() != cells)
-    fail(types->line, "bad data size", fmt::format("{} types for {} cells", kinds.size(), cells));
+  const std::vector<std::int64_t> ends = values<std::int64_t>(*offsets, "offset", cells);
+  const std::vector<std::int64_t> kinds = values<std::int64_t>(*types, "cell type", cells);
+  // Offsets first: they say how many ids the connectivity holds.
   std::int64_t begin = 0;
   for (std::size_t c = 0; c < cells; ++c) {
-    if (ends[c] < begin || static_cast<std::uint64_t>(ends[c]) > nodes.size())
-      fail(offsets->line, "bad offset",
-           fmt::format("cell {} ends at {}, after {} and within {} ids", c, ends[c], begin, nodes.size()));
+    if (ends[c] < begin)
+      fail(offsets->line, "bad offset", fmt::format("cell {} ends at {}, before it begins ({})", c, ends[c], begin));
     if (ends[c] - begin > 1024)
       fail(offsets->line, "bad cell", fmt::format("cell {} with {} points", c, ends[c] - begin));
+    begin = ends[c];
+  }
+  const std::vector<std::int64_t> nodes =
+      values<std::int64_t>(*connectivity, "cell point", static_cast<std::size_t>(ends.back()));
+  text_.clear();
+  text_.shrink_to_fit();
+  begin = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
     Vtk_cell cell{static_cast<int>(std::clamp<std::int64_t>(kinds[c], -1, 255)), {}};
     for (std::int64_t k = begin; k < ends[c]; ++k) {
       const std::int64_t v = nodes[static_cast<std::size_t>(k)];
@@ -439,8 +430,6 @@ Vtk_data Vtu_reader::read() {
     data.cells.push_back(std::move(cell));
     begin = ends[c];
   }
-  if (static_cast<std::size_t>(begin) != nodes.size())
-    fail(offsets->line, "bad offset", fmt::format("the cells use {} of the {} connectivity ids", begin, nodes.size()));
   return data;
 }
 
