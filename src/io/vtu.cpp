@@ -294,7 +294,8 @@ template <class T>
 std::vector<T> Vtu_reader::values(const Data_array& a, const char* what, std::size_t expected) const {
   constexpr bool real = std::is_floating_point_v<T>;
   if (is_real(a.type) != real)
-    fail(a.line, "bad data type", fmt::format("{} values {}", what, real ? "not Float32 or Float64" : "in floating point"));
+    fail(a.line, "bad data type",
+         fmt::format("{} values {}", what, real ? "not Float32 or Float64" : "in floating point"));
   auto wrong_count = [&](std::size_t line, const std::string& found) {
     fail(line, "bad data size", fmt::format("{} {} values where the counts give {}", found, what, expected));
   };
@@ -305,8 +306,10 @@ std::vector<T> Vtu_reader::values(const Data_array& a, const char* what, std::si
       const std::size_t nl = std::min(a.content.find('\n', from), a.content.size());
       for (std::string_view t : tokens(a.content.substr(from, nl - from))) {
         if (out.size() == expected) wrong_count(line, fmt::format("more than {}", expected));
-        if constexpr (real) out.push_back(to_coordinate(Location{path_, line}, t, what));
-        else out.push_back(to_integer(Location{path_, line}, t, what));
+        if constexpr (real)
+          out.push_back(to_coordinate(Location{path_, line}, t, what));
+        else
+          out.push_back(to_integer(Location{path_, line}, t, what));
       }
       from = nl + 1;
     }
@@ -320,8 +323,10 @@ std::vector<T> Vtu_reader::values(const Data_array& a, const char* what, std::si
   out.reserve(expected);
   for (std::size_t i = 0; i < bytes.size(); i += size) {
     const T v = value_at<T>(bytes.data() + i, a.type, order_);
-    if constexpr (real) out.push_back(finite_coordinate(Location{path_, a.line}, v, what));
-    else out.push_back(v);
+    if constexpr (real)
+      out.push_back(finite_coordinate(Location{path_, a.line}, v, what));
+    else
+      out.push_back(v);
   }
   return out;
 }
