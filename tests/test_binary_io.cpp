@@ -107,7 +107,9 @@ std::string rule_of(const std::string& name, const std::string& bytes) {
 }  // namespace
 
 TEST_CASE("binary VTK, VTU and binary MSH 4.1 give back the same hexes by vertex id and the same points bit for bit") {
-  for (const auto& [name, mesh] : real_meshes()) {
+  for (const auto& entry : real_meshes()) {
+    const std::string& name = entry.first;  // a name, not a binding: CAPTURE takes it by reference
+    const Hex_mesh& mesh = entry.second;
     REQUIRE(certify(mesh).valid());
     REQUIRE(mesh.has_points());
     for (const char* ext : {".vtk", ".vtu", ".msh"}) {
