@@ -15,6 +15,7 @@
 #include "hexcomb/strategy/surface_insertion.hpp"
 #include "hexcomb/surface/chord_analysis.hpp"
 #include "hexcomb/surface/chords.hpp"
+#include "hexcomb/volume/boundary_first.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
 #include "hexcomb/volume/sheet_inflation.hpp"
 #include "hexcomb/volume/certificate.hpp"
@@ -220,36 +221,6 @@ TEST_CASE("convexity on the dual graphs: Table 1 has 8 double dual edges (double
 
 namespace {
 
-// A mesh renumbered so that its boundary vertices come first, and its
-// boundary as a surface on those ids.
-struct Boundary_first {
-  std::optional<Hex_mesh> mesh;
-  std::optional<Quad_surface> boundary;
-};
-
-Boundary_first boundary_first(const Hex_mesh& m) {
-  const Quad_soup b = m.boundary();
-  constexpr Vertex_id none = static_cast<Vertex_id>(-1);
-  std::vector<Vertex_id> id(m.vertex_count(), none);
-  Vertex_id next = 0;
-  for (const Quad& q : b.quads)
-    for (Vertex_id v : q)
-      if (id[v] == none) id[v] = next++;
-  const Vertex_id on_boundary = next;
-  for (Vertex_id& v : id)
-    if (v == none) v = next++;
-  std::vector<Hex> hexes = m.hexes();
-  for (Hex& h : hexes)
-    for (Vertex_id& v : h) v = id[v];
-  std::vector<Quad> quads = b.quads;
-  for (Quad& q : quads)
-    for (Vertex_id& v : q) v = id[v];
-  Quad_soup soup;
-  soup.vertex_count = on_boundary;
-  soup.quads = std::move(quads);
-  return {Hex_mesh::from_hexes(std::move(hexes), next), Quad_surface::from_soup(soup)};
-}
-
 // A cut of a grid (sides as a string of 0/1, hexes in hex_grid order) and
 // the mesh it inflates to.
 struct Grid_cut {
@@ -278,8 +249,7 @@ void check_insertion(std::size_t nx, std::size_t ny, std::size_t nz, const std::
   const Grid_cut gc = inflated_grid_cut(nx, ny, nz, sides);
   const Hex_mesh& grid = gc.grid;
   const std::vector<std::int8_t>& side = gc.side;
-  const Boundary_first target = boundary_first(gc.mesh());
-  const Quad_surface& s = *target.boundary;
+  const Quad_surface s = Quad_surface::from_soup(boundary_first(gc.mesh()).boundary);
   REQUIRE(hexability_problems(s).empty());
 
   // One chord of the target self-intersects, in two points.
@@ -296,23 +266,24 @@ void check_insertion(std::size_t nx, std::size_t ny, std::size_t nz, const std::
   // Inserting that chord's surface into the grid: the search finds a cut on
   // the grid's boundary two-coloured as the collapse leaves it.
   const Boundary_first inner = boundary_first(grid);
+  const Quad_surface inner_boundary = Quad_surface::from_soup(inner.boundary);
   std::vector<std::int8_t> quad_side;
-  for (std::size_t q = 0; q < inner.boundary->quad_count(); ++q) {
-    Quad k = inner.boundary->quads()[q];
+  for (std::size_t q = 0; q < inner_boundary.quad_count(); ++q) {
+    Quad k = inner_boundary.quads()[q];
     std::sort(k.begin(), k.end());
-    for (std::size_t h = 0; h < inner.mesh->hex_count(); ++h)
+    for (std::size_t h = 0; h < inner.mesh.hex_count(); ++h)
       for (int f = 0; f < 6; ++f) {
-        Quad g = inner.mesh->face(h, f);
+        Quad g = inner.mesh.face(h, f);
         std::sort(g.begin(), g.end());
-        if (g == k && inner.mesh->map().is_free(Hex_mesh::dart(h, 8 * f), 3)) quad_side.push_back(side[h]);
+        if (g == k && inner.mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3)) quad_side.push_back(side[h]);
       }
   }
-  REQUIRE(quad_side.size() == inner.boundary->quad_count());
+  REQUIRE(quad_side.size() == inner_boundary.quad_count());
   // Bounded by its node and candidate budgets, not by the clock: the same
   // search must succeed in a sanitizer build, which runs it 20 times slower.
   Surface_insertion_options options;
   options.time_limit_seconds = 600;
-  const std::optional<Inserted_surface> ins = insert_surface(*inner.mesh, *inner.boundary, quad_side, s, options);
+  const std::optional<Inserted_surface> ins = insert_surface(inner.mesh, inner_boundary, quad_side, s, options);
   REQUIRE(ins);
   CHECK(ins->certified);
   CHECK(ins->column_hexes >= 1);
@@ -375,8 +346,7 @@ TEST_CASE("the arrangement strategy inserts a self-intersecting chord's surface 
   // The 36-hex target of case (b): after 3 disks (layers) the strategy
   // collapses the self-intersecting 24-chord, meshes what is left, and puts
   // its surface back as a cut with a self-intersection column.
-  const Boundary_first target = boundary_first(inflated_grid_cut(3, 3, 2, "011101111110000000").mesh());
-  const Quad_surface& s = *target.boundary;
+  const Quad_surface s = Quad_surface::from_soup(boundary_first(inflated_grid_cut(3, 3, 2, "011101111110000000").mesh()).boundary);
   const Arrangement_result r = arrange_surfaces(s);
   REQUIRE(r.ok());
   CHECK(certified_on(s, r));
@@ -392,9 +362,9 @@ TEST_CASE("the arrangement strategy inserts a self-intersecting chord's surface 
     CHECK(i.self_intersection_columns == 1);
   }
   CHECK(swept == 1);
-  // Grids stay exact: each slice is a layer under the thin side of its chord.
+  // Grids stay exact: each slice is peeled as the layer under the thin side of its chord.
   const Arrangement_result g = arrange_surfaces(named("cube_3x3x3"));
   REQUIRE(g.ok());
   CHECK(g.hexes.size() == 27);
-  for (const Surface_insertion& i : g.insertions) CHECK(i.kind == Surface_insertion::Kind::layer);
+  for (const Surface_insertion& i : g.insertions) CHECK(i.kind == Surface_insertion::Kind::peel);
 }

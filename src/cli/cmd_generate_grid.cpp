@@ -11,6 +11,7 @@
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/volume/certificate.hpp"
+#include "hexcomb/volume/boundary_first.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
 
 #include <fmt/format.h>
@@ -29,34 +30,10 @@ struct Grid_options {
   double msh_version = 4.1;
 };
 
-// The same mesh with its boundary vertices renumbered 0..B-1 (in their old
-// order) and the interior ones after them.
-Hex_mesh boundary_first(const Hex_mesh& mesh) {
-  std::vector<bool> on_boundary(mesh.vertex_count(), false);
-  for (const Quad& q : mesh.boundary().quads)
-    for (Vertex_id v : q) on_boundary[v] = true;
-  std::vector<Vertex_id> id(mesh.vertex_count());
-  Vertex_id next = 0;
-  for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t v = 0; v < id.size(); ++v)
-      if (on_boundary[v] == (pass == 0)) id[v] = next++;
-  std::vector<Hex> hexes = mesh.hexes();
-  for (Hex& h : hexes)
-    for (Vertex_id& v : h) v = id[v];
-  std::vector<Point> points(mesh.points().size());
-  for (std::size_t v = 0; v < points.size(); ++v) points[id[v]] = mesh.points()[v];
-  return Hex_mesh::from_hexes(std::move(hexes), mesh.vertex_count(), std::move(points));
-}
-
 int run(const Grid_options& o) {
   if (!o.output.empty()) check_hex_output(o.output, {});
   if (!o.surface.empty()) check_surface_output(o.surface, {o.output});
-  const Hex_mesh grid = boundary_first(hex_grid(o.n, o.n, o.n));
-  Quad_soup boundary = grid.boundary();
-  boundary.vertex_count = 0;  // the boundary's own vertices: the first ids
-  for (const Quad& q : boundary.quads)
-    for (Vertex_id v : q) boundary.vertex_count = std::max<std::size_t>(boundary.vertex_count, v + 1);
-  boundary.points.resize(std::min(boundary.points.size(), boundary.vertex_count));
+  auto [grid, boundary] = boundary_first(hex_grid(o.n, o.n, o.n));
   boundary.name = fmt::format("grid_{}", o.n);
   // The generator is a producer of results like any strategy: certified first.
   const Certificate cert = certify(grid, &boundary, 1);

@@ -1,5 +1,7 @@
 #include "hexcomb/strategy/arrangement.hpp"
 
+#include "layer_peeling.hpp"
+
 #include "hexcomb/strategy/cavity_canonical.hpp"
 #include "hexcomb/strategy/surface_insertion.hpp"
 #include "hexcomb/surface/chord_collapse.hpp"
@@ -89,35 +91,6 @@ std::optional<Collapse> collapse(const Quad_surface& s, const Chords& chords, st
     }
   out.layer = std::move(queue);
   return out;
-}
-
-// The one hex bounded by the six quads of a cube, or nothing.
-std::optional<Hex> cube_hex(const Quad_surface& s) {
-  if (s.quad_count() != 6 || s.vertex_count() != 8) return std::nullopt;
-  const Quad& b = s.quads()[0];
-  Hex h{};
-  // Reference face 0 is (0,3,2,1) outward.
-  h[0] = b[0];
-  h[3] = b[1];
-  h[2] = b[2];
-  h[1] = b[3];
-  for (int i = 0; i < 4; ++i) {
-    // The corner above h[i]: its neighbour that is not on the bottom quad.
-    const Vertex_id v = h[static_cast<std::size_t>(i)];
-    Vertex_id up = none;
-    for (std::size_t q : s.quads_around(v)) {
-      const Quad& quad = s.quads()[q];
-      for (int k = 0; k < 4; ++k)
-        if (quad[static_cast<std::size_t>(k)] == v)
-          for (int step : {1, 3}) {
-            const Vertex_id w = quad[static_cast<std::size_t>((k + step) % 4)];
-            if (std::find(b.begin(), b.end(), w) == b.end()) up = w;
-          }
-    }
-    if (up == none) return std::nullopt;
-    h[static_cast<std::size_t>(4 + i)] = up;
-  }
-  return h;
 }
 
 class Eliminator {
@@ -322,6 +295,27 @@ class Eliminator {
   std::unordered_set<std::u16string> failed_;  // canonical codes of surfaces that did not mesh
 };
 
+// Certifies the hexes against the surface and, when valid, makes them the
+// result; otherwise says why.
+bool take_certified(Arrangement_result& result, const Quad_surface& surface, std::vector<Hex> hexes,
+                    std::size_t vertex_count, std::vector<Surface_insertion> insertions, std::string& why) {
+  Quad_soup boundary;
+  boundary.vertex_count = vertex_count;
+  boundary.quads = surface.quads();
+  Hex_mesh mesh = Hex_mesh::from_hexes(std::move(hexes), vertex_count);
+  const Certificate cert = certify(mesh, &boundary, 1);
+  if (!cert.valid()) {
+    why = cert.violations.front().detail;
+    return false;
+  }
+  result.status = Arrangement_result::Status::meshed;
+  result.hexes = mesh.hexes();
+  result.vertex_count = vertex_count;
+  result.mesh = std::move(mesh);
+  result.insertions = std::move(insertions);
+  return true;
+}
+
 }  // namespace
 
 const char* to_string(Surface_insertion::Kind kind) {
@@ -329,6 +323,7 @@ const char* to_string(Surface_insertion::Kind kind) {
     case Surface_insertion::Kind::cut: return "cut";
     case Surface_insertion::Kind::layer: return "layer";
     case Surface_insertion::Kind::column: return "column";
+    case Surface_insertion::Kind::peel: return "peel";
   }
   return "unknown";
 }
@@ -339,23 +334,41 @@ Arrangement_result arrange_surfaces(const Quad_surface& surface, const Arrangeme
     result.reason = problems.front().message();
     return result;
   }
+  std::string peeling;  // why peeling did not mesh it
+  if (options.peel) {
+    Peeling_options po;
+    po.max_hexes = options.max_peeled_hexes;
+    Layer_peeling p = peel_layers(surface, po);
+    if (p.reached_cube()) {
+      std::vector<Surface_insertion> insertions;
+      for (auto layer = p.layers.rbegin(); layer != p.layers.rend(); ++layer) {
+        Surface_insertion rec;
+        rec.kind = Surface_insertion::Kind::peel;
+        rec.quads = layer->quads;
+        rec.chord_length = layer->chord_length;
+        rec.layer_hexes = layer->hexes;
+        insertions.push_back(rec);
+      }
+      std::string why;
+      if (take_certified(result, surface, std::move(p.hexes), p.vertex_count, std::move(insertions), why))
+        return result;
+      peeling = fmt::format("the {} peeled layers fail the certificate ({})", p.layers.size(), why);
+    } else {
+      peeling = p.reason;
+    }
+  }
+  if (!options.eliminate) {
+    result.reason = "peeling: " + peeling;
+    return result;
+  }
   Eliminator eliminator(options);
   try {
     if (auto m = eliminator.mesh(surface)) {
       // Inner levels on spheres that are not 3-connected are not certified,
       // and neither is the cube; the result always is.
-      Quad_soup boundary;
-      boundary.vertex_count = m->vertex_count;
-      boundary.quads = surface.quads();
-      const Certificate cert = certify(Hex_mesh::from_hexes(m->hexes, m->vertex_count), &boundary, 1);
-      if (!cert.valid()) {
-        result.reason = fmt::format("the arrangement's dual fails the certificate: {}", cert.violations.front().detail);
-        return result;
-      }
-      result.status = Arrangement_result::Status::meshed;
-      result.hexes = std::move(m->hexes);
-      result.vertex_count = m->vertex_count;
-      result.insertions = std::move(m->insertions);
+      std::string why;
+      if (!take_certified(result, surface, std::move(m->hexes), m->vertex_count, std::move(m->insertions), why))
+        result.reason = fmt::format("the arrangement's dual fails the certificate: {}", why);
       return result;
     }
   } catch (const Out_of_budget& b) {
@@ -391,6 +404,7 @@ Arrangement_result arrange_surfaces(const Quad_surface& surface, const Arrangeme
   result.status = Arrangement_result::Status::meshed;
   result.vertex_count = c.mesh->vertex_count();
   result.hexes = c.mesh->hexes();
+  result.mesh = std::move(c.mesh);
   result.insertions = {rec};
   result.reason.clear();
   return result;

@@ -42,10 +42,12 @@ struct Hexes {
   std::vector<Surface_insertion> insertions;
   Mesh_store store = Mesh_store::none;
   std::size_t stored_hexes = 0;
+  std::optional<Hex_mesh> certified;  // the hexes' mesh when the strategy certified it against the surface
 };
 
-// Certifies hexes against the input surface; never lets an invalid mesh out.
-// Then places the interior vertices when asked (the certificate is
+// Certifies hexes against the input surface; never lets an invalid mesh out
+// (a mesh the strategy itself certified against the surface is not certified
+// twice: on a million hexes that is seconds).  Then places the interior vertices when asked (the certificate is
 // combinatorial, so coordinates cannot change it).
 Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& strategy, const Mesh_options& options,
                       Clock::time_point start) {
@@ -54,9 +56,10 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
   boundary.vertex_count = surface.vertex_count();
   boundary.quads = surface.quads();
   if (options.progress)
-    fmt::print(stderr, "{}: {} hexes by {}, certifying\n", surface.name(), h.hexes.size(), strategy);
-  Hex_mesh mesh = Hex_mesh::from_hexes(std::move(h.hexes), h.vertex_count);
-  Certificate cert = certify(mesh, &boundary);
+    fmt::print(stderr, "{}: {} hexes by {}{}\n", surface.name(), h.certified ? h.certified->hex_count() : h.hexes.size(),
+               strategy, h.certified ? " (certified)" : ", certifying");
+  Hex_mesh mesh = h.certified ? std::move(*h.certified) : Hex_mesh::from_hexes(std::move(h.hexes), h.vertex_count);
+  Certificate cert = h.certified ? Certificate{} : certify(mesh, &boundary);
   if (!cert.valid()) {
     const std::string first = cert.violations.empty() ? std::string() : cert.violations.front().detail;
     throw Mesh_failure(1, fmt::format("{}: the {} strategy produced a mesh that fails the certificate ({} violations; first: {} {})",
@@ -99,7 +102,7 @@ Hexes run_search(const Quad_surface& surface, const Search_options& options) {
 // The arrangement strategy, or Mesh_failure(5) with why it did not mesh.
 Hexes run_arrangement(const Quad_surface& surface, const Arrangement_options& options) {
   Arrangement_result a = arrange_surfaces(surface, options);
-  if (a.ok()) return {std::move(a.hexes), a.vertex_count, 0, std::move(a.insertions)};
+  if (a.ok()) return {{}, a.vertex_count, 0, std::move(a.insertions), Mesh_store::none, 0, std::move(a.mesh)};
   throw Mesh_failure(5, fmt::format("{}: the arrangement strategy did not mesh it: {}", surface.name(), a.reason));
 }
 
@@ -156,14 +159,15 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
           if (f.status() != 5) throw;
         }
       }
-      if (surface.quad_count() <= options.automatic_arrangement_max_quads) {
-        try {
-          Arrangement_options a = options.arrangement;
-          a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
-          return certified(surface, run_arrangement(surface, a), "arrangement", options, start);
-        } catch (const Mesh_failure& f) {
-          if (f.status() != 5) throw;
-        }
+      try {
+        Arrangement_options a = options.arrangement;
+        a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
+        // Larger inputs get the near-linear peeling alone.
+        if (surface.quad_count() > options.automatic_arrangement_max_quads) a.eliminate = false;
+        if (options.progress) fmt::print(stderr, "{}: arrangement{}\n", surface.name(), a.eliminate ? "" : " (peeling)");
+        return certified(surface, run_arrangement(surface, a), "arrangement", options, start);
+      } catch (const Mesh_failure& f) {
+        if (f.status() != 5) throw;
       }
       if (options.progress) fmt::print(stderr, "{}: linear construction\n", surface.name());
       return constructed(surface, options, start);

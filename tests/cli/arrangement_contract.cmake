@@ -7,9 +7,9 @@ file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 expect(0 "8 hexes" mesh ${N}/cube_2x2x2.txt --strategy arrangement --no-geometry -o ${WORK}/grid.vtk)
 expect(0 "by arrangement, certified" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry -o ${WORK}/grid3.vtk)
-# --json lists the surfaces as inserted: the grid's six slices are layers; the
+# --json lists the surfaces as inserted: the grid's six slices are peeled layers; the
 # sweep input has one surface inserted as a cut through its self-crossing chord.
-expect_json(0 surfaces.0.kind "layer" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry --json -o ${WORK}/grid3j.vtk)
+expect_json(0 surfaces.0.kind "peel" mesh ${N}/cube_3x3x3.txt --strategy arrangement --no-geometry --json -o ${WORK}/grid3j.vtk)
 expect_json(0 surfaces.3.chord_self_intersections 2 mesh ${CORPUS}/arrangement/sweep_3x3x2.txt --strategy arrangement --no-geometry --json -o ${WORK}/sweep.vtk)
 # Schneiders' pyramid: no order of collapses reaches the cube (its 24-chord
 # alone is left), so the 24-chord's surface gets a self-intersection column

@@ -47,12 +47,21 @@
 #include "hexcomb/volume/hex_mesh.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace hexcomb {
 
 struct Arrangement_options {
+  // First, simple-chord disks peeled off as layers under their thin sides
+  // down to the cube, with one certificate at the end (near-linear; a box's
+  // slices come off this way): kept when it certifies.
+  bool peel = true;
+  std::size_t max_peeled_hexes = 10'000'000;
+  // Then the elimination with backtracking over chords, sides and cuts,
+  // bounded by the clock and max_hexes, and composition.
+  bool eliminate = true;
   double time_limit_seconds = 10.0;
   std::size_t max_hexes = 20000;
   Repair_options recovery;              // for the cylinders inserted after a layer
@@ -65,9 +74,10 @@ struct Arrangement_options {
 // cut insertion (surface_insertion.hpp) is any surface bounded by the chord;
 // a layer insertion is the disk of a simple chord laid under one side of its
 // loop, followed by recovery pillows when the mesh is not valid; a column
-// insertion is a composition by base points.
+// insertion is a composition by base points; a peel is a layer laid by
+// peeling, with no check until the whole mesh is certified.
 struct Surface_insertion {
-  enum class Kind { cut, layer, column };
+  enum class Kind { cut, layer, column, peel };
   Kind kind = Kind::layer;
   std::size_t quads = 0;                     // quads of the surface it was inserted into
   std::size_t chord_length = 0;              // quads of the chord's strip, with multiplicity
@@ -94,6 +104,7 @@ struct Arrangement_result {
   Status status = Status::not_handled;
   std::vector<Hex> hexes;           // certified against the surface when meshed
   std::size_t vertex_count = 0;     // input vertices first, interior ones after
+  std::optional<Hex_mesh> mesh;     // the same hexes' mesh, as certified (when meshed)
   std::vector<Surface_insertion> insertions;  // innermost (first inserted) first
   std::string reason;               // why not meshed
   bool ok() const { return status == Status::meshed; }

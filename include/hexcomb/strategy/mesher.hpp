@@ -29,9 +29,10 @@ struct Mesh_options {
   Search_options search;
   Arrangement_options arrangement;
   // automatic: inputs with at most this many quads are tried by the search
-  // first (with search.time_limit_seconds), then those with at most
-  // automatic_arrangement_max_quads by the arrangement, then every input that
-  // is left by the linear construction, which always succeeds.
+  // first (with search.time_limit_seconds), then every input by the
+  // arrangement (beyond automatic_arrangement_max_quads by its peeling
+  // alone, without the elimination's backtracking), then every input that is
+  // left by the linear construction, which always succeeds.
   std::size_t automatic_search_max_quads = 20;
   std::size_t automatic_arrangement_max_quads = 1000;
   // automatic: the arrangement's time there (its backtracking over collapse

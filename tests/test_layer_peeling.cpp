@@ -1,0 +1,137 @@
+// Layer peeling: a box's boundary comes apart slice by slice into its grid,
+// at any size and in any proportions; where only self-intersecting chords
+// are left, peeling stops and says so; the arrangement strategy and `auto`
+// keep a peeled mesh only when it certifies.
+#include <doctest/doctest.h>
+
+#include "corpus_path.hpp"
+
+#include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/strategy/arrangement.hpp"
+#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/surface/random_surface.hpp"
+#include "hexcomb/volume/boundary_first.hpp"
+#include "hexcomb/volume/certificate.hpp"
+#include "hexcomb/volume/hex_grid.hpp"
+#include "hexcomb/volume/sheets.hpp"
+#include "strategy/layer_peeling.hpp"
+
+#include <algorithm>
+#include <array>
+
+using namespace hexcomb;
+
+namespace {
+
+Quad_surface box_boundary(std::size_t nx, std::size_t ny, std::size_t nz) {
+  return Quad_surface::from_soup(boundary_first(hex_grid(nx, ny, nz)).boundary);
+}
+
+bool certified_on(const Quad_surface& s, const std::vector<Hex>& hexes, std::size_t vertex_count) {
+  Quad_soup b;
+  b.vertex_count = vertex_count;
+  b.quads = s.quads();
+  return certify(Hex_mesh::from_hexes(hexes, vertex_count), &b).valid();
+}
+
+}  // namespace
+
+TEST_CASE("peeling a box's boundary gives its grid, one slice per chord but the cube's three") {
+  for (const std::array<std::size_t, 3> n : {std::array<std::size_t, 3>{1, 1, 1}, {2, 3, 4}, {1, 5, 2}, {7, 2, 3}, {6, 6, 6}}) {
+    CAPTURE(n[0]);
+    CAPTURE(n[1]);
+    CAPTURE(n[2]);
+    const Quad_surface s = box_boundary(n[0], n[1], n[2]);
+    const Layer_peeling p = peel_layers(s);
+    REQUIRE(p.reached_cube());
+    CHECK(p.hexes.size() == n[0] * n[1] * n[2]);
+    CHECK(p.vertex_count == (n[0] + 1) * (n[1] + 1) * (n[2] + 1));
+    CHECK(p.layers.size() == n[0] + n[1] + n[2] - 3);
+    CHECK(certified_on(s, p.hexes, p.vertex_count));
+    // Each layer is a face of the box that is left, the smallest one: its
+    // quads are what the chord's collapse removes from the surface next.
+    std::array<std::size_t, 3> box = n;
+    for (std::size_t i = 0; i < p.layers.size(); ++i) {
+      const Peeled_layer& l = p.layers[i];
+      CHECK(l.quads == 2 * (box[0] * box[1] + box[1] * box[2] + box[0] * box[2]));
+      if (i + 1 < p.layers.size()) CHECK(p.layers[i + 1].quads == l.quads - l.chord_length);
+      // The slice comes off the longest side (the smallest face).
+      const std::size_t longest = static_cast<std::size_t>(std::max_element(box.begin(), box.end()) - box.begin());
+      CHECK(l.hexes == box[0] * box[1] * box[2] / box[longest]);
+      CHECK(l.chord_length == 2 * (box[0] + box[1] + box[2] - box[longest]));
+      --box[longest];
+    }
+    CHECK(box == std::array<std::size_t, 3>{1, 1, 1});
+    // The grid's sheets: one flat disk per slice plane.
+    const Sheet_analysis a = sheets(Hex_mesh::from_hexes(p.hexes, p.vertex_count));
+    CHECK(a.sheets.size() == n[0] + n[1] + n[2]);
+    for (const Sheet& sheet : a.sheets) CHECK(sheet.euler_characteristic == 1);
+  }
+}
+
+TEST_CASE("peeling stops where only self-intersecting chords are left, with the layers it peeled") {
+  // Schneiders' pyramid: its 8-chord is simple; what it leaves has only the
+  // self-intersecting 24-chord.
+  const Quad_surface pyramid = Quad_surface::from_soup(io::read_surface(test::corpus("named/schneiders_pyramid.txt")));
+  const Layer_peeling p = peel_layers(pyramid);
+  CHECK_FALSE(p.reached_cube());
+  REQUIRE(p.layers.size() == 1);
+  CHECK(p.layers[0].chord_length == 8);
+  CHECK(p.hexes.size() == p.layers[0].hexes);
+  CHECK(p.reason.find("no simple chord of the 8-quad surface") != std::string::npos);
+  // The same for the sweep input of case (b): the arrangement then meshes it
+  // by its elimination, as a cut through the self-crossing chord.
+  const Quad_surface sweep = Quad_surface::from_soup(io::read_surface(test::corpus("arrangement/sweep_3x3x2.txt")));
+  CHECK_FALSE(peel_layers(sweep).reached_cube());
+  const Arrangement_result r = arrange_surfaces(sweep);
+  REQUIRE(r.ok());
+  CHECK(std::none_of(r.insertions.begin(), r.insertions.end(),
+                     [](const Surface_insertion& i) { return i.kind == Surface_insertion::Kind::peel; }));
+}
+
+TEST_CASE("the peeling's bookkeeping holds on random spheres, and the arrangement keeps only certified peels") {
+  // On random spheres peeling mostly stops early (their long chords cross
+  // themselves), and where it reaches the cube its unchecked layers are not
+  // always valid: arrange_surfaces certifies, and falls back otherwise.
+  std::size_t reached = 0, kept = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Quad_surface s = Quad_surface::from_soup(random_quad_sphere(20, seed));
+    if (!hexability_problems(s).empty()) continue;
+    const Layer_peeling p = peel_layers(s);
+    std::size_t hexes = p.reached_cube() ? 1 : 0;
+    for (std::size_t i = 0; i < p.layers.size(); ++i) {
+      hexes += p.layers[i].hexes;
+      CHECK(p.layers[i].quads == (i == 0 ? s.quad_count() : p.layers[i - 1].quads - p.layers[i - 1].chord_length));
+      CHECK(p.layers[i].hexes >= 1);
+    }
+    CHECK(p.hexes.size() == hexes);
+    if (!p.reached_cube()) continue;
+    ++reached;
+    Arrangement_options peel_only;
+    peel_only.eliminate = false;
+    const Arrangement_result r = arrange_surfaces(s, peel_only);
+    CHECK(r.ok() == certified_on(s, p.hexes, p.vertex_count));
+    if (r.ok()) {
+      ++kept;
+      CHECK(r.hexes == p.hexes);
+    }
+  }
+  // Both outcomes occur, so the loop above checked both.
+  CHECK(kept >= 1);
+  CHECK(reached > kept);
+}
+
+TEST_CASE("auto meshes a box of more quads than the elimination takes by peeling, as its exact grid") {
+  const Quad_surface s = box_boundary(20, 20, 20);
+  REQUIRE(s.quad_count() == 2400);
+  Mesh_options o;
+  o.place_vertices = false;
+  REQUIRE(s.quad_count() > o.automatic_arrangement_max_quads);
+  const Mesh_result r = mesh_surface(s, o);
+  CHECK(r.strategy == "arrangement");
+  CHECK(r.mesh.hex_count() == 8000);
+  CHECK(r.certificate.valid());
+  CHECK(r.insertions.size() == 57);
+  CHECK(std::all_of(r.insertions.begin(), r.insertions.end(),
+                    [](const Surface_insertion& i) { return i.kind == Surface_insertion::Kind::peel; }));
+}
