@@ -6,6 +6,9 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake make g++ libboost-graph-dev libfmt-dev doctest-dev nlohmann-json3-dev libcli11-dev
           libeigen3-dev zlib1g-dev)
+# The Python module (python/) and its tests: pybind11 and Debian's python3
+# with numpy and meshio (the module is built for an interpreter that has numpy).
+packages+=(pybind11-dev python3-dev python3-numpy python3-meshio)
 # Optional tools used by some tests when present: gmsh (independent reader and
 # quality checker), clang with libFuzzer (bounded fuzz runs in CI).
 optional=(gmsh clang libclang-rt-14-dev)

@@ -87,6 +87,7 @@ class Searcher {
     const double t = elapsed();
     if (t > options_.time_limit_seconds) throw Limit_reached{fmt::format("time limit {} s", options_.time_limit_seconds)};
     if (!solution_.empty() && t > improve_until_) throw Limit_reached{"improvement time"};
+    if (options_.on_progress) options_.on_progress(nodes_, budget_, t);
     if (options_.progress && t > last_report_ + 2) {
       last_report_ = t;
       fmt::print(stderr, "search: trying {} hexes, {} nodes, {:.0f} s\n", budget_, nodes_, t);

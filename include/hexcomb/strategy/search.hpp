@@ -32,6 +32,11 @@ struct Search_options {
   std::uint64_t node_limit = 0;  // 0 = none
   std::size_t memory_limit_mb = 4096;
   bool progress = false;  // one line per deepening step on stderr
+  // Called every 256 nodes with the nodes so far, the hex budget being
+  // searched and the seconds since the start: a caller's progress display or
+  // cancellation (an exception it throws ends the search and leaves
+  // search_hexes).  Empty: not called.
+  std::function<void(std::uint64_t nodes, std::size_t budget, double seconds)> on_progress;
   // false (default): iterative deepening on the hexes placed before the
   // cavity matches the database, whatever the size of the database mesh; with
   // the built-in database (which holds band-grown meshes of up to 18-quad
