@@ -23,7 +23,7 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -120,12 +120,22 @@ void translate(std::exception_ptr thrown) {
   } catch (const io::Output_error& e) {
     set_error({Exit::output, "cannot write", e.what(), e.path(), {}, {}, e.detail()});
   } catch (const io::Input_error& e) {
-    set_error({Exit::bad_input, e.rule(), e.what(), e.file(), e.line() ? std::optional(e.line()) : std::nullopt, {},
+    set_error({Exit::bad_input,
+               e.rule(),
+               e.what(),
+               e.file(),
+               e.line() ? std::optional(e.line()) : std::nullopt,
+               {},
                e.detail()});
   } catch (const Surface_error& e) {
     const Surface_problem& p = e.problem();
-    set_error({means_no_mesh(p.rule) ? Exit::no_mesh : Exit::bad_input, to_string(p.rule), e.what(), {}, {},
-               p.where.empty() ? std::nullopt : std::optional(p.where), p.detail});
+    set_error({means_no_mesh(p.rule) ? Exit::no_mesh : Exit::bad_input,
+               to_string(p.rule),
+               e.what(),
+               {},
+               {},
+               p.where.empty() ? std::nullopt : std::optional(p.where),
+               p.detail});
   } catch (const std::bad_alloc&) {
     set_error({Exit::limit, "memory limit", "out of memory"});
   }
@@ -177,7 +187,8 @@ std::vector<Point> points_of(const py::object& o) {
     for (py::ssize_t k = 0; k < 3; ++k) {
       const double x = r(i, k);
       // The readers' rule for the same fault in a file (io/line_reader.hpp).
-      if (!std::isfinite(x)) fail(Exit::bad_input, "non-finite coordinate", fmt::format("points[{}, {}] is {}", i, k, x));
+      if (!std::isfinite(x))
+        fail(Exit::bad_input, "non-finite coordinate", fmt::format("points[{}, {}] is {}", i, k, x));
       points[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] = x;
     }
   return points;
@@ -640,16 +651,26 @@ py::object from_meshio(const py::object& m, const std::string& name) {
   if (py::object hexes = meshio_cells(m, "hexahedron"); !hexes.is_none())
     return py::cast(hex_mesh_from_arrays(hexes, points, std::nullopt));
   if (py::object quads = meshio_cells(m, "quad"); !quads.is_none()) {
-    // A surface of a larger point set (a volume mesh's boundary, say) keeps
-    // only the points its quads use, as the readers do.
     const auto rows = id_rows(quads, 4, "quads");
     Quad_soup soup;
     soup.name = name;
     soup.points = points_of(points);
     soup.vertex_count = soup.points.size();
-    for (const auto& r : rows) soup.quads.push_back({r[0], r[1], r[2], r[3]});
-    py::gil_scoped_release unlocked;
-    return py::cast(Quad_surface::from_soup(compacted(soup)));
+    std::vector<bool> used(soup.vertex_count);
+    for (const auto& r : rows) {
+      soup.quads.push_back({r[0], r[1], r[2], r[3]});
+      for (int k = 0; k < 4; ++k)
+        if (r[static_cast<std::size_t>(k)] < used.size()) used[r[static_cast<std::size_t>(k)]] = true;
+    }
+    // A surface among more points (a volume mesh's boundary, say) keeps only
+    // the points its quads use, renumbered in order of first use; one that
+    // uses every point keeps its ids.
+    const bool every_point_used = std::find(used.begin(), used.end(), false) == used.end();
+    Quad_surface surface = [&] {
+      py::gil_scoped_release unlocked;
+      return Quad_surface::from_soup(every_point_used ? soup : compacted(soup));
+    }();
+    return py::cast(std::move(surface));
   }
   fail(Exit::bad_input, "no hexes or quads", "from_meshio: the mesh has no hexahedron and no quad cells");
 }
@@ -671,14 +692,17 @@ PYBIND11_MODULE(hexcomb, m) {
   errors.check_failed =
       new_error(m, "CheckFailedError", errors.base, Exit::check_failed, "A result failed its check (CLI exit 1).");
   const py::tuple usage_bases = py::make_tuple(py::handle(errors.base), py::handle(PyExc_ValueError));
-  errors.usage = new_error(m, "UsageError", usage_bases.ptr(), Exit::usage, "An argument the call cannot take (CLI exit 2).");
+  errors.usage =
+      new_error(m, "UsageError", usage_bases.ptr(), Exit::usage, "An argument the call cannot take (CLI exit 2).");
   errors.bad_input = new_error(m, "InputError", errors.base, Exit::bad_input,
                                "Malformed or invalid input: the rule names the fault (CLI exit 3).");
-  errors.no_mesh = new_error(m, "NoMeshError", errors.base, Exit::no_mesh,
-                             "Valid input for which no hex mesh exists: odd, not a sphere, not 3-connected (CLI exit 4).");
+  errors.no_mesh =
+      new_error(m, "NoMeshError", errors.base, Exit::no_mesh,
+                "Valid input for which no hex mesh exists: odd, not a sphere, not 3-connected (CLI exit 4).");
   errors.limit = new_error(m, "LimitError", errors.base, Exit::limit,
                            "A search or resource limit was reached without a result (CLI exit 5).");
-  errors.output = new_error(m, "OutputError", errors.base, Exit::output, "The output could not be written (CLI exit 6).");
+  errors.output =
+      new_error(m, "OutputError", errors.base, Exit::output, "The output could not be written (CLI exit 6).");
   py::register_exception_translator(&translate);
 
   py::class_<Quad_surface>(m, "Surface", "A closed quad surface, validated (closed, manifold, oriented, connected)")
@@ -732,11 +756,13 @@ PYBIND11_MODULE(hexcomb, m) {
       .def_property_readonly("points", [](const Py_hex_mesh& h) { return points_array(h.mesh.points()); })
       .def_property_readonly("vertex_count", [](const Py_hex_mesh& h) { return h.mesh.vertex_count(); })
       .def_property_readonly("hex_count", [](const Py_hex_mesh& h) { return h.mesh.hex_count(); })
-      .def_property_readonly("format", [](const Py_hex_mesh& h) { return h.file ? py::object(py::str(h.file->format)) : py::none(); })
+      .def_property_readonly(
+          "format", [](const Py_hex_mesh& h) { return h.file ? py::object(py::str(h.file->format)) : py::none(); })
       .def("check", &check_dict, py::arg("boundary") = py::none(), py::arg("max_violations") = 100,
            "The certificate, as the fields of `hexcomb check --json` (valid, violation_count, violations, ...)")
-      .def("sheets", [](const Py_hex_mesh& h) { return sheets_list(h.mesh); },
-           "The sheets (interior surfaces) as `hexcomb check --json` lists them, with their hexes")
+      .def(
+          "sheets", [](const Py_hex_mesh& h) { return sheets_list(h.mesh); },
+          "The sheets (interior surfaces) as `hexcomb check --json` lists them, with their hexes")
       .def(
           "write",
           [](const Py_hex_mesh& h, const std::string& path) {
@@ -744,12 +770,14 @@ PYBIND11_MODULE(hexcomb, m) {
             io::write_hex_mesh(path, h.mesh);
           },
           py::arg("path"), "Writes .vtk, .msh, .nas, .bdf, .dat or .mesh (nothing on failure)")
-      .def("to_meshio", [](const Py_hex_mesh& h) { return meshio_mesh(h.mesh.points(), "hexahedron", ids_array(h.mesh.hexes())); })
+      .def("to_meshio",
+           [](const Py_hex_mesh& h) { return meshio_mesh(h.mesh.points(), "hexahedron", ids_array(h.mesh.hexes())); })
       .def("__repr__", [](const Py_hex_mesh& h) {
         return fmt::format("<hexcomb.HexMesh: {} hexes, {} vertices>", h.mesh.hex_count(), h.mesh.vertex_count());
       });
 
-  py::class_<Py_mesh_result>(m, "MeshResult", "A certified mesh and how it was made (the fields of `hexcomb mesh --json`)")
+  py::class_<Py_mesh_result>(m, "MeshResult",
+                             "A certified mesh and how it was made (the fields of `hexcomb mesh --json`)")
       .def_property_readonly("mesh", [](const Py_mesh_result& r) { return r.mesh; })
       .def_property_readonly("hexes", [](const Py_mesh_result& r) { return ids_array(r.result.mesh.hexes()); })
       .def_property_readonly("points", [](const Py_mesh_result& r) { return points_array(r.result.mesh.points()); })
@@ -762,15 +790,18 @@ PYBIND11_MODULE(hexcomb, m) {
       .def_property_readonly("seconds", [](const Py_mesh_result& r) { return r.result.seconds; })
       .def_property_readonly("nodes_explored", [](const Py_mesh_result& r) { return r.result.nodes_explored; })
       .def_property_readonly("certified", [](const Py_mesh_result& r) { return r.result.certificate.valid(); })
-      .def_property_readonly("placement", [](const Py_mesh_result& r) {
-        return r.result.placement ? py::object(placement_dict(*r.result.placement)) : py::none();
-      })
+      .def_property_readonly("placement",
+                             [](const Py_mesh_result& r) {
+                               return r.result.placement ? py::object(placement_dict(*r.result.placement)) : py::none();
+                             })
       .def_property_readonly("surfaces", [](const Py_mesh_result& r) { return insertions_list(r.result.insertions); })
-      .def("to_meshio", [](const Py_mesh_result& r) {
-        return meshio_mesh(r.result.mesh.points(), "hexahedron", ids_array(r.result.mesh.hexes()));
-      })
+      .def("to_meshio",
+           [](const Py_mesh_result& r) {
+             return meshio_mesh(r.result.mesh.points(), "hexahedron", ids_array(r.result.mesh.hexes()));
+           })
       .def("__repr__", [](const Py_mesh_result& r) {
-        return fmt::format("<hexcomb.MeshResult: {} hexes by {}, certified>", r.result.mesh.hex_count(), source_of(r.result));
+        return fmt::format("<hexcomb.MeshResult: {} hexes by {}, certified>", r.result.mesh.hex_count(),
+                           source_of(r.result));
       });
 
   m.def(
@@ -791,7 +822,8 @@ PYBIND11_MODULE(hexcomb, m) {
   m.def(
       "check",
       [](const py::object& mesh, const py::object& boundary, std::size_t max_violations) {
-        if (py::isinstance<py::str>(mesh)) return check_dict(read_hex_mesh(mesh.cast<std::string>()), boundary, max_violations);
+        if (py::isinstance<py::str>(mesh))
+          return check_dict(read_hex_mesh(mesh.cast<std::string>()), boundary, max_violations);
         if (py::isinstance<Py_mesh_result>(mesh))
           return check_dict(mesh.cast<const Py_mesh_result&>().mesh, boundary, max_violations);
         return check_dict(mesh.cast<const Py_hex_mesh&>(), boundary, max_violations);

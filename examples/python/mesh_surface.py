@@ -30,7 +30,7 @@ def main(surface_path, out_dir):
     os.makedirs(out_dir, exist_ok=True)
     mesh = result.to_meshio()
     vtk = os.path.join(out_dir, surface.name + ".vtk")
-    meshio.write(vtk, mesh, file_format="vtk", fmt_version="4.2", binary=False)
+    meshio.write(vtk, mesh, file_format="vtk42", binary=False)
     meshio.write(os.path.join(out_dir, surface.name + ".vtu"), mesh)
 
     check = hexcomb.check(vtk, boundary=surface)

@@ -15,6 +15,6 @@ execute_process(
     "import sys, hexcomb; assert hexcomb.__file__.startswith('${module_dir}'), hexcomb.__file__; r = hexcomb.read_surface(sys.argv[1]).mesh(); print(r.hex_count, r.source, r.certified)"
     ${SURFACE}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT out STREQUAL "1 search True\n")
+if(NOT rc EQUAL 0 OR NOT out STREQUAL "1 grown database True\n")
   message(FATAL_ERROR "installed module printed '${out}' (exit ${rc}): ${err}")
 endif()

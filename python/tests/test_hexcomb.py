@@ -140,7 +140,11 @@ class Chords_test(unittest.TestCase):
 class Mesh_test(unittest.TestCase):
     def test_cube_is_one_hex(self):
         r = hexcomb.Surface(CUBE_QUADS).mesh()
-        self.assertEqual((r.hex_count, r.strategy, r.source, r.certified), (1, "search", "search", True))
+        # The cube is the database's first mesh: no hex searched.
+        self.assertEqual((r.hex_count, r.strategy, r.source, r.stored_hexes, r.certified),
+                         (1, "search", "grown database", 1, True))
+        expected, _ = cli_json("mesh", corpus("named/cube.txt"), "-o", scratch("cube.vtk"))
+        self.assertEqual((r.strategy, r.source, r.stored_hexes), (expected["strategy"], expected["source"], 1))
         self.assertEqual(r.hexes.shape, (1, 8))
         self.assertEqual(sorted(r.hexes[0].tolist()), list(range(8)))
         # No points given: placement puts the boundary on the unit sphere.
@@ -235,9 +239,17 @@ class Check_test(unittest.TestCase):
         return got
 
     def test_valid_with_boundary(self):
-        got = self.assert_as_cli(corpus("named/suzuki2005_table1_20hex.nas"), corpus("named/suzuki2005_table1_boundary.txt"))
+        got = self.assert_as_cli(corpus("arrangement/schneiders_pyramid_recipe_38.vtk"),
+                                 corpus("named/schneiders_pyramid.txt"))
         self.assertTrue(got["valid"])
-        self.assertEqual(got["hexes"], 20)
+        self.assertEqual((got["format"], got["hexes"], got["violations"]), ("vtk", 38, []))
+
+    def test_paper_table1_mesh_is_invalid(self):
+        # Table 1 of Suzuki et al. 2005, its boundary given in NASTRAN node ids.
+        got = self.assert_as_cli(corpus("named/suzuki2005_table1_20hex.nas"), corpus("named/suzuki2005_table1_boundary.txt"))
+        self.assertFalse(got["valid"])
+        self.assertEqual((got["hexes"], got["violation_count"]), (20, 34))
+        self.assertEqual(got["violations"][0]["elements"], [17, 22])
 
     def test_invalid_meshes(self):
         for name in ["volume/broken_glued_twice.nas", "volume/broken_pinched_vertex.nas"]:
@@ -403,7 +415,7 @@ class Meshio_test(unittest.TestCase):
 
     def test_round_trip_vtk_legacy_ascii(self):
         path = scratch("sphere_q100_meshio.vtk")
-        self.meshio.write(path, self.result.to_meshio(), file_format="vtk", fmt_version="4.2", binary=False)
+        self.meshio.write(path, self.result.to_meshio(), file_format="vtk42", binary=False)
         c = hexcomb.check(path, boundary=self.surface)
         self.assertTrue(c["valid"])
         self.assertEqual((c["format"], c["hexes"]), ("vtk", self.result.hex_count))
