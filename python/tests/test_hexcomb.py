@@ -9,6 +9,7 @@ folder under the build tree (HEXCOMB_TEST_SCRATCH_DIR).
 import json
 import os
 import re
+import signal
 import subprocess
 import threading
 import time
@@ -203,6 +204,18 @@ class Mesh_test(unittest.TestCase):
         with self.assertRaises(Stop):
             surface.mesh(strategy="search", time_limit=60.0, max_hexes=100000, progress=stop)
         self.assertLess(time.monotonic() - start, 30.0)  # long before the search's own limit
+
+    def test_interrupt_stops_the_search(self):
+        surface = hexcomb.read_surface(corpus("named/cube_3x3x3.txt"))
+        timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+        start = time.monotonic()
+        timer.start()
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                surface.mesh(strategy="search", time_limit=60.0, max_hexes=100000)
+        finally:
+            timer.cancel()
+        self.assertLess(time.monotonic() - start, 30.0)
 
     def test_gil_released_while_meshing(self):
         surface = hexcomb.read_surface(corpus("named/cube_3x3x3.txt"))
