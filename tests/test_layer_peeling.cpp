@@ -135,3 +135,33 @@ TEST_CASE("auto meshes a box of more quads than the elimination takes by peeling
   CHECK(std::all_of(r.insertions.begin(), r.insertions.end(),
                     [](const Surface_insertion& i) { return i.kind == Surface_insertion::Kind::peel; }));
 }
+
+TEST_CASE("auto peels what it can off a gmsh surface and constructs only the core left") {
+  // box_q100 (124 quads): two simple chords of 18 quads each come off as
+  // layers; the two long chords (3 and 53 self-intersections) are left, and
+  // the construction meshes the 88-quad core inside the layers.  The
+  // elimination is left out (its clock would make the path depend on the
+  // machine).
+  const Quad_surface s = Quad_surface::from_soup(io::read_surface(test::corpus("gmsh/box_q100.txt")));
+  const Layer_peeling p = peel_layers(s);
+  CHECK_FALSE(p.reached_cube());
+  REQUIRE(p.layers.size() == 2);
+  CHECK(p.left.quads.size() == 88);
+  Mesh_options o;
+  o.place_vertices = false;
+  o.automatic_arrangement_max_quads = 0;
+  const Mesh_result r = mesh_surface(s, o);
+  CHECK(r.certificate.valid());
+  CHECK(r.strategy == "construct");
+  CHECK(source_of(r) == "peeled layers and construct");
+  REQUIRE(r.insertions.size() == 2);
+  std::size_t peeled = 0;
+  for (const Surface_insertion& i : r.insertions) {
+    CHECK(i.kind == Surface_insertion::Kind::peel);
+    peeled += i.layer_hexes;
+  }
+  CHECK(peeled == p.hexes.size());
+  // The core's construction is bounded by its 88 quads, not the 124.
+  CHECK(r.mesh.hex_count() < 80 * 88 + peeled + 1);
+  CHECK(r.mesh.hex_count() < 80 * s.quad_count());
+}

@@ -22,6 +22,7 @@
 
 #include <iostream>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
@@ -55,6 +56,10 @@ std::shared_ptr<const Mesh_database> read_known_meshes(const std::string& path) 
 
 // How the mesh was made, in words: a stored part is always named.
 std::string provenance_text(const Mesh_result& r, const std::string& known_meshes) {
+  if (r.strategy == "construct" && !r.insertions.empty())
+    return fmt::format("by {} peeled layers ({} hexes) on the construction's mesh of the core they leave",
+                       r.insertions.size(), std::accumulate(r.insertions.begin(), r.insertions.end(), std::size_t{0},
+                                                            [](std::size_t n, const Surface_insertion& i) { return n + i.layer_hexes; }));
   if (r.store == Mesh_store::none) return "by " + r.strategy;
   const std::string store = r.store == Mesh_store::grown_database
                                 ? std::string("the grown database")
@@ -116,8 +121,9 @@ int run(Mesh_cli_options o) {
     } else if (o.options.place_vertices) {
       j["placement"] = {{"skipped", fmt::format("more than {} hexes (--max-placement-hexes)", o.options.max_placement_hexes)}};
     }
-    if (r.strategy == "arrangement") {
-      // The interior surfaces as inserted, innermost first (arrangement.hpp).
+    if (!r.insertions.empty()) {
+      // The interior surfaces as inserted, innermost first (arrangement.hpp),
+      // by the arrangement or peeled before a construction of the core.
       nlohmann::json surfaces = nlohmann::json::array();
       for (const Surface_insertion& i : r.insertions)
         surfaces.push_back({{"kind", to_string(i.kind)},

@@ -340,17 +340,8 @@ Arrangement_result arrange_surfaces(const Quad_surface& surface, const Arrangeme
     po.max_hexes = options.max_peeled_hexes;
     Layer_peeling p = peel_layers(surface, po);
     if (p.reached_cube()) {
-      std::vector<Surface_insertion> insertions;
-      for (auto layer = p.layers.rbegin(); layer != p.layers.rend(); ++layer) {
-        Surface_insertion rec;
-        rec.kind = Surface_insertion::Kind::peel;
-        rec.quads = layer->quads;
-        rec.chord_length = layer->chord_length;
-        rec.layer_hexes = layer->hexes;
-        insertions.push_back(rec);
-      }
       std::string why;
-      if (take_certified(result, surface, std::move(p.hexes), p.vertex_count, std::move(insertions), why))
+      if (take_certified(result, surface, std::move(p.hexes), p.vertex_count, insertions_of(p), why))
         return result;
       peeling = fmt::format("the {} peeled layers fail the certificate ({})", p.layers.size(), why);
     } else {

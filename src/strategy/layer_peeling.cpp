@@ -68,7 +68,18 @@ class Peeler {
 
   Layer_peeling run() {
     Layer_peeling out;
-    while (reason_.empty() && alive_count_ > 6) peel_one(out);
+    if (!reason_.empty()) {
+      out.reason = reason_;
+      return out;
+    }
+    while (reason_.empty() && alive_count_ > 6) {
+      if (out.layers.size() == options_.max_layers) {
+        reason_ = fmt::format("stopped after {} layers (the most asked for)", out.layers.size());
+        break;
+      }
+      peel_one(out);
+    }
+    left(out);
     if (reason_.empty()) finish(out);
     out.reason = reason_;
     out.vertex_count = vertex_count_;
@@ -273,32 +284,38 @@ class Peeler {
     return true;
   }
 
-  void finish(Layer_peeling& out) {
-    std::vector<Quad> last;
-    std::vector<Vertex_id> compact(vertex_count_, none), original;
+  // The surface left, on compact ids: left.quads in ids 0..n-1, ids[v] the
+  // id of vertex v in the hexes.
+  void left(Layer_peeling& out) const {
+    Quad_soup& soup = out.left;
+    std::vector<Vertex_id> compact(vertex_count_, none);
     for (std::size_t q = 0; q < quad_.size(); ++q) {
       if (!alive_[q]) continue;
       Quad g{};
       for (std::size_t j = 0; j < 4; ++j) {
         const Vertex_id v = quad_[q][j];
         if (compact[v] == none) {
-          compact[v] = static_cast<Vertex_id>(original.size());
-          original.push_back(v);
+          compact[v] = static_cast<Vertex_id>(out.left_ids.size());
+          out.left_ids.push_back(v);
         }
         g[j] = compact[v];
       }
-      last.push_back(g);
+      soup.quads.push_back(g);
     }
+    soup.vertex_count = out.left_ids.size();
+  }
+
+  void finish(Layer_peeling& out) {
     std::optional<Hex> h;
     try {
-      h = cube_hex(Quad_surface::from_quads(std::move(last)));
+      h = cube_hex(Quad_surface::from_soup(out.left));
     } catch (const Surface_error&) {
     }
     if (!h) {
       reason_ = fmt::format("the 6 quads left after {} layers are not a cube", out.layers.size());
       return;
     }
-    for (Vertex_id& v : *h) v = original[v];
+    for (Vertex_id& v : *h) v = out.left_ids[v];
     out.hexes.push_back(*h);
   }
 
@@ -353,6 +370,19 @@ std::optional<Hex> cube_hex(const Quad_surface& s) {
 
 Layer_peeling peel_layers(const Quad_surface& surface, const Peeling_options& options) {
   return Peeler(surface, options).run();
+}
+
+std::vector<Surface_insertion> insertions_of(const Layer_peeling& peeling) {
+  std::vector<Surface_insertion> out;
+  for (auto layer = peeling.layers.rbegin(); layer != peeling.layers.rend(); ++layer) {
+    Surface_insertion rec;
+    rec.kind = Surface_insertion::Kind::peel;
+    rec.quads = layer->quads;
+    rec.chord_length = layer->chord_length;
+    rec.layer_hexes = layer->hexes;
+    out.push_back(rec);
+  }
+  return out;
 }
 
 }  // namespace hexcomb

@@ -18,6 +18,7 @@
 // the whole result once, and a layer laid where it is not valid shows there.
 #pragma once
 
+#include "hexcomb/strategy/arrangement.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
 
@@ -30,6 +31,7 @@ namespace hexcomb {
 
 struct Peeling_options {
   std::size_t max_hexes = 10'000'000;
+  std::size_t max_layers = static_cast<std::size_t>(-1);
   // Side bits are (vertices) x (chords) bits; above this many the surface
   // has too many chords for peeling to be worth it.
   std::size_t max_side_bits = std::size_t{1} << 33;
@@ -47,9 +49,18 @@ struct Layer_peeling {
   std::vector<Peeled_layer> layers;  // outermost first; the cube's hex is last in hexes
   std::string reason;                // why peeling stopped short of the cube; empty when it got there
   bool reached_cube() const { return reason.empty(); }
+  // The surface the layers leave (the cube when reached), on compact ids:
+  // vertex v of left is vertex left_ids[v] of hexes.  Empty when nothing was
+  // peeled for want of side bits.
+  Quad_soup left;
+  std::vector<Vertex_id> left_ids;
 };
 
 Layer_peeling peel_layers(const Quad_surface& surface, const Peeling_options& options = {});
+
+// The layers as the arrangement reports its insertions: kind peel,
+// innermost (last peeled) first.
+std::vector<Surface_insertion> insertions_of(const Layer_peeling& peeling);
 
 // The one hex bounded by the six quads of a cube, or nothing: where the
 // arrangement's collapses end.

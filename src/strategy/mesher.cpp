@@ -4,6 +4,7 @@
 
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
+#include "layer_peeling.hpp"
 
 #include <fmt/format.h>
 
@@ -126,9 +127,61 @@ Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options
   return certified(surface, run_construct(surface, construct::Templates::pillowed), "construct", options, start);
 }
 
+// auto's last step before the whole-surface construction: the layers
+// peeling takes off (simple chords' disks under their thin sides) on the
+// construction's mesh of the core they leave, which is smaller by their
+// strips.  Where that core is not a hexable sphere (a vertex of degree 2,
+// say), fewer layers are peeled: one less, then two, four, ... .  Nothing
+// when no layer comes off or the whole does not certify.
+std::optional<Mesh_result> peeled_and_constructed(const Quad_surface& surface, const Mesh_options& options,
+                                                  Clock::time_point start) {
+  Peeling_options po;
+  po.max_hexes = options.arrangement.max_peeled_hexes;
+  Layer_peeling p = peel_layers(surface, po);
+  std::optional<Quad_surface> core;
+  for (std::size_t back = 1; !p.layers.empty() && !p.reached_cube();) {
+    try {
+      core = Quad_surface::from_soup(p.left);
+      if (hexability_problems(*core).empty()) break;
+    } catch (const Surface_error&) {
+    }
+    core.reset();
+    po.max_layers = p.layers.size() > back ? p.layers.size() - back : 0;
+    back *= 2;
+    p = peel_layers(surface, po);
+  }
+  if (!core) return std::nullopt;
+  if (options.progress)
+    fmt::print(stderr, "{}: {} layers peeled ({} hexes), construction of the {}-quad core\n", surface.name(),
+               p.layers.size(), p.hexes.size(), core->quad_count());
+  std::vector<construct::Templates> templates{construct::Templates::pillowed};
+  if (core->quad_count() <= options.construct_bare_max_quads) templates.insert(templates.begin(), construct::Templates::bare);
+  for (construct::Templates t : templates) {
+    construct::Construction c = construct::construct_hexes(*core, t);
+    // The core's own vertices are the layers' innermost ones; its interior
+    // vertices come after every vertex of the layers.
+    Hexes h;
+    h.hexes = p.hexes;
+    h.vertex_count = p.vertex_count + c.vertex_count - core->vertex_count();
+    for (Hex hex : c.hexes) {
+      for (Vertex_id& v : hex)
+        v = v < core->vertex_count() ? p.left_ids[v] : static_cast<Vertex_id>(p.vertex_count + (v - core->vertex_count()));
+      h.hexes.push_back(hex);
+    }
+    h.insertions = insertions_of(p);
+    try {
+      return certified(surface, std::move(h), "construct", options, start);
+    } catch (const Mesh_failure& f) {
+      if (f.status() != 1) throw;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string source_of(const Mesh_result& r) {
+  if (r.strategy == "construct" && !r.insertions.empty()) return "peeled layers and construct";
   if (r.strategy != "search") return r.strategy;
   const bool all_stored = r.stored_hexes == r.mesh.hex_count();
   switch (r.store) {
@@ -169,6 +222,7 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
       } catch (const Mesh_failure& f) {
         if (f.status() != 5) throw;
       }
+      if (std::optional<Mesh_result> r = peeled_and_constructed(surface, options, start)) return std::move(*r);
       if (options.progress) fmt::print(stderr, "{}: linear construction\n", surface.name());
       return constructed(surface, options, start);
     }

@@ -2,6 +2,14 @@
 // interior surfaces inserted one after another into the ball, then
 // convexity recovery by closed cylinders.
 //
+// Peeling first.  The simple chords' disks are peeled off as layers under
+// their thin sides, the thinnest first, on one surface changed in place
+// (src/strategy/layer_peeling.hpp), down to the cube, and the whole mesh is
+// certified once: near-linear in the hexes, and a box's boundary comes apart
+// into its exact grid (100^3: a million hexes).  Where it stops short of the
+// cube (only self-intersecting chords left) or its unchecked layers do not
+// certify, the elimination below runs from the start.
+//
 // Order.  Taking a chord's surface out of an arrangement collapses the
 // chord's strip on the boundary (its rails glued; a quad it crosses twice
 // becomes a vertex).  The strategy collapses chords, simple ones first, until

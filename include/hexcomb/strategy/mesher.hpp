@@ -32,7 +32,10 @@ struct Mesh_options {
   // first (with search.time_limit_seconds), then every input by the
   // arrangement (beyond automatic_arrangement_max_quads by its peeling
   // alone, without the elimination's backtracking), then every input that is
-  // left by the linear construction, which always succeeds.
+  // left by the linear construction, which always succeeds: first on the
+  // core that layer peeling leaves (the peeled layers around it), where
+  // peeling takes anything off and the whole certifies, else on the whole
+  // surface.
   std::size_t automatic_search_max_quads = 20;
   std::size_t automatic_arrangement_max_quads = 1000;
   // automatic: the arrangement's time there (its backtracking over collapse
@@ -66,7 +69,9 @@ struct Mesh_result {
   std::size_t stored_hexes = 0;
   double seconds = 0;
   std::optional<geometry::Placement_report> placement;  // when vertices were placed
-  std::vector<Surface_insertion> insertions;  // arrangement only: the surfaces inserted, innermost first
+  // The surfaces inserted, innermost first: the arrangement's, or the layers
+  // peeled around a construction's core.
+  std::vector<Surface_insertion> insertions;
 };
 
 // Why no certified mesh was produced.  status follows the CLI exit codes:
@@ -91,7 +96,8 @@ class Mesh_failure : public std::runtime_error {
 // "search" (every hex placed by the search), "search and grown database"
 // (the search ended on a stored mesh the generator grew), "grown database"
 // (the whole boundary is such a mesh: no hex searched), and likewise
-// "search and known mesh" and "known mesh" for the meshes a caller supplied.
+// "search and known mesh" and "known mesh" for the meshes a caller supplied;
+// "peeled layers and construct" for the construction of a peeled core.
 std::string source_of(const Mesh_result& r);
 
 Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& options);
