@@ -69,6 +69,36 @@ TEST_CASE("peeling a box's boundary gives its grid, one slice per chord but the 
   }
 }
 
+TEST_CASE("peeling gives the structured mesh of an L-shaped prism and of a box with an octant cut away") {
+  // The grid's hexes off a corner block (i >= cx, j >= cy, k >= cz), ids compacted.
+  const auto block_removed = [](std::size_t n, std::size_t cx, std::size_t cy, std::size_t cz) {
+    const Hex_mesh g = hex_grid(n, n, n);
+    std::vector<Hex> kept;
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < n; ++i)
+          if (i < cx || j < cy || k < cz) kept.push_back(g.hexes()[i + n * (j + n * k)]);
+    std::vector<Vertex_id> id(g.vertex_count(), static_cast<Vertex_id>(-1));
+    Vertex_id next = 0;
+    for (Hex& h : kept)
+      for (Vertex_id& v : h) {
+        if (id[v] == static_cast<Vertex_id>(-1)) id[v] = next++;
+        v = id[v];
+      }
+    return Hex_mesh::from_hexes(std::move(kept), next);
+  };
+  for (const std::array<std::size_t, 4> shape : {std::array<std::size_t, 4>{6, 3, 3, 0}, {8, 4, 4, 4}, {5, 1, 1, 1}}) {
+    CAPTURE(shape[0]);
+    const Hex_mesh m = block_removed(shape[0], shape[1], shape[2], shape[3]);
+    const Quad_surface s = Quad_surface::from_soup(boundary_first(m).boundary);
+    const Layer_peeling p = peel_layers(s);
+    REQUIRE(p.reached_cube());
+    CHECK(p.hexes.size() == m.hex_count());
+    CHECK(p.vertex_count == m.vertex_count());
+    CHECK(certified_on(s, p.hexes, p.vertex_count));
+  }
+}
+
 TEST_CASE("peeling stops where only self-intersecting chords are left, with the layers it peeled") {
   // Schneiders' pyramid: its 8-chord is simple; what it leaves has only the
   // self-intersecting 24-chord.
