@@ -121,8 +121,9 @@ TEST_CASE("peeling stops where only self-intersecting chords are left, with the 
 
 TEST_CASE("the peeling's bookkeeping holds on random spheres, and the arrangement keeps only certified peels") {
   // On random spheres peeling mostly stops early (their long chords cross
-  // themselves), and where it reaches the cube its unchecked layers are not
-  // always valid: arrange_surfaces certifies, and falls back otherwise.
+  // themselves).  Where it reaches the cube its layers were not checked, so
+  // arrange_surfaces certifies and falls back otherwise (before peeling kept
+  // every vertex in three quads, most of them failed there).
   std::size_t reached = 0, kept = 0;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     const Quad_surface s = Quad_surface::from_soup(random_quad_sphere(20, seed));
@@ -146,9 +147,9 @@ TEST_CASE("the peeling's bookkeeping holds on random spheres, and the arrangemen
       CHECK(r.hexes == p.hexes);
     }
   }
-  // Both outcomes occur, so the loop above checked both.
-  CHECK(kept >= 1);
-  CHECK(reached > kept);
+  // Some reach the cube, and on these the layers all certify.
+  CHECK(reached >= 1);
+  CHECK(kept == reached);
 }
 
 TEST_CASE("auto meshes a box of more quads than the elimination takes by peeling, as its exact grid") {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <tuple>
+#include <unordered_map>
 
 namespace hexcomb {
 
@@ -64,6 +65,9 @@ class Peeler {
     copy_.assign(vertex_count_, none);
     mark_.assign(vertex_count_, 0);
     quad_mark_.assign(n, 0);
+    degree_.assign(vertex_count_, 0);
+    for (const Quad& q : quad_)
+      for (Vertex_id v : q) ++degree_[v];
   }
 
   Layer_peeling run() {
@@ -148,8 +152,12 @@ class Peeler {
     }
   }
 
+  // A copy of vertex like, which it replaces in every quad it is in.
   Vertex_id new_vertex(Vertex_id like) {
     const Vertex_id v = static_cast<Vertex_id>(vertex_count_++);
+    const std::size_t degree = degree_[like];
+    degree_.push_back(degree);
+    degree_[like] = 0;
     bits_.resize(vertex_count_ * words_);
     std::copy_n(bits_.begin() + static_cast<std::ptrdiff_t>(like * words_), words_,
                 bits_.begin() + static_cast<std::ptrdiff_t>(v * words_));
@@ -244,6 +252,16 @@ class Peeler {
       for (std::size_t x = 0; x < 4; ++x)
         for (std::size_t y = x + 1; y < 4; ++y)
           if (is_gone(quad_[t][x]) && is_gone(quad_[t][y]) && merge_[quad_[t][x]] == merge_[quad_[t][y]]) return false;
+    // No vertex of the kept rail may be left in fewer than three quads: the
+    // surface would not be 3-connected, and no valid mesh is bounded by one
+    // (a collapse of that kind can still lead to a valid whole, but peeling
+    // checks nothing on the way, and the core it may leave must be meshable).
+    std::unordered_map<Vertex_id, std::size_t> on_strip, after;
+    for (const Strip_step& st : strip)
+      for (Vertex_id v : quad_[st.quad]) ++on_strip[v];
+    for (const auto& [v, n] : on_strip) after[is_gone(v) ? merge_[v] : v] += degree_[v] - n;
+    for (const auto& [v, n] : after)
+      if (n < 3) return false;
 
     // Commit: the layer's hexes on a copy of the thin side, whose rail
     // vertices are merged onto the kept rail and whose others are new
@@ -267,6 +285,14 @@ class Peeler {
       out.hexes.push_back(h);
       quad_[t] = {h[0], h[1], h[2], h[3]};
     }
+    for (const Strip_step& st : strip)
+      for (Vertex_id v : quad_[st.quad]) --degree_[v];
+    for (const Strip_step& st : strip)
+      for (Vertex_id v : quad_[st.quad])
+        if (is_gone(v) && degree_[v] != 0) {
+          degree_[merge_[v]] += degree_[v];
+          degree_[v] = 0;
+        }
     out.layers.push_back({alive_count_, strip.size(), thin.size()});
     simple_[c / 64] &= ~(std::uint64_t{1} << (c % 64));
     for (const Strip_step& s : strip) {
@@ -329,6 +355,7 @@ class Peeler {
   std::vector<std::uint64_t> simple_;  // the simple chords not yet peeled, as a bit set
   std::vector<std::size_t> length_, start_, count1_;
   std::size_t vertex_count_ = 0;
+  std::vector<std::size_t> degree_;  // quads at each vertex of the surface (0 off it)
   std::vector<std::uint64_t> bits_;  // words_ per vertex: bit c set when the vertex is on side 1 of chord c
   // Per-vertex and per-quad scratch of one peel, valid where the mark is current.
   std::vector<std::int8_t> role_;  // 1 kept rail, -1 collapsed rail
