@@ -130,25 +130,21 @@ Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options
 // auto's last step before the whole-surface construction: the layers
 // peeling takes off (simple chords' disks under their thin sides) on the
 // construction's mesh of the core they leave, which is smaller by their
-// strips.  Where that core is not a hexable sphere (a vertex of degree 2,
-// say), fewer layers are peeled: one less, then two, four, ... .  Nothing
-// when no layer comes off or the whole does not certify.
+// strips.  Nothing when no layer comes off, the core is not a hexable
+// sphere or the whole does not certify.
 std::optional<Mesh_result> peeled_and_constructed(const Quad_surface& surface, const Mesh_options& options,
                                                   Clock::time_point start) {
   Peeling_options po;
   po.max_hexes = options.arrangement.max_peeled_hexes;
   Layer_peeling p = peel_layers(surface, po);
+  if (p.layers.empty() || p.reached_cube()) return std::nullopt;
+  // Peeling keeps every vertex in three quads, but the core can still fail
+  // to be 3-connected (two quads sharing opposite corners).
   std::optional<Quad_surface> core;
-  for (std::size_t back = 1; !p.layers.empty() && !p.reached_cube();) {
-    try {
-      core = Quad_surface::from_soup(p.left);
-      if (hexability_problems(*core).empty()) break;
-    } catch (const Surface_error&) {
-    }
-    core.reset();
-    po.max_layers = p.layers.size() > back ? p.layers.size() - back : 0;
-    back *= 2;
-    p = peel_layers(surface, po);
+  try {
+    core = Quad_surface::from_soup(p.left);
+    if (!hexability_problems(*core).empty()) core.reset();
+  } catch (const Surface_error&) {
   }
   if (!core) return std::nullopt;
   if (options.progress)
