@@ -4,6 +4,7 @@
 
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
+#include "layer_peeling.hpp"
 
 #include <fmt/format.h>
 
@@ -42,10 +43,12 @@ struct Hexes {
   std::vector<Surface_insertion> insertions;
   Mesh_store store = Mesh_store::none;
   std::size_t stored_hexes = 0;
+  std::optional<Hex_mesh> certified;  // the hexes' mesh when the strategy certified it against the surface
 };
 
-// Certifies hexes against the input surface; never lets an invalid mesh out.
-// Then places the interior vertices when asked (the certificate is
+// Certifies hexes against the input surface; never lets an invalid mesh out
+// (a mesh the strategy itself certified against the surface is not certified
+// twice: on a million hexes that is seconds).  Then places the interior vertices when asked (the certificate is
 // combinatorial, so coordinates cannot change it).
 Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& strategy, const Mesh_options& options,
                       Clock::time_point start) {
@@ -54,9 +57,10 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
   boundary.vertex_count = surface.vertex_count();
   boundary.quads = surface.quads();
   if (options.progress)
-    fmt::print(stderr, "{}: {} hexes by {}, certifying\n", surface.name(), h.hexes.size(), strategy);
-  Hex_mesh mesh = Hex_mesh::from_hexes(std::move(h.hexes), h.vertex_count);
-  Certificate cert = certify(mesh, &boundary);
+    fmt::print(stderr, "{}: {} hexes by {}{}\n", surface.name(), h.certified ? h.certified->hex_count() : h.hexes.size(),
+               strategy, h.certified ? " (certified)" : ", certifying");
+  Hex_mesh mesh = h.certified ? std::move(*h.certified) : Hex_mesh::from_hexes(std::move(h.hexes), h.vertex_count);
+  Certificate cert = h.certified ? Certificate{} : certify(mesh, &boundary);
   if (!cert.valid()) {
     const std::string first = cert.violations.empty() ? std::string() : cert.violations.front().detail;
     throw Mesh_failure(1, fmt::format("{}: the {} strategy produced a mesh that fails the certificate ({} violations; first: {} {})",
@@ -99,7 +103,7 @@ Hexes run_search(const Quad_surface& surface, const Search_options& options) {
 // The arrangement strategy, or Mesh_failure(5) with why it did not mesh.
 Hexes run_arrangement(const Quad_surface& surface, const Arrangement_options& options) {
   Arrangement_result a = arrange_surfaces(surface, options);
-  if (a.ok()) return {std::move(a.hexes), a.vertex_count, 0, std::move(a.insertions)};
+  if (a.ok()) return {{}, a.vertex_count, 0, std::move(a.insertions), Mesh_store::none, 0, std::move(a.mesh)};
   throw Mesh_failure(5, fmt::format("{}: the arrangement strategy did not mesh it: {}", surface.name(), a.reason));
 }
 
@@ -123,9 +127,57 @@ Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options
   return certified(surface, run_construct(surface, construct::Templates::pillowed), "construct", options, start);
 }
 
+// auto's last step before the whole-surface construction: the layers
+// peeling takes off (simple chords' disks under their thin sides) on the
+// construction's mesh of the core they leave, which is smaller by their
+// strips.  Nothing when no layer comes off, the core is not a hexable
+// sphere or the whole does not certify.
+std::optional<Mesh_result> peeled_and_constructed(const Quad_surface& surface, const Mesh_options& options,
+                                                  Clock::time_point start) {
+  Peeling_options po;
+  po.max_hexes = options.arrangement.max_peeled_hexes;
+  Layer_peeling p = peel_layers(surface, po);
+  if (p.layers.empty() || p.reached_cube()) return std::nullopt;
+  // Peeling keeps every vertex in three quads, but the core can still fail
+  // to be 3-connected (two quads sharing opposite corners).
+  std::optional<Quad_surface> core;
+  try {
+    core = Quad_surface::from_soup(p.left);
+    if (!hexability_problems(*core).empty()) core.reset();
+  } catch (const Surface_error&) {
+  }
+  if (!core) return std::nullopt;
+  if (options.progress)
+    fmt::print(stderr, "{}: {} layers peeled ({} hexes), construction of the {}-quad core\n", surface.name(),
+               p.layers.size(), p.hexes.size(), core->quad_count());
+  std::vector<construct::Templates> templates{construct::Templates::pillowed};
+  if (core->quad_count() <= options.construct_bare_max_quads) templates.insert(templates.begin(), construct::Templates::bare);
+  for (construct::Templates t : templates) {
+    construct::Construction c = construct::construct_hexes(*core, t);
+    // The core's own vertices are the layers' innermost ones; its interior
+    // vertices come after every vertex of the layers.
+    Hexes h;
+    h.hexes = p.hexes;
+    h.vertex_count = p.vertex_count + c.vertex_count - core->vertex_count();
+    for (Hex hex : c.hexes) {
+      for (Vertex_id& v : hex)
+        v = v < core->vertex_count() ? p.left_ids[v] : static_cast<Vertex_id>(p.vertex_count + (v - core->vertex_count()));
+      h.hexes.push_back(hex);
+    }
+    h.insertions = insertions_of(p);
+    try {
+      return certified(surface, std::move(h), "construct", options, start);
+    } catch (const Mesh_failure& f) {
+      if (f.status() != 1) throw;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string source_of(const Mesh_result& r) {
+  if (r.strategy == "construct" && !r.insertions.empty()) return "peeled layers and construct";
   if (r.strategy != "search") return r.strategy;
   const bool all_stored = r.stored_hexes == r.mesh.hex_count();
   switch (r.store) {
@@ -156,15 +208,17 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
           if (f.status() != 5) throw;
         }
       }
-      if (surface.quad_count() <= options.automatic_arrangement_max_quads) {
-        try {
-          Arrangement_options a = options.arrangement;
-          a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
-          return certified(surface, run_arrangement(surface, a), "arrangement", options, start);
-        } catch (const Mesh_failure& f) {
-          if (f.status() != 5) throw;
-        }
+      try {
+        Arrangement_options a = options.arrangement;
+        a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
+        // Larger inputs get the near-linear peeling alone.
+        if (surface.quad_count() > options.automatic_arrangement_max_quads) a.eliminate = false;
+        if (options.progress) fmt::print(stderr, "{}: arrangement{}\n", surface.name(), a.eliminate ? "" : " (peeling)");
+        return certified(surface, run_arrangement(surface, a), "arrangement", options, start);
+      } catch (const Mesh_failure& f) {
+        if (f.status() != 5) throw;
       }
+      if (std::optional<Mesh_result> r = peeled_and_constructed(surface, options, start)) return std::move(*r);
       if (options.progress) fmt::print(stderr, "{}: linear construction\n", surface.name());
       return constructed(surface, options, start);
     }
