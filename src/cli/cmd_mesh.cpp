@@ -88,6 +88,14 @@ int run(Mesh_cli_options o) {
       throw Failure{f.status(), f.what(), f.rule()};
     }
   }();
+  // The mesh is valid either way; its geometry is not, and that is said.
+  if (r.placement && !r.placement->placed_well())
+    fmt::print(stderr,
+               "warning: {}: the placement leaves {} of {} hexes inverted or degenerate (min scaled Jacobian {:.3g}{}); "
+               "the best positions found are written\n",
+               surface.name(), r.placement->final.inverted, r.mesh.hex_count(), r.placement->final.min,
+               r.placement->undone ? ", the placement was undone"
+               : r.placement->time_limit_reached ? ", time limit reached (--placement-time-limit)" : "");
   const Sheet_analysis sheet_analysis = sheets(r.mesh);
   io::Hex_write_options write_options;
   write_options.vtk_fields = mesh_fields(r.mesh, sheet_analysis, r.strategy);
@@ -110,7 +118,11 @@ int run(Mesh_cli_options o) {
     if (r.placement) {
       j["placement"] = {{"boundary_on_sphere", r.placement->boundary_on_sphere},
                         {"min_scaled_jacobian", r.placement->final.min},
+                        {"mean_scaled_jacobian", r.placement->final.mean},
                         {"inverted_hexes", r.placement->final.inverted},
+                        {"placed_well", r.placement->placed_well()},
+                        {"optimised_hexes", r.placement->optimised_hexes},
+                        {"time_limit_reached", r.placement->time_limit_reached},
                         {"undone", r.placement->undone},
                         {"seconds", r.placement->seconds}};
     } else if (o.options.place_vertices) {
@@ -187,6 +199,9 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
                 "Do not place interior vertices (combinatorial output, boundary points only)");
   sub->add_option("--max-placement-hexes", o->options.max_placement_hexes,
                   "Place interior vertices only for meshes of at most this many hexes")
+      ->capture_default_str()->check(non_negative());
+  sub->add_option("--placement-time-limit", o->options.placement.time_limit_seconds,
+                  "Seconds for untangling and raising the scaled Jacobian after the harmonic solve")
       ->capture_default_str()->check(non_negative());
   add_mesh_option(sub, o->mesh);
   add_json_flag(sub);

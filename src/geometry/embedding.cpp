@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 namespace hexcomb::geometry {
@@ -84,45 +85,193 @@ Placement_report place_interior_vertices(const std::vector<Hex>& hexes, std::vec
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+// The hexes around each vertex, as compressed lists.
+struct Vertex_hexes {
+  std::vector<std::size_t> start;
+  std::vector<std::size_t> hexes;
+  Vertex_hexes(const std::vector<Hex>& mesh, std::size_t vertex_count) : start(vertex_count + 1, 0) {
+    for (const Hex& h : mesh)
+      for (Vertex_id v : h) ++start[v + 1];
+    for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+    hexes.resize(start.back());
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t h = 0; h < mesh.size(); ++h)
+      for (Vertex_id v : mesh[h]) hexes[next[v]++] = h;
+  }
+};
+
+// The hexes that need the optimisation: inverted, degenerate or below the
+// threshold, and with a vertex that may move (the others cannot change).
+std::vector<std::size_t> hexes_needing_work(const std::vector<Hex>& hexes, const std::vector<double>& sj,
+                                            const std::vector<bool>& fixed, double threshold) {
+  std::vector<std::size_t> needs;
+  for (std::size_t h = 0; h < hexes.size(); ++h)
+    if ((sj[h] <= 0 || sj[h] < threshold) &&
+        std::any_of(hexes[h].begin(), hexes[h].end(), [&](Vertex_id v) { return !fixed[v]; }))
+      needs.push_back(h);
+  return needs;
+}
+
+// A local problem on its own vertex ids: the variables are the free vertices
+// of the chosen hexes, its hexes every hex with a variable vertex (the only
+// ones a move changes), every other vertex of these hexes fixed.  Local ids
+// follow the mesh's order, so the whole mesh as a local problem is the mesh.
+struct Local_problem {
+  std::vector<Vertex_id> vertex;  // local id -> mesh id
+  std::vector<std::size_t> hex;   // local hex -> mesh hex
+  std::vector<Hex> hexes;
+  std::vector<Point> points;
+  std::vector<bool> fixed;
+
+  Local_problem(const std::vector<Hex>& mesh, const std::vector<Point>& mesh_points, const std::vector<bool>& mesh_fixed,
+                const Vertex_hexes& around, const std::vector<bool>& chosen_hex) {
+    const std::size_t n = mesh_points.size();
+    std::vector<bool> variable(n, false), taken(mesh.size(), false);
+    for (std::size_t h = 0; h < mesh.size(); ++h)
+      if (chosen_hex[h])
+        for (Vertex_id v : mesh[h])
+          if (!mesh_fixed[v]) variable[v] = true;
+    for (Vertex_id v = 0; v < n; ++v)
+      if (variable[v])
+        for (std::size_t e = around.start[v]; e < around.start[v + 1]; ++e) taken[around.hexes[e]] = true;
+    std::vector<std::int64_t> local(n, -1);
+    for (std::size_t h = 0; h < mesh.size(); ++h)
+      if (taken[h]) {
+        hex.push_back(h);
+        for (Vertex_id v : mesh[h]) local[v] = 0;
+      }
+    for (Vertex_id v = 0; v < n; ++v)
+      if (local[v] == 0) {
+        local[v] = std::int64_t(vertex.size());
+        vertex.push_back(v);
+        points.push_back(mesh_points[v]);
+        fixed.push_back(!variable[v]);
+      }
+    for (std::size_t h : hex) {
+      Hex q;
+      for (int i = 0; i < 8; ++i) q[i] = Vertex_id(local[mesh[h][i]]);
+      hexes.push_back(q);
+    }
+  }
+};
+
+// The chosen hexes grown by rings of hexes sharing a vertex.
+void grow(std::vector<bool>& chosen, const std::vector<Hex>& hexes, const Vertex_hexes& around, std::size_t rings) {
+  std::vector<std::size_t> front;
+  for (std::size_t h = 0; h < hexes.size(); ++h)
+    if (chosen[h]) front.push_back(h);
+  for (std::size_t ring = 0; ring < rings && !front.empty(); ++ring) {
+    std::vector<std::size_t> next;
+    for (std::size_t h : front)
+      for (Vertex_id v : hexes[h])
+        for (std::size_t e = around.start[v]; e < around.start[v + 1]; ++e)
+          if (!chosen[around.hexes[e]]) chosen[around.hexes[e]] = true, next.push_back(around.hexes[e]);
+    front = std::move(next);
+  }
+}
+
+bool worse(const Quality_summary& a, const Quality_summary& b) {
+  if (a.inverted != b.inverted) return a.inverted > b.inverted;
+  return a.min < b.min;
+}
+
+// Untangles, then raises the minimum of, one local problem; its result goes
+// back to the mesh unless it is worse there than what it started from.
+// Returns whether a pass ran out of time.
+bool optimise(Local_problem& problem, std::vector<Point>& points, std::vector<double>& sj, Untangle_options limits) {
+  std::vector<double> before_sj;
+  for (std::size_t h : problem.hex) before_sj.push_back(sj[h]);
+  const Quality_summary before = summarize_quality(before_sj);
+  // Two interior vertices with the same neighbours (a pillow layer, for
+  // one) get the same harmonic position, and every symmetric energy keeps
+  // them together: a small fixed-seed jitter lets the untangler separate them.
+  double edge_sum = 0;
+  std::size_t edge_count = 0;
+  for (const Hex& h : problem.hexes)
+    for (const auto& e : reference_hex::edges) {
+      const Point& a = problem.points[h[e[0]]];
+      const Point& b = problem.points[h[e[1]]];
+      edge_sum += std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), ++edge_count;
+    }
+  const double amplitude = 1e-3 * edge_sum / double(edge_count);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> jitter(-amplitude, amplitude);
+  for (std::size_t v = 0; v < problem.points.size(); ++v)
+    if (!problem.fixed[v])
+      for (double& x : problem.points[v]) x += jitter(rng);
+  const Untangle_report untangling = untangle(problem.hexes, problem.points, problem.fixed, limits);
+  const Untangle_report ascent = maximize_min_scaled_jacobian(problem.hexes, problem.points, problem.fixed, limits);
+  const bool out_of_time = untangling.time_limit_reached || ascent.time_limit_reached;
+  if (worse(ascent.after, before)) return out_of_time;
+  for (std::size_t v = 0; v < problem.vertex.size(); ++v)
+    if (!problem.fixed[v]) points[problem.vertex[v]] = problem.points[v];
+  const std::vector<double> after = scaled_jacobians(problem.hexes, problem.points);
+  for (std::size_t h = 0; h < problem.hex.size(); ++h) sj[problem.hex[h]] = after[h];
+  return out_of_time;
+}
+
 Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, std::vector<Point>& points,
                                      const std::vector<bool>& fixed, const Placement_options& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
+  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(options.time_limit_seconds));
   Placement_report report;
-  detail::Adjacency adjacency(points.size());
-  for (const Hex& h : hexes)
-    for (const auto& e : reference_hex::edges) {
-      adjacency[h[e[0]]].push_back(h[e[1]]);
-      adjacency[h[e[1]]].push_back(h[e[0]]);
-    }
-  for (auto& a : adjacency) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
-  detail::solve_harmonic(adjacency, fixed, points);
-  report.harmonic = summarize_quality(scaled_jacobians(hexes, points));
-  report.final = report.harmonic;
-  if (options.optimise && !hexes.empty()) {
-    // Two interior vertices with the same neighbours (a pillow layer, for
-    // one) get the same harmonic position, and every symmetric energy keeps
-    // them together: a small fixed-seed jitter lets the untangler separate them.
-    double edge_sum = 0;
-    std::size_t edge_count = 0;
-    for (std::size_t v = 0; v < adjacency.size(); ++v)
-      for (Vertex_id w : adjacency[v]) {
-        const Point& a = points[v];
-        const Point& b = points[w];
-        edge_sum += std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), ++edge_count;
+  {
+    detail::Adjacency adjacency(points.size());
+    for (const Hex& h : hexes)
+      for (const auto& e : reference_hex::edges) {
+        adjacency[h[e[0]]].push_back(h[e[1]]);
+        adjacency[h[e[1]]].push_back(h[e[0]]);
       }
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<double> jitter(-1e-3 * edge_sum / double(edge_count), 1e-3 * edge_sum / double(edge_count));
-    for (std::size_t v = 0; v < points.size(); ++v)
-      if (!fixed[v] && !adjacency[v].empty())
-        for (double& x : points[v]) x += jitter(rng);
-    report.untangle = untangle(hexes, points, fixed, options.untangle);
-    report.ascent = maximize_min_scaled_jacobian(hexes, points, fixed, options.untangle);
-    report.final = report.ascent.after;
+    for (auto& a : adjacency) {
+      std::sort(a.begin(), a.end());
+      a.erase(std::unique(a.begin(), a.end()), a.end());
+    }
+    detail::solve_harmonic(adjacency, fixed, points);
   }
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.harmonic_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  std::vector<double> sj = scaled_jacobians(hexes, points);
+  report.harmonic = summarize_quality(sj);
+  if (options.optimise) {
+    std::optional<Vertex_hexes> around;
+    std::size_t rings = options.rings;
+    std::vector<std::size_t> needs = hexes_needing_work(hexes, sj, fixed, options.quality_threshold);
+    while (!needs.empty()) {
+      const double remaining = std::chrono::duration<double>(deadline - Clock::now()).count();
+      if (remaining <= 0) {
+        report.time_limit_reached = true;
+        break;
+      }
+      if (!around) around.emplace(hexes, points.size());
+      std::vector<bool> chosen(hexes.size(), false);
+      for (std::size_t h : needs) chosen[h] = true;
+      grow(chosen, hexes, *around, rings);
+      if (double(std::count(chosen.begin(), chosen.end(), true)) >= options.whole_mesh_fraction * double(hexes.size()))
+        chosen.assign(hexes.size(), true), report.whole_mesh = true;
+      Local_problem problem(hexes, points, fixed, *around, chosen);
+      ++report.local_problems;
+      report.optimised_hexes = std::max(report.optimised_hexes, problem.hexes.size());
+      Untangle_options limits = options.untangle;
+      limits.time_limit_seconds = std::min(limits.time_limit_seconds, remaining / 2);
+      const Quality_summary before = summarize_quality(sj);
+      if (optimise(problem, points, sj, limits)) report.time_limit_reached = true;
+      if (report.whole_mesh || report.time_limit_reached) break;
+      // Hexes that still need work had too little room: give them more while
+      // some are inverted (the placement is not good yet) or the last
+      // problem made progress; low hexes that more room did not raise are
+      // left as they are.
+      const std::vector<std::size_t> left = hexes_needing_work(hexes, sj, fixed, options.quality_threshold);
+      const Quality_summary after = summarize_quality(sj);
+      const bool progress = left.size() < needs.size() || after.min > before.min;
+      if (after.inverted == 0 && !progress) break;
+      needs = left;
+      rings *= 2;
+    }
+  }
+  report.final = summarize_quality(sj);
+  report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
 }
 

@@ -28,6 +28,99 @@ bool anchored(const Adjacency& adjacency, const std::vector<bool>& fixed) {
     if (!seen[v] && !adjacency[v].empty()) return false;
   return true;
 }
+
+// Up to this many unknowns a sparse factorisation is exact and quick, which
+// matters for the Tutte layouts of surfaces, whose systems can be badly
+// conditioned.  The fill of a 3D mesh Laplacian's factor grows much faster
+// than the mesh (a 50^3 grid: 730 MB and 3 minutes), so larger systems go to
+// conjugate gradients, linear in the mesh per iteration.
+constexpr std::int64_t direct_max_unknowns = 5000;
+
+// The rows of the free vertices: the degree on the diagonal, -1 for each free
+// neighbour; fixed neighbours went to the right-hand side.
+struct Free_laplacian {
+  std::vector<std::uint32_t> start{0};
+  std::vector<std::uint32_t> neighbours;
+  std::vector<double> degree;
+  std::vector<Point> rhs;
+  std::vector<Point> x;  // the free points, as given: the starting guess
+
+  Free_laplacian(const Adjacency& adjacency, const std::vector<std::int64_t>& index, const std::vector<Point>& points) {
+    for (std::size_t v = 0; v < adjacency.size(); ++v) {
+      if (index[v] < 0) continue;
+      Point b{0, 0, 0};
+      for (Vertex_id w : adjacency[v]) {
+        if (index[w] >= 0) neighbours.push_back(std::uint32_t(index[w]));
+        else
+          for (int k = 0; k < 3; ++k) b[k] += points[w][k];
+      }
+      start.push_back(std::uint32_t(neighbours.size()));
+      degree.push_back(double(adjacency[v].size()));
+      rhs.push_back(b);
+      x.push_back(points[v]);
+    }
+  }
+  std::size_t size() const { return degree.size(); }
+  // q = A p, and returns p . q for each coordinate (one pass for both).
+  Point multiply(const std::vector<Point>& p, std::vector<Point>& q) const {
+    Point pq{0, 0, 0};
+    for (std::size_t i = 0; i < size(); ++i) {
+      Point s{degree[i] * p[i][0], degree[i] * p[i][1], degree[i] * p[i][2]};
+      for (std::uint32_t e = start[i]; e < start[i + 1]; ++e)
+        for (int k = 0; k < 3; ++k) s[k] -= p[neighbours[e]][k];
+      q[i] = s;
+      for (int k = 0; k < 3; ++k) pq[k] += p[i][k] * s[k];
+    }
+    return pq;
+  }
+};
+
+// Jacobi-preconditioned conjugate gradients on the three coordinates at once
+// (one pass over the rows serves all three), from the given points, until
+// every coordinate's residual is below 1e-10 of the right-hand side's.  A
+// mesh Laplacian needs a number of iterations of the order of the mesh's
+// diameter in edges (about 300 on the 100^3 grid), each a few passes over
+// the rows: the solve is memory-bound, about 15 ms an iteration at a million
+// unknowns.
+void solve_by_conjugate_gradients(Free_laplacian& a) {
+  const std::size_t n = a.size();
+  std::vector<Point> r(n), p(n), q(n);
+  a.multiply(a.x, q);
+  double scale = 0;
+  Point rz{0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      scale = std::max(scale, std::abs(a.rhs[i][k]));
+      r[i][k] = a.rhs[i][k] - q[i][k];
+      p[i][k] = r[i][k] / a.degree[i];
+      rz[k] += r[i][k] * p[i][k];
+    }
+  double b_norm = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) b_norm += (a.rhs[i][k] / scale) * (a.rhs[i][k] / scale);
+  b_norm = scale > 0 ? scale * std::sqrt(b_norm) : 1;
+  const double tolerance = 1e-10 * b_norm;
+  // Exact arithmetic ends within n iterations; rounding may need a few more.
+  for (std::size_t it = 0; it < 2 * n + 100; ++it) {
+    const Point pq = a.multiply(p, q);
+    Point alpha{0, 0, 0};
+    for (int k = 0; k < 3; ++k) alpha[k] = pq[k] > 0 ? rz[k] / pq[k] : 0;  // 0: converged exactly
+    Point r_norm{0, 0, 0}, rz_new{0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) {
+        a.x[i][k] += alpha[k] * p[i][k];
+        r[i][k] -= alpha[k] * q[i][k];
+        r_norm[k] += r[i][k] * r[i][k];
+        rz_new[k] += r[i][k] * r[i][k] / a.degree[i];
+      }
+    if (std::sqrt(std::max({r_norm[0], r_norm[1], r_norm[2]})) <= tolerance) break;
+    Point beta{0, 0, 0};
+    for (int k = 0; k < 3; ++k) beta[k] = rz[k] > 0 ? rz_new[k] / rz[k] : 0;
+    rz = rz_new;
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) p[i][k] = r[i][k] / a.degree[i] + beta[k] * p[i][k];
+  }
+}
 }  // namespace
 
 bool solve_harmonic(const Adjacency& adjacency, const std::vector<bool>& fixed, std::vector<Point>& points) {
@@ -38,47 +131,32 @@ bool solve_harmonic(const Adjacency& adjacency, const std::vector<bool>& fixed, 
   for (std::size_t v = 0; v < n; ++v)
     if (!fixed[v] && !adjacency[v].empty()) index[v] = free_count++;
   if (free_count == 0) return true;
+  Free_laplacian laplacian(adjacency, index, points);
 #ifdef HEXCOMB_HAVE_EIGEN
-  using Index = Eigen::Index;
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(free_count, 3);
-  for (std::size_t v = 0; v < n; ++v) {
-    if (index[v] < 0) continue;
-    const Index i = index[v];
-    entries.emplace_back(i, i, double(adjacency[v].size()));
-    for (Vertex_id w : adjacency[v]) {
-      if (index[w] >= 0) entries.emplace_back(i, Index(index[w]), -1.0);
-      else
-        for (int k = 0; k < 3; ++k) rhs(i, k) += points[w][k];
+  if (free_count <= direct_max_unknowns) {
+    using Index = Eigen::Index;
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd rhs(free_count, 3);
+    for (Index i = 0; i < free_count; ++i) {
+      entries.emplace_back(i, i, laplacian.degree[std::size_t(i)]);
+      for (std::uint32_t e = laplacian.start[std::size_t(i)]; e < laplacian.start[std::size_t(i) + 1]; ++e)
+        entries.emplace_back(i, Index(laplacian.neighbours[e]), -1.0);
+      for (int k = 0; k < 3; ++k) rhs(i, k) = laplacian.rhs[std::size_t(i)][k];
     }
-  }
-  Eigen::SparseMatrix<double> laplacian(free_count, free_count);
-  laplacian.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
-  if (solver.info() != Eigen::Success) return false;
-  const Eigen::MatrixXd x = solver.solve(rhs);
-  for (std::size_t v = 0; v < n; ++v)
-    if (index[v] >= 0)
-      for (int k = 0; k < 3; ++k) points[v][k] = x(index[v], k);
-#else
-  // Gauss-Seidel converges for this diagonally dominant system; slower than a
-  // sparse factorisation but without the dependency.
-  for (int sweep = 0; sweep < 20000; ++sweep) {
-    double change = 0;
-    for (std::size_t v = 0; v < n; ++v) {
-      if (index[v] < 0) continue;
-      Point sum{0, 0, 0};
-      for (Vertex_id w : adjacency[v])
-        for (int k = 0; k < 3; ++k) sum[k] += points[w][k];
-      for (int k = 0; k < 3; ++k) {
-        const double x = sum[k] / double(adjacency[v].size());
-        change = std::max(change, std::abs(x - points[v][k]));
-        points[v][k] = x;
-      }
-    }
-    if (change < 1e-12) break;
+    Eigen::SparseMatrix<double> matrix(free_count, free_count);
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(matrix);
+    if (solver.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd x = solver.solve(rhs);
+    for (std::size_t v = 0; v < n; ++v)
+      if (index[v] >= 0)
+        for (int k = 0; k < 3; ++k) points[v][k] = x(index[v], k);
+    return true;
   }
 #endif
+  solve_by_conjugate_gradients(laplacian);
+  for (std::size_t v = 0; v < n; ++v)
+    if (index[v] >= 0) points[v] = laplacian.x[std::size_t(index[v])];
   return true;
 }
 

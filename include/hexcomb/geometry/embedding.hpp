@@ -4,6 +4,14 @@
 // boundary has no coordinates gets its boundary on the unit sphere first
 // (sphere_embedding.hpp).  There is no 3D Tutte theorem: the harmonic
 // placement alone can fold, which is why the optimisation follows.
+//
+// The optimisation costs about a millisecond per hex it sees, so it sees only
+// the hexes that need it: those the harmonic placement leaves inverted or
+// below a quality threshold, with a few rings of hexes around them, as one
+// local problem whose other vertices stay put.  When hexes inside it still
+// need work afterwards, the rings are doubled and the problem solved again,
+// up to the whole mesh or the time limit.  A mesh where nothing needs work
+// (a grid, for one) costs the solve and a pass of scaled Jacobians.
 #pragma once
 
 #include "hexcomb/geometry/mesh_quality.hpp"
@@ -16,20 +24,37 @@ namespace hexcomb::geometry {
 
 struct Placement_options {
   bool optimise = true;  // untangle and raise the minimum after the harmonic solve
-  Untangle_options untangle;
+  // Hexes with a scaled Jacobian below this (and every inverted or degenerate
+  // one) are optimised with their neighbourhood; the others only when they
+  // are in it.  Knupp's acceptable range starts at 0.5; lower hexes are the
+  // ones a placement is judged by.
+  double quality_threshold = 0.3;
+  std::size_t rings = 2;  // hex rings around them in the first local problem
+  // A local problem holding at least this fraction of the mesh's hexes is
+  // the whole mesh: every free vertex moves.
+  double whole_mesh_fraction = 0.5;
+  Untangle_options untangle;          // limits of each local problem's two passes
+  double time_limit_seconds = 60;     // all local problems together
 };
 
 struct Placement_report {
   bool boundary_on_sphere = false;  // the boundary had no coordinates
   Quality_summary harmonic;         // right after the harmonic solve
   Quality_summary final;
-  Untangle_report untangle;
-  Untangle_report ascent;
+  std::size_t local_problems = 0;   // solved after the harmonic placement
+  std::size_t optimised_hexes = 0;  // hexes in the largest of them
+  bool whole_mesh = false;          // the last one was the whole mesh
+  bool time_limit_reached = false;  // hexes still needed work when time ran out
+  double harmonic_seconds = 0;      // the adjacency and the solve
   double seconds = 0;
   // The placement produced a coordinate that is not a finite number and was
-  // undone: the points are those given (final describes them; harmonic,
-  // untangle and ascent describe the attempt that was undone).
+  // undone: the points are those given (final describes them; harmonic
+  // describes the attempt that was undone).
   bool undone = false;
+  // No hex is inverted or degenerate.  When this is false the points are the
+  // best the placement found (fewest such hexes, then the highest minimum),
+  // and the caller should say so: the mesh is valid, its geometry is not.
+  bool placed_well() const { return !undone && final.inverted == 0; }
 };
 
 // Moves every vertex with fixed[v] false; points holds one point per vertex

@@ -46,10 +46,11 @@ struct Mesh_options {
   // its boundary on the unit sphere when the surface has none
   // (geometry/embedding.hpp).
   bool place_vertices = true;
-  // Placement (a global solve and an untangler) is skipped above this many
-  // hexes: on the construction's millions of hexes it would take far longer
-  // than the meshing, and the combinatorial mesh is the result either way.
-  std::size_t max_placement_hexes = 1000;
+  // Placement is skipped above this many hexes.  Its solve is linear per
+  // iteration and its optimisation sees only the hexes that need it
+  // (embedding.hpp), so a million hexes place in seconds when few need work;
+  // the construction's larger meshes keep their interior at the centroid.
+  std::size_t max_placement_hexes = 1'000'000;
   geometry::Placement_options placement;
 };
 

@@ -1,0 +1,106 @@
+// hexcomb bench place [N] [--mesh FILE]: seconds and memory of the interior
+// vertex placement (geometry/embedding.hpp) with the options `hexcomb mesh`
+// uses, and the scaled Jacobians it reaches, on the N x N x N grid (default
+// 100: a million hexes) or on a hex mesh file.  Every interior vertex starts
+// at the centroid of the boundary, as in a mesh fresh from a strategy, so
+// the grid is the exact mesh of its boundary that the placement must find.
+#include "command.hpp"
+#include "report.hpp"
+
+#include "hexcomb/geometry/embedding.hpp"
+#include "hexcomb/io/hex_io.hpp"
+#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/volume/hex_grid.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <optional>
+#include <string>
+
+namespace hexcomb::cli {
+namespace {
+
+struct Bench_place_options {
+  std::size_t n = 100;
+  std::string mesh;
+  std::optional<double> time_limit;
+};
+
+nlohmann::json quality(const geometry::Quality_summary& q) {
+  return {{"min_scaled_jacobian", q.min}, {"mean_scaled_jacobian", q.mean}, {"inverted_hexes", q.inverted}};
+}
+
+// Restarts the resident-memory high-water mark at the current use (Linux:
+// /proc/self/clear_refs; getrusage follows it), so that the peak read after
+// the placement is its own and not the G-map's; false where that fails.
+bool restart_peak_memory() {
+  std::ofstream clear("/proc/self/clear_refs");
+  return clear && (clear << "5").flush();
+}
+
+int run(const Bench_place_options& o) {
+  nlohmann::json j;
+  std::optional<Hex_mesh> mesh = [&] {
+    if (!o.mesh.empty()) {
+      j["mesh"] = o.mesh;
+      io::Hex_mesh_file file = io::read_hex_mesh(o.mesh);
+      if (!file.mesh.has_points()) throw Failure{exit_bad_input, o.mesh + ": the mesh has no coordinates"};
+      return std::move(file.mesh);
+    }
+    j["mesh"] = fmt::format("grid {0}x{0}x{0}", o.n);
+    return hex_grid(o.n, o.n, o.n);
+  }();
+  std::vector<bool> on_boundary(mesh->vertex_count(), false);
+  for (const Quad& q : mesh->boundary().quads)
+    for (Vertex_id v : q) on_boundary[v] = true;
+  std::vector<Point> points = mesh->points();
+  Point centroid{0, 0, 0};
+  std::size_t boundary_vertices = 0;
+  for (std::size_t v = 0; v < points.size(); ++v)
+    if (on_boundary[v]) {
+      ++boundary_vertices;
+      for (std::size_t k = 0; k < 3; ++k) centroid[k] += points[v][k];
+    }
+  for (double& c : centroid) c /= double(std::max<std::size_t>(boundary_vertices, 1));
+  for (std::size_t v = 0; v < points.size(); ++v)
+    if (!on_boundary[v]) points[v] = centroid;
+  j["hexes"] = mesh->hex_count();
+  j["interior_vertices"] = points.size() - boundary_vertices;
+  const std::vector<Hex> hexes = mesh->hexes();
+  mesh.reset();  // the G-map is not the placement's: its memory is given back first
+  j["input_peak_memory_bytes"] = peak_memory_bytes();
+  // true: peak_memory_bytes is the placement's (with the hexes and points it is given)
+  j["peak_memory_restarted"] = restart_peak_memory();
+
+  geometry::Placement_options options = Mesh_options{}.placement;
+  if (o.time_limit) options.time_limit_seconds = *o.time_limit;
+  const geometry::Placement_report r = geometry::place_interior_vertices(hexes, points, on_boundary, options);
+  j["seconds"] = r.seconds;
+  j["harmonic_seconds"] = r.harmonic_seconds;
+  j["harmonic"] = quality(r.harmonic);
+  j["final"] = quality(r.final);
+  j["placed_well"] = r.placed_well();
+  j["local_problems"] = r.local_problems;
+  j["optimised_hexes"] = r.optimised_hexes;
+  j["whole_mesh"] = r.whole_mesh;
+  j["time_limit_reached"] = r.time_limit_reached;
+  j["peak_memory_bytes"] = peak_memory_bytes();
+  print_json(j);
+  return exit_ok;
+}
+
+const bool registered = register_command([](CLI::App& app, Action& action) {
+  auto o = std::make_shared<Bench_place_options>();
+  CLI::App* cmd = bench_command(app)->add_subcommand(
+      "place", "Place the interior vertices of a grid or a mesh file, started at the centroid");
+  cmd->add_option("n", o->n, "Grid size N (N^3 hexes)")->check(CLI::Range(1, 160))->default_val(100);
+  cmd->add_option("--mesh", o->mesh, "Place this hex mesh file's interior instead of a grid's")->check(CLI::ExistingFile);
+  cmd->add_option("--time-limit", o->time_limit, "Seconds for the optimisation after the harmonic solve (default: mesh's)")
+      ->check(non_negative());
+  cmd->callback([o, &action] { action = [o] { return run(*o); }; });
+});
+
+}  // namespace
+}  // namespace hexcomb::cli
