@@ -255,18 +255,14 @@ Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, std::vector<
       report.optimised_hexes = std::max(report.optimised_hexes, problem.hexes.size());
       Untangle_options limits = options.untangle;
       limits.time_limit_seconds = std::min(limits.time_limit_seconds, remaining / 2);
-      const Quality_summary before = summarize_quality(sj);
       if (optimise(problem, points, sj, limits)) report.time_limit_reached = true;
       if (report.whole_mesh || report.time_limit_reached) break;
-      // Hexes that still need work had too little room: give them more while
-      // some are inverted (the placement is not good yet) or the last
-      // problem made progress; low hexes that more room did not raise are
-      // left as they are.
-      const std::vector<std::size_t> left = hexes_needing_work(hexes, sj, fixed, options.quality_threshold);
-      const Quality_summary after = summarize_quality(sj);
-      const bool progress = left.size() < needs.size() || after.min > before.min;
-      if (after.inverted == 0 && !progress) break;
-      needs = left;
+      // Inverted hexes left had too little room: give them more.  Hexes that
+      // are only low stay as the problem left them (more room raises them a
+      // little at a much higher cost: a sharp corner of the boundary keeps
+      // its low hexes however much of the mesh moves).
+      needs = hexes_needing_work(hexes, sj, fixed, options.quality_threshold);
+      if (std::none_of(needs.begin(), needs.end(), [&](std::size_t h) { return sj[h] <= 0; })) break;
       rings *= 2;
     }
   }

@@ -38,10 +38,28 @@ foreach(f grid3.jpg missing.png)
   endif()
 endforeach()
 # The pyramid's default mesh (48 hexes by search) places with no hex inverted
-# or degenerate: its minimum scaled Jacobian is above 0.05 (0.0876 measured).
+# or degenerate: its minimum scaled Jacobian is above 0.05 (0.148 measured).
 expect_json(0 placement.inverted_hexes 0 mesh ${N}/schneiders_pyramid.obj -o ${WORK}/pyramid_placed.vtk --json)
 execute_process(COMMAND ${HEXCOMB} check ${WORK}/pyramid_placed.vtk --json OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 string(JSON min_sj GET "${out}" quality min_scaled_jacobian)
 if(NOT rc EQUAL 0 OR min_sj LESS_EQUAL 0.05)
   message(FATAL_ERROR "the pyramid's default mesh places with min scaled Jacobian ${min_sj} (exit ${rc})")
+endif()
+# Without time for the optimisation the pyramid's harmonic placement keeps
+# inverted hexes: the mesh is written, and the JSON and a warning say so.
+expect_json(0 placement.placed_well false mesh ${N}/schneiders_pyramid.obj -o ${WORK}/pyramid_rushed.vtk
+            --placement-time-limit 0 --json)
+expect(0 "warning: schneiders_pyramid: the placement leaves" mesh ${N}/schneiders_pyramid.obj
+       -o ${WORK}/pyramid_rushed.vtk --placement-time-limit 0)
+expect_json(0 placement.placed_well true mesh ${N}/schneiders_pyramid.obj -o ${WORK}/pyramid_placed.vtk --json)
+# The 12^3 grid's boundary, meshed as the exact grid (1,728 hexes), places
+# back on the grid: no hex below 0.99 (before placement at this size: 1,720
+# inverted, every interior vertex at the centroid).
+expect(0 "" generate grid 12 --surface ${WORK}/grid12.obj)
+execute_process(COMMAND ${HEXCOMB} mesh ${WORK}/grid12.obj -o ${WORK}/grid12.vtk --json OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+string(JSON grid_hexes GET "${out}" hexes)
+string(JSON grid_min GET "${out}" placement min_scaled_jacobian)
+string(JSON grid_well GET "${out}" placement placed_well)
+if(NOT rc EQUAL 0 OR NOT grid_hexes EQUAL 1728 OR grid_min LESS_EQUAL 0.99 OR NOT grid_well)
+  message(FATAL_ERROR "the 12^3 grid boundary meshes as ${grid_hexes} hexes placed with min scaled Jacobian ${grid_min} (exit ${rc})")
 endif()

@@ -72,7 +72,7 @@ TEST_CASE("named meshes and gmsh surfaces: placement never leaves the optimised 
     CHECK((p.final.inverted < p.harmonic.inverted ||
            (p.final.inverted == p.harmonic.inverted && p.final.min >= p.harmonic.min)));
   }
-  // The pyramid (48 hexes by search), the spindle (44) and sphere_q100 (64 by
-  // the arrangement) are small enough to place; the others are constructed.
-  CHECK(placed == 3);
+  // Every mesh here is placed, the constructed ones (6,000 to 16,000 hexes)
+  // included: the cap, Mesh_options::max_placement_hexes, is a million.
+  CHECK(placed == 8);
 }

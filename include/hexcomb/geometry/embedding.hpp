@@ -8,8 +8,8 @@
 // The optimisation costs about a millisecond per hex it sees, so it sees only
 // the hexes that need it: those the harmonic placement leaves inverted or
 // below a quality threshold, with a few rings of hexes around them, as one
-// local problem whose other vertices stay put.  When hexes inside it still
-// need work afterwards, the rings are doubled and the problem solved again,
+// local problem whose other vertices stay put.  When hexes are still
+// inverted afterwards, the rings are doubled and the problem solved again,
 // up to the whole mesh or the time limit.  A mesh where nothing needs work
 // (a grid, for one) costs the solve and a pass of scaled Jacobians.
 #pragma once
