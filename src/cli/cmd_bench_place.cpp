@@ -96,8 +96,10 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   CLI::App* cmd = bench_command(app)->add_subcommand(
       "place", "Place the interior vertices of a grid or a mesh file, started at the centroid");
   cmd->add_option("n", o->n, "Grid size N (N^3 hexes)")->check(CLI::Range(1, 160))->default_val(100);
-  cmd->add_option("--mesh", o->mesh, "Place this hex mesh file's interior instead of a grid's")->check(CLI::ExistingFile);
-  cmd->add_option("--time-limit", o->time_limit, "Seconds for the optimisation after the harmonic solve (default: mesh's)")
+  cmd->add_option("--mesh", o->mesh, "Place this hex mesh file's interior instead of a grid's")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--time-limit", o->time_limit,
+                  "Seconds for the optimisation after the harmonic solve (default: mesh's)")
       ->check(non_negative());
   cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 });

@@ -89,13 +89,16 @@ int run(Mesh_cli_options o) {
     }
   }();
   // The mesh is valid either way; its geometry is not, and that is said.
-  if (r.placement && !r.placement->placed_well())
-    fmt::print(stderr,
-               "warning: {}: the placement leaves {} of {} hexes inverted or degenerate (min scaled Jacobian {:.3g}{}); "
-               "the best positions found are written\n",
-               surface.name(), r.placement->final.inverted, r.mesh.hex_count(), r.placement->final.min,
-               r.placement->undone ? ", the placement was undone"
-               : r.placement->time_limit_reached ? ", time limit reached (--placement-time-limit)" : "");
+  if (r.placement && !r.placement->placed_well()) {
+    const char* why = r.placement->undone               ? ", the placement was undone"
+                      : r.placement->time_limit_reached ? ", time limit reached (--placement-time-limit)"
+                                                        : "";
+    fmt::print(
+        stderr,
+        "warning: {}: the placement leaves {} of {} hexes inverted or degenerate (min scaled Jacobian {:.3g}{}); "
+        "the best positions found are written\n",
+        surface.name(), r.placement->final.inverted, r.mesh.hex_count(), r.placement->final.min, why);
+  }
   const Sheet_analysis sheet_analysis = sheets(r.mesh);
   io::Hex_write_options write_options;
   write_options.vtk_fields = mesh_fields(r.mesh, sheet_analysis, r.strategy);
@@ -202,7 +205,8 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
       ->capture_default_str()->check(non_negative());
   sub->add_option("--placement-time-limit", o->options.placement.time_limit_seconds,
                   "Seconds for untangling and raising the scaled Jacobian after the harmonic solve")
-      ->capture_default_str()->check(non_negative());
+      ->capture_default_str()
+      ->check(non_negative());
   add_mesh_option(sub, o->mesh);
   add_json_flag(sub);
   sub->callback([o, &action] { action = [o] { return run(*o); }; });

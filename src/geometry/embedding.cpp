@@ -125,8 +125,8 @@ struct Local_problem {
   std::vector<Point> points;
   std::vector<bool> fixed;
 
-  Local_problem(const std::vector<Hex>& mesh, const std::vector<Point>& mesh_points, const std::vector<bool>& mesh_fixed,
-                const Vertex_hexes& around, const std::vector<bool>& chosen_hex) {
+  Local_problem(const std::vector<Hex>& mesh, const std::vector<Point>& mesh_points,
+                const std::vector<bool>& mesh_fixed, const Vertex_hexes& around, const std::vector<bool>& chosen_hex) {
     const std::size_t n = mesh_points.size();
     std::vector<bool> variable(n, false), taken(mesh.size(), false);
     for (std::size_t h = 0; h < mesh.size(); ++h)
@@ -215,8 +215,8 @@ bool optimise(Local_problem& problem, std::vector<Point>& points, std::vector<do
 Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, std::vector<Point>& points,
                                      const std::vector<bool>& fixed, const Placement_options& options) {
   const auto start = Clock::now();
-  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double>(options.time_limit_seconds));
+  const auto deadline =
+      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_seconds));
   Placement_report report;
   {
     detail::Adjacency adjacency(points.size());

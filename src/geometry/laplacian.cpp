@@ -50,7 +50,8 @@ struct Free_laplacian {
       if (index[v] < 0) continue;
       Point b{0, 0, 0};
       for (Vertex_id w : adjacency[v]) {
-        if (index[w] >= 0) neighbours.push_back(std::uint32_t(index[w]));
+        if (index[w] >= 0)
+          neighbours.push_back(std::uint32_t(index[w]));
         else
           for (int k = 0; k < 3; ++k) b[k] += points[w][k];
       }

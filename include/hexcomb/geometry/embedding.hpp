@@ -33,8 +33,8 @@ struct Placement_options {
   // A local problem holding at least this fraction of the mesh's hexes is
   // the whole mesh: every free vertex moves.
   double whole_mesh_fraction = 0.5;
-  Untangle_options untangle;          // limits of each local problem's two passes
-  double time_limit_seconds = 60;     // all local problems together
+  Untangle_options untangle;       // limits of each local problem's two passes
+  double time_limit_seconds = 60;  // all local problems together
 };
 
 struct Placement_report {
