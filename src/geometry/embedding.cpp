@@ -254,7 +254,7 @@ Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, std::vector<
       ++report.local_problems;
       report.optimised_hexes = std::max(report.optimised_hexes, problem.hexes.size());
       Untangle_options limits = options.untangle;
-      limits.time_limit_seconds = std::min(limits.time_limit_seconds, remaining / 2);
+      limits.time_limit_seconds = remaining / 2;
       if (optimise(problem, points, sj, limits)) report.time_limit_reached = true;
       if (report.whole_mesh || report.time_limit_reached) break;
       // Inverted hexes left had too little room: give them more.  Hexes that

@@ -33,7 +33,10 @@ struct Placement_options {
   // A local problem holding at least this fraction of the mesh's hexes is
   // the whole mesh: every free vertex moves.
   double whole_mesh_fraction = 0.5;
-  Untangle_options untangle;       // limits of each local problem's two passes
+  // The step, iteration and sweep limits of each local problem's two passes;
+  // their time limit is not this one's but half of what is left of
+  // time_limit_seconds.
+  Untangle_options untangle;
   double time_limit_seconds = 60;  // all local problems together
 };
 
