@@ -29,13 +29,6 @@ bool anchored(const Adjacency& adjacency, const std::vector<bool>& fixed) {
   return true;
 }
 
-// Up to this many unknowns a sparse factorisation is exact and quick, which
-// matters for the Tutte layouts of surfaces, whose systems can be badly
-// conditioned.  The fill of a 3D mesh Laplacian's factor grows much faster
-// than the mesh (a 50^3 grid: 730 MB and 3 minutes), so larger systems go to
-// conjugate gradients, linear in the mesh per iteration.
-constexpr std::int64_t direct_max_unknowns = 5000;
-
 // The rows of the free vertices: the degree on the diagonal, -1 for each free
 // neighbour; fixed neighbours went to the right-hand side.
 struct Free_laplacian {
@@ -124,7 +117,8 @@ void solve_by_conjugate_gradients(Free_laplacian& a) {
 }
 }  // namespace
 
-bool solve_harmonic(const Adjacency& adjacency, const std::vector<bool>& fixed, std::vector<Point>& points) {
+bool solve_harmonic(const Adjacency& adjacency, const std::vector<bool>& fixed, std::vector<Point>& points,
+                    std::size_t direct_max) {
   if (!anchored(adjacency, fixed)) return false;
   const std::size_t n = adjacency.size();
   std::vector<std::int64_t> index(n, -1);
@@ -134,7 +128,7 @@ bool solve_harmonic(const Adjacency& adjacency, const std::vector<bool>& fixed, 
   if (free_count == 0) return true;
   Free_laplacian laplacian(adjacency, index, points);
 #ifdef HEXCOMB_HAVE_EIGEN
-  if (free_count <= direct_max_unknowns) {
+  if (std::size_t(free_count) <= direct_max) {
     using Index = Eigen::Index;
     std::vector<Eigen::Triplet<double>> entries;
     Eigen::MatrixXd rhs(free_count, 3);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace hexcomb::geometry {
@@ -46,7 +47,7 @@ std::vector<Point> sphere_embedding(const Quad_soup& surface) {
     fixed[outer[i]] = true;
     points[outer[i]] = {std::cos(i * M_PI / 2), std::sin(i * M_PI / 2), 0};
   }
-  if (!solve_harmonic(adjacency, fixed, points))
+  if (!solve_harmonic(adjacency, fixed, points, std::numeric_limits<std::size_t>::max()))
     throw std::invalid_argument(surface.source + ": the surface graph is not connected");
 
   std::vector<bool> used(n, false);
