@@ -181,9 +181,7 @@ bool worse(const Quality_summary& a, const Quality_summary& b) {
 // back to the mesh unless it is worse there than what it started from.
 // Returns whether a pass ran out of time.
 bool optimise(Local_problem& problem, std::vector<Point>& points, std::vector<double>& sj, Untangle_options limits) {
-  std::vector<double> before_sj;
-  for (std::size_t h : problem.hex) before_sj.push_back(sj[h]);
-  const Quality_summary before = summarize_quality(before_sj);
+  const Quality_summary before = summarize_quality(sj, problem.hex);
   // Two interior vertices with the same neighbours (a pillow layer, for
   // one) get the same harmonic position, and every symmetric energy keeps
   // them together: a small fixed-seed jitter lets the untangler separate them.
