@@ -35,12 +35,13 @@ namespace {
 std::filesystem::path scratch() { return test::scratch_dir("binary_io"); }
 std::string corpus(const std::string& name) { return std::string(HEXCOMB_CORPUS_DIR) + "/" + name; }
 
-// A mesh the library makes of a corpus surface.  The mesher places no
-// interior vertices past 1000 hexes; such a mesh is given points of every
-// bit pattern's kind (irrational, tiny, negative) so that exactness shows.
-Hex_mesh meshed(const std::string& surface, Strategy strategy) {
+// A mesh the library makes of a corpus surface, its interior placed or not.
+// A mesh without points is given points of every bit pattern's kind
+// (irrational, tiny, negative) so that exactness shows.
+Hex_mesh meshed(const std::string& surface, Strategy strategy, bool place) {
   Mesh_options o;
   o.strategy = strategy;
+  o.place_vertices = place;
   Hex_mesh m = mesh_surface(Quad_surface::from_soup(io::read_surface(corpus(surface))), o).mesh;
   if (!m.has_points()) {
     std::vector<Point> p(m.vertex_count());
@@ -54,11 +55,13 @@ Hex_mesh meshed(const std::string& surface, Strategy strategy) {
 }
 
 // The cube 3x3x3 by the arrangement with placed interior points, and the
-// 100-quad gmsh sphere by the construction: 6144 hexes.
+// 100-quad gmsh sphere by the construction: 6144 hexes, not placed (the
+// construction's meshes do not place well, and trying takes the placement's
+// time limit).
 const std::vector<std::pair<std::string, Hex_mesh>>& real_meshes() {
   static const std::vector<std::pair<std::string, Hex_mesh>> meshes{
-      {"cube_3x3x3", meshed("named/cube_3x3x3.txt", Strategy::arrangement)},
-      {"sphere_q100", meshed("gmsh/sphere_q100.txt", Strategy::construct)}};
+      {"cube_3x3x3", meshed("named/cube_3x3x3.txt", Strategy::arrangement, true)},
+      {"sphere_q100", meshed("gmsh/sphere_q100.txt", Strategy::construct, false)}};
   return meshes;
 }
 

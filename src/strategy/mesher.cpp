@@ -93,7 +93,7 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
 Hexes run_search(const Quad_surface& surface, const Search_options& options) {
   Search_result s = search_hexes(surface, options);
   if (s.status == Search_result::Status::solved)
-    return {std::move(s.hexes), s.vertex_count, s.nodes_explored, {}, s.store, s.stored_hexes};
+    return {std::move(s.hexes), s.vertex_count, s.nodes_explored, {}, s.store, s.stored_hexes, {}};
   throw Mesh_failure(5, fmt::format("{}: search stopped by the {}: every budget up to {} {} exhausted, {} nodes in {:.1f} s",
                                     surface.name(), s.limit_reason, s.best_depth_reached,
                                     options.fewest_hexes ? "hexes" : "hexes placed before a database match",
@@ -109,7 +109,7 @@ Hexes run_arrangement(const Quad_surface& surface, const Arrangement_options& op
 
 Hexes run_construct(const Quad_surface& surface, construct::Templates templates) {
   construct::Construction c = construct::construct_hexes(surface, templates);
-  return {std::move(c.hexes), c.vertex_count, 0, {}};
+  return {std::move(c.hexes), c.vertex_count, 0, {}, Mesh_store::none, 0, {}};
 }
 
 // The linear construction, which meshes every even 3-connected sphere with

@@ -37,7 +37,11 @@ struct Placement_options {
   // their time limit is not this one's but half of what is left of
   // time_limit_seconds.
   Untangle_options untangle;
-  double time_limit_seconds = 60;  // all local problems together
+  // All local problems together.  Where the untangler can win, it wins fast
+  // (a grid needs no local problem, a dent one small one); on the construction's
+  // meshes it gains little even in minutes, and a longer default would only
+  // make every such run wait.
+  double time_limit_seconds = 10;
 };
 
 struct Placement_report {
