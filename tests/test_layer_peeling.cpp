@@ -24,7 +24,9 @@ using namespace hexcomb;
 namespace {
 
 Quad_surface box_boundary(std::size_t nx, std::size_t ny, std::size_t nz) {
-  return Quad_surface::from_soup(boundary_first(hex_grid(nx, ny, nz)).boundary);
+  Quad_soup soup = boundary_first(hex_grid(nx, ny, nz)).boundary;
+  soup.name = "box";
+  return Quad_surface::from_soup(soup);
 }
 
 bool certified_on(const Quad_surface& s, const std::vector<Hex>& hexes, std::size_t vertex_count) {
@@ -157,8 +159,12 @@ TEST_CASE("auto meshes a box of more quads than the elimination takes by peeling
   REQUIRE(s.quad_count() == 2400);
   Mesh_options o;
   o.place_vertices = false;
+  // Its stages come as progress lines to the caller (the library prints nothing).
+  std::vector<std::string> lines;
+  o.progress = [&lines](const std::string& line) { lines.push_back(line); };
   REQUIRE(s.quad_count() > o.automatic_arrangement_max_quads);
   const Mesh_result r = mesh_surface(s, o);
+  CHECK(std::find(lines.begin(), lines.end(), "box: arrangement (peeling)") != lines.end());
   CHECK(r.strategy == "arrangement");
   CHECK(r.mesh.hex_count() == 8000);
   CHECK(r.certificate.valid());

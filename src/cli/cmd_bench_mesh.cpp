@@ -129,7 +129,7 @@ int run(Bench_mesh_options o) {
   nlohmann::json runs = nlohmann::json::array();
   int code = exit_ok;
   for (const std::string& path : o.paths) {
-    if (isatty(STDERR_FILENO)) fmt::print(stderr, "bench mesh: {}\n", path);
+    if (stderr_is_terminal()) fmt::print(stderr, "bench mesh: {}\n", path);
     nlohmann::json j = mesh_in_child(path, o.mesh);
     if (j.value("exit_code", exit_ok) != exit_ok) code = exit_check_failed;
     runs.push_back(std::move(j));

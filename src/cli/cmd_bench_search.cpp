@@ -17,7 +17,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -81,7 +80,7 @@ int run(const Bench_search_options& o) {
   const Mesh_database& db = Mesh_database::builtin();
   const double db_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<Run> runs;
-  const bool tty = isatty(STDERR_FILENO) != 0;
+  const bool tty = stderr_is_terminal();
   for (const std::string& path : o.paths) {
     const std::vector<Quad_soup> soups = io::read_surfaces(path);
     std::size_t taken = 0;

@@ -29,7 +29,7 @@ namespace {
 using namespace hexcomb::construct;
 
 struct Template_cli_options {
-  Band_growth growth{24, 44, 1, false};
+  Band_growth growth{24, 44, 1, {}};
   std::uint64_t node_limit = 20'000'000;
   std::string output;
 };
@@ -58,7 +58,7 @@ Found mesh_cell(const Wall_pattern& walls, const Mesh_database& db, const Templa
   so.max_hexes = 400;
   so.time_limit_seconds = 1e9;
   so.node_limit = o.node_limit;
-  so.progress = common().json ? false : true;
+  if (!common().json) so.progress = print_progress;
   const Search_result r = search_hexes(Quad_surface::from_quads(quads, "buffer cell"), so, db);
   if (r.status != Search_result::Status::solved)
     throw Failure{exit_limit, fmt::format("buffer cell not meshed: {}", r.limit_reason)};
@@ -89,7 +89,7 @@ int run(const Template_cli_options& o) {
   check_output(o.output, {});
   const auto t0 = std::chrono::steady_clock::now();
   Band_growth growth = o.growth;
-  growth.progress = !common().json;
+  if (!common().json) growth.progress = print_progress;
   Mesh_database db = Mesh_database::grow_band(growth);
   // Every mesh of up to 7 hexes as well, merged in the order of its text
   // form, so the templates depend on this command alone and not on the

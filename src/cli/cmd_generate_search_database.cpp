@@ -28,7 +28,7 @@ namespace {
 
 struct Database_cli_options {
   Database_growth growth{7, 40, 4};
-  Band_growth band{0, 52, 1, false};
+  Band_growth band{0, 52, 1, {}};
   std::size_t band_keep_quads = 18;
   std::string output;
 };

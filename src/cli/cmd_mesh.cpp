@@ -18,7 +18,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
 
 #include <iostream>
 #include <memory>
@@ -84,8 +83,7 @@ int run(Mesh_cli_options o) {
   if (o.memory_limit_mb) o.options.search.memory_limit_mb = *o.memory_limit_mb;
   if (!o.known_meshes.empty()) o.options.search.known_meshes = read_known_meshes(o.known_meshes);
   const Quad_surface surface = load_surface(o.path, o.mesh);
-  o.options.search.progress = isatty(STDERR_FILENO) != 0;
-  o.options.progress = o.options.search.progress;
+  if (stderr_is_terminal()) o.options.search.progress = o.options.progress = print_progress;
   Mesh_result r = [&] {
     try {
       return mesh_surface(surface, o.options);

@@ -12,7 +12,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
 
 #include <iostream>
 #include <unordered_map>
@@ -62,7 +61,7 @@ int run(Repair_cli_options o) {
   const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
   std::optional<Quad_soup> boundary;
   if (!o.boundary_path.empty()) boundary = boundary_in_mesh_ids(o.boundary_path, file);
-  if (isatty(STDERR_FILENO))
+  if (stderr_is_terminal())
     o.repair.on_step = [](const Pillow_step& s) {
       fmt::print(stderr, "pillow: {} hexes in the shrink set, +{} hexes, violations {} -> {}\n", s.shrink_set.size(),
                  s.hexes_added, s.violations_before, s.violations_after);

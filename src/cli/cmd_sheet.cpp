@@ -38,7 +38,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
 
 #include <chrono>
 #include <iostream>
@@ -199,7 +198,7 @@ int run_spanning(Spanning_cli_options& o) {
     throw Failure{exit_check_failed,
                   fmt::format("{}: {} chords; spanning surfaces are enumerated for a surface of one chord "
                               "(collapse the others first)", o.surface_path, chords)};
-  const bool tty = isatty(STDERR_FILENO) != 0;
+  const bool tty = stderr_is_terminal();
   if (tty) o.spanning.progress = [](std::size_t n) { fmt::print(stderr, "\r{} gluings tried", n); };
   const auto t0 = std::chrono::steady_clock::now();
   const auto r = spanning_surfaces(s, o.spanning);

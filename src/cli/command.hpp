@@ -36,6 +36,10 @@ CLI::App* bench_command(CLI::App& app);
 CLI::App* generate_command(CLI::App& app);
 // Peak resident memory of this process so far, in bytes (from getrusage).
 std::size_t peak_memory_bytes();
+// The library's progress lines, one per line on stderr.
+void print_progress(const std::string& line);
+// Whether stderr is a terminal: long runs show their progress there only then.
+bool stderr_is_terminal();
 
 // For numeric options: a finite number of at least 0, or a plain message.
 // CLI11 alone wraps -1 into an unsigned option, and strtod reads "nan" and

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -90,6 +91,10 @@ std::size_t peak_memory_bytes() {
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux reports KiB
 }
+
+void print_progress(const std::string& line) { fmt::print(stderr, "{}\n", line); }
+
+bool stderr_is_terminal() { return isatty(STDERR_FILENO) != 0; }
 
 Common_options& common() {
   static Common_options options;

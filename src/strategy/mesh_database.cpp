@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <istream>
 #include <ostream>
 #include <sstream>
@@ -115,9 +114,9 @@ Mesh_database Mesh_database::grow_band(const Band_growth& growth) {
       }
     }
     if (growth.progress)
-      std::fprintf(stderr, "band growth: %zu hexes, %zu new states, %zu boundaries, %.1f s\n", hexes + 1, next.size(),
-                   db.boundary_count(),
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      growth.progress(fmt::format("band growth: {} hexes, {} new states, {} boundaries, {:.1f} s", hexes + 1,
+                                  next.size(), db.boundary_count(),
+                                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
     level = std::move(next);
   }
   return db;

@@ -57,8 +57,8 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
   boundary.vertex_count = surface.vertex_count();
   boundary.quads = surface.quads();
   if (options.progress)
-    fmt::print(stderr, "{}: {} hexes by {}{}\n", surface.name(), h.certified ? h.certified->hex_count() : h.hexes.size(),
-               strategy, h.certified ? " (certified)" : ", certifying");
+    options.progress(fmt::format("{}: {} hexes by {}{}", surface.name(), h.certified ? h.certified->hex_count() : h.hexes.size(),
+               strategy, h.certified ? " (certified)" : ", certifying"));
   Hex_mesh mesh = h.certified ? std::move(*h.certified) : Hex_mesh::from_hexes(std::move(h.hexes), h.vertex_count);
   Certificate cert = h.certified ? Certificate{} : certify(mesh, &boundary);
   if (!cert.valid()) {
@@ -81,7 +81,7 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
       r.mesh.set_points(std::move(points));
     }
     if (r.mesh.hex_count() <= options.max_placement_hexes) {
-      if (options.progress) fmt::print(stderr, "{}: certified, placing interior vertices\n", surface.name());
+      if (options.progress) options.progress(fmt::format("{}: certified, placing interior vertices", surface.name()));
       r.placement = geometry::place_interior_vertices(r.mesh, options.placement);
     }
   }
@@ -121,7 +121,7 @@ Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options
       return certified(surface, run_construct(surface, construct::Templates::bare), "construct", options, start);
     } catch (const Mesh_failure& f) {
       if (f.status() != 1) throw;
-      if (options.progress) fmt::print(stderr, "{}: the bare templates do not fit here; pillowed ones\n", surface.name());
+      if (options.progress) options.progress(fmt::format("{}: the bare templates do not fit here; pillowed ones", surface.name()));
     }
   }
   return certified(surface, run_construct(surface, construct::Templates::pillowed), "construct", options, start);
@@ -148,8 +148,8 @@ std::optional<Mesh_result> peeled_and_constructed(const Quad_surface& surface, c
   }
   if (!core) return std::nullopt;
   if (options.progress)
-    fmt::print(stderr, "{}: {} layers peeled ({} hexes), construction of the {}-quad core\n", surface.name(),
-               p.layers.size(), p.hexes.size(), core->quad_count());
+    options.progress(fmt::format("{}: {} layers peeled ({} hexes), construction of the {}-quad core", surface.name(),
+               p.layers.size(), p.hexes.size(), core->quad_count()));
   std::vector<construct::Templates> templates{construct::Templates::pillowed};
   if (core->quad_count() <= options.construct_bare_max_quads) templates.insert(templates.begin(), construct::Templates::bare);
   for (construct::Templates t : templates) {
@@ -213,13 +213,13 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
         a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
         // Larger inputs get the near-linear peeling alone.
         if (surface.quad_count() > options.automatic_arrangement_max_quads) a.eliminate = false;
-        if (options.progress) fmt::print(stderr, "{}: arrangement{}\n", surface.name(), a.eliminate ? "" : " (peeling)");
+        if (options.progress) options.progress(fmt::format("{}: arrangement{}", surface.name(), a.eliminate ? "" : " (peeling)"));
         return certified(surface, run_arrangement(surface, a), "arrangement", options, start);
       } catch (const Mesh_failure& f) {
         if (f.status() != 5) throw;
       }
       if (std::optional<Mesh_result> r = peeled_and_constructed(surface, options, start)) return std::move(*r);
-      if (options.progress) fmt::print(stderr, "{}: linear construction\n", surface.name());
+      if (options.progress) options.progress(fmt::format("{}: linear construction", surface.name()));
       return constructed(surface, options, start);
     }
   }

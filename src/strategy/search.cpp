@@ -75,8 +75,8 @@ class Searcher {
 
   void report(std::size_t budget, const char* what) const {
     if (!options_.progress) return;
-    fmt::print(stderr, "search: {} hexes {} after {} nodes, {:.1f} s, {} cached states\n", budget, what, nodes_,
-               elapsed(), table_.size());
+    options_.progress(fmt::format("search: {} hexes {} after {} nodes, {:.1f} s, {} cached states", budget, what,
+                                  nodes_, elapsed(), table_.size()));
   }
 
   void check_limits() {
@@ -90,7 +90,7 @@ class Searcher {
     if (options_.on_progress) options_.on_progress(nodes_, budget_, t);
     if (options_.progress && t > last_report_ + 2) {
       last_report_ = t;
-      fmt::print(stderr, "search: trying {} hexes, {} nodes, {:.0f} s\n", budget_, nodes_, t);
+      options_.progress(fmt::format("search: trying {} hexes, {} nodes, {:.0f} s", budget_, nodes_, t));
     }
   }
 

@@ -11,6 +11,7 @@
 // against the hexes already placed around a cavity.
 #pragma once
 
+#include "hexcomb/strategy/progress.hpp"
 #include "hexcomb/strategy/cavity_canonical.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
 
@@ -50,7 +51,7 @@ struct Band_growth {
   std::size_t max_boundary_quads = 20;
   std::size_t max_hexes = 200;
   std::size_t meshes_per_boundary = 1;
-  bool progress = false;  // one line per level on stderr
+  Progress_log progress;  // a line per level
 };
 
 class Mesh_database {

@@ -2,6 +2,7 @@
 // certifies the result.  It never returns a mesh that failed certify().
 #pragma once
 
+#include "hexcomb/strategy/progress.hpp"
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
 #include "hexcomb/strategy/search.hpp"
@@ -23,9 +24,9 @@ Strategy strategy_from_string(const std::string& s);
 
 struct Mesh_options {
   Strategy strategy = Strategy::automatic;
-  // One line on stderr per stage (strategy tried, hexes built, certificate,
-  // placement); the search's own progress is search.progress.
-  bool progress = false;
+  // A line per stage (strategy tried, hexes built, certificate, placement);
+  // the search's own progress is search.progress.
+  Progress_log progress;
   Search_options search;
   Arrangement_options arrangement;
   // automatic: inputs with at most this many quads are tried by the search

@@ -6,6 +6,7 @@
 // fewest hexes reachable by this search within the budget.
 #pragma once
 
+#include "hexcomb/strategy/progress.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
 
@@ -31,7 +32,7 @@ struct Search_options {
   std::size_t max_hexes = 200;
   std::uint64_t node_limit = 0;  // 0 = none
   std::size_t memory_limit_mb = 4096;
-  bool progress = false;  // one line per deepening step on stderr
+  Progress_log progress;  // a line per deepening step, and every 2 s
   // Called every 256 nodes with the nodes so far, the hex budget being
   // searched and the seconds since the start: a caller's progress display or
   // cancellation (an exception it throws ends the search and leaves
