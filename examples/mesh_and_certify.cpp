@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const Mesh_failure& e) {
     fmt::print(stderr, "{}\n", e.what());
-    return e.status();
+    return e.kind() == Mesh_failure::Kind::no_mesh ? 4 : 1;  // 4 as the CLI says "no mesh exists"
   } catch (const std::exception& e) {  // io::Input_error, Surface_error, io::Output_error
     fmt::print(stderr, "{}\n", e.what());
     return 3;

@@ -51,15 +51,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::require(r.mesh.vertex_count() >= soup.vertex_count, "the mesh lost input vertices");
   } catch (const Mesh_failure& f) {
     const std::string why = f.what();
-    switch (f.status()) {
-      case 4:
-        fuzz::require(!problems.empty(), "a hexable surface was rejected as having no mesh");
-        fuzz::require(why.find(problems.front().message()) != std::string::npos,
-                      "the rejection does not name the surface's first problem");
-        break;
-      default:
-        fuzz::fail("mesh_surface failed with status " + std::to_string(f.status()) + ": " + why);
-    }
+    if (f.kind() != Mesh_failure::Kind::no_mesh) fuzz::fail("auto failed on a surface with a mesh: " + why);
+    fuzz::require(!problems.empty(), "a hexable surface was rejected as having no mesh");
+    fuzz::require(why.find(problems.front().message()) != std::string::npos,
+                  "the rejection does not name the surface's first problem");
   }
   return 0;
 }

@@ -116,7 +116,11 @@ void translate(std::exception_ptr thrown) {
   } catch (const Binding_error& e) {
     set_error(e.failure);
   } catch (const Mesh_failure& f) {
-    set_error({f.status(), f.rule().empty() ? rule_of(f.status()) : f.rule(), f.what()});
+    const int code = f.kind() == Mesh_failure::Kind::no_mesh         ? Exit::no_mesh
+                     : f.kind() == Mesh_failure::Kind::limit         ? Exit::limit
+                     : f.kind() == Mesh_failure::Kind::failed_check  ? Exit::check_failed
+                                                                      : Exit::usage;
+    set_error({code, f.rule().empty() ? rule_of(code) : f.rule(), f.what()});
   } catch (const io::Output_error& e) {
     set_error({Exit::output, "cannot write", e.what(), e.path(), {}, {}, e.detail()});
   } catch (const io::Input_error& e) {

@@ -271,7 +271,7 @@ TEST_CASE("a search limit is reported with how far the search got") {
     mesh_surface(spindle, m);
     FAIL("no limit reported");
   } catch (const Mesh_failure& f) {
-    CHECK(f.status() == 5);
+    CHECK(f.kind() == Mesh_failure::Kind::limit);
     CHECK(std::string(f.what()).find("node limit 500") != std::string::npos);
   }
 }
@@ -306,7 +306,7 @@ TEST_CASE("search refuses odd and not 3-connected input") {
       mesh_surface(*s, m);
       FAIL("meshed a surface that bounds no mesh");
     } catch (const Mesh_failure& f) {
-      CHECK(f.status() == 4);
+      CHECK(f.kind() == Mesh_failure::Kind::no_mesh);
     }
   }
 }

@@ -69,7 +69,7 @@ nlohmann::json mesh_one(const std::string& path, Mesh_options options) {
     for (const auto& [kind, p] : parts) paths[kind] = {{"surfaces", p.first}, {"sheet_hexes", p.second}};
     j["insertions"] = std::move(paths);
   } catch (const Mesh_failure& e) {
-    j["exit_code"] = e.status();
+    j["exit_code"] = exit_code(e.kind());
     j["error"] = e.what();
   } catch (const Failure& e) {
     j["exit_code"] = e.code;

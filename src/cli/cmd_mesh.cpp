@@ -88,7 +88,7 @@ int run(Mesh_cli_options o) {
     try {
       return mesh_surface(surface, o.options);
     } catch (const Mesh_failure& f) {
-      throw Failure{f.status(), f.what(), f.rule()};
+      throw Failure{exit_code(f.kind()), f.what(), f.rule()};
     }
   }();
   // The mesh is valid either way; its geometry is not, and that is said.

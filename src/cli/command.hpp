@@ -3,6 +3,8 @@
 // main() runs; the action returns the exit code of the CLI contract.
 #pragma once
 
+#include "hexcomb/strategy/mesh_failure.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -36,6 +38,8 @@ CLI::App* bench_command(CLI::App& app);
 CLI::App* generate_command(CLI::App& app);
 // Peak resident memory of this process so far, in bytes (from getrusage).
 std::size_t peak_memory_bytes();
+// The exit code of the CLI contract for a failure of mesh_surface().
+int exit_code(Mesh_failure::Kind kind);
 // The library's progress lines, one per line on stderr.
 void print_progress(const std::string& line);
 // Whether stderr is a terminal: long runs show their progress there only then.

@@ -92,6 +92,16 @@ std::size_t peak_memory_bytes() {
   return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux reports KiB
 }
 
+int exit_code(Mesh_failure::Kind kind) {
+  switch (kind) {
+    case Mesh_failure::Kind::no_mesh: return exit_no_mesh;
+    case Mesh_failure::Kind::limit: return exit_limit;
+    case Mesh_failure::Kind::failed_check: return exit_check_failed;
+    case Mesh_failure::Kind::unknown_strategy: return exit_usage;
+  }
+  return exit_check_failed;
+}
+
 void print_progress(const std::string& line) { fmt::print(stderr, "{}\n", line); }
 
 bool stderr_is_terminal() { return isatty(STDERR_FILENO) != 0; }

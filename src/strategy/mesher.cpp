@@ -63,7 +63,7 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
   Certificate cert = h.certified ? Certificate{} : certify(mesh, &boundary);
   if (!cert.valid()) {
     const std::string first = cert.violations.empty() ? std::string() : cert.violations.front().detail;
-    throw Mesh_failure(1, fmt::format("{}: the {} strategy produced a mesh that fails the certificate ({} violations; first: {} {})",
+    throw Mesh_failure(Mesh_failure::Kind::failed_check, fmt::format("{}: the {} strategy produced a mesh that fails the certificate ({} violations; first: {} {})",
                                       surface.name(), strategy, cert.violation_count,
                                       cert.violations.empty() ? "" : to_string(cert.violations.front().rule), first));
   }
@@ -89,22 +89,22 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
   return r;
 }
 
-// The search, or Mesh_failure(5) with how far it got.
+// The search, or a limit Mesh_failure with how far it got.
 Hexes run_search(const Quad_surface& surface, const Search_options& options) {
   Search_result s = search_hexes(surface, options);
   if (s.status == Search_result::Status::solved)
     return {std::move(s.hexes), s.vertex_count, s.nodes_explored, {}, s.store, s.stored_hexes, {}};
-  throw Mesh_failure(5, fmt::format("{}: search stopped by the {}: every budget up to {} {} exhausted, {} nodes in {:.1f} s",
+  throw Mesh_failure(Mesh_failure::Kind::limit, fmt::format("{}: search stopped by the {}: every budget up to {} {} exhausted, {} nodes in {:.1f} s",
                                     surface.name(), s.limit_reason, s.best_depth_reached,
                                     options.fewest_hexes ? "hexes" : "hexes placed before a database match",
                                     s.nodes_explored, s.seconds));
 }
 
-// The arrangement strategy, or Mesh_failure(5) with why it did not mesh.
+// The arrangement strategy, or a limit Mesh_failure with why it did not mesh.
 Hexes run_arrangement(const Quad_surface& surface, const Arrangement_options& options) {
   Arrangement_result a = arrange_surfaces(surface, options);
   if (a.ok()) return {{}, a.vertex_count, 0, std::move(a.insertions), Mesh_store::none, 0, std::move(a.mesh)};
-  throw Mesh_failure(5, fmt::format("{}: the arrangement strategy did not mesh it: {}", surface.name(), a.reason));
+  throw Mesh_failure(Mesh_failure::Kind::limit, fmt::format("{}: the arrangement strategy did not mesh it: {}", surface.name(), a.reason));
 }
 
 Hexes run_construct(const Quad_surface& surface, construct::Templates templates) {
@@ -120,7 +120,7 @@ Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options
     try {
       return certified(surface, run_construct(surface, construct::Templates::bare), "construct", options, start);
     } catch (const Mesh_failure& f) {
-      if (f.status() != 1) throw;
+      if (f.kind() != Mesh_failure::Kind::failed_check) throw;
       if (options.progress) options.progress(fmt::format("{}: the bare templates do not fit here; pillowed ones", surface.name()));
     }
   }
@@ -168,7 +168,7 @@ std::optional<Mesh_result> peeled_and_constructed(const Quad_surface& surface, c
     try {
       return certified(surface, std::move(h), "construct", options, start);
     } catch (const Mesh_failure& f) {
-      if (f.status() != 1) throw;
+      if (f.kind() != Mesh_failure::Kind::failed_check) throw;
     }
   }
   return std::nullopt;
@@ -191,7 +191,7 @@ std::string source_of(const Mesh_result& r) {
 Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& options) {
   const auto start = Clock::now();
   if (const auto problems = hexability_problems(surface); !problems.empty())
-    throw Mesh_failure(4, fmt::format("{}: no hex mesh exists: {}", surface.name(), problems.front().message()),
+    throw Mesh_failure(Mesh_failure::Kind::no_mesh, fmt::format("{}: no hex mesh exists: {}", surface.name(), problems.front().message()),
                        to_string(problems.front().rule));
   switch (options.strategy) {
     case Strategy::search: return certified(surface, run_search(surface, options.search), "search", options, start);
@@ -205,7 +205,7 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
         try {
           return certified(surface, run_search(surface, options.search), "search", options, start);
         } catch (const Mesh_failure& f) {
-          if (f.status() != 5) throw;
+          if (f.kind() != Mesh_failure::Kind::limit) throw;
         }
       }
       try {
@@ -216,14 +216,14 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
         if (options.progress) options.progress(fmt::format("{}: arrangement{}", surface.name(), a.eliminate ? "" : " (peeling)"));
         return certified(surface, run_arrangement(surface, a), "arrangement", options, start);
       } catch (const Mesh_failure& f) {
-        if (f.status() != 5) throw;
+        if (f.kind() != Mesh_failure::Kind::limit) throw;
       }
       if (std::optional<Mesh_result> r = peeled_and_constructed(surface, options, start)) return std::move(*r);
       if (options.progress) options.progress(fmt::format("{}: linear construction", surface.name()));
       return constructed(surface, options, start);
     }
   }
-  throw Mesh_failure(2, "unknown strategy");
+  throw Mesh_failure(Mesh_failure::Kind::unknown_strategy, "unknown strategy");
 }
 
 }  // namespace hexcomb

@@ -2,6 +2,7 @@
 // certifies the result.  It never returns a mesh that failed certify().
 #pragma once
 
+#include "hexcomb/strategy/mesh_failure.hpp"
 #include "hexcomb/strategy/progress.hpp"
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
@@ -74,24 +75,6 @@ struct Mesh_result {
   // The surfaces inserted, innermost first: the arrangement's, or the layers
   // peeled around a construction's core.
   std::vector<Surface_insertion> insertions;
-};
-
-// Why no certified mesh was produced.  status follows the CLI exit codes:
-// 4 no mesh exists (odd, not a sphere, not 3-connected), 5 a limit was reached,
-// 1 a strategy produced a mesh that failed the certificate, 2 the strategy is
-// not available in this build.
-// rule names the reason in the words of the surface rules where there is one
-// ("odd", "not 3-connected", "not a sphere"), else it is empty.
-class Mesh_failure : public std::runtime_error {
- public:
-  Mesh_failure(int status, const std::string& message, std::string rule = {})
-      : std::runtime_error(message), status_(status), rule_(std::move(rule)) {}
-  int status() const { return status_; }
-  const std::string& rule() const { return rule_; }
-
- private:
-  int status_;
-  std::string rule_;
 };
 
 // How the mesh was made, for the output: "construct", "arrangement",
