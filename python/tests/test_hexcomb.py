@@ -454,6 +454,23 @@ class Meshio_test(unittest.TestCase):
         self.assertTrue(np.allclose(back.points, self.result.points))
         self.assertTrue(back.check(boundary=self.surface)["valid"])
 
+    def test_round_trip_vtu_read_by_hexcomb(self):
+        # meshio's VTU, uncompressed (hexcomb refuses zlib-compressed VTU by
+        # rule), read back by hexcomb's own reader and by `hexcomb check`.
+        path = scratch("sphere_q100_meshio_raw.vtu")
+        self.meshio.write(path, self.result.to_meshio(), binary=True, compression=None)
+        c = hexcomb.check(path, boundary=self.surface)
+        self.assertTrue(c["valid"])
+        self.assertEqual((c["format"], c["hexes"]), ("vtu", self.result.hex_count))
+        self.assertTrue(np.array_equal(hexcomb.read_hex_mesh(path).hexes, self.result.hexes))
+        expected, code = cli_json("check", path, "--boundary", corpus("gmsh/sphere_q100.obj"))
+        self.assertEqual((code, expected["valid"]), (0, True))
+        compressed = scratch("sphere_q100_meshio_zlib.vtu")
+        self.meshio.write(compressed, self.result.to_meshio())
+        with self.assertRaises(hexcomb.InputError) as e:
+            hexcomb.read_hex_mesh(compressed)
+        self.assertEqual(e.exception.rule, "unsupported")
+
     def test_surface_from_meshio(self):
         s = hexcomb.from_meshio(self.meshio.read(corpus("gmsh/sphere_q100.obj")), name="sphere_q100")
         self.assertIsInstance(s, hexcomb.Surface)
