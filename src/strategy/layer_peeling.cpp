@@ -76,13 +76,7 @@ class Peeler {
       out.reason = reason_;
       return out;
     }
-    while (reason_.empty() && alive_count_ > 6) {
-      if (out.layers.size() == options_.max_layers) {
-        reason_ = fmt::format("stopped after {} layers (the most asked for)", out.layers.size());
-        break;
-      }
-      peel_one(out);
-    }
+    while (reason_.empty() && alive_count_ > 6) peel_one(out);
     left(out);
     if (reason_.empty()) finish(out);
     out.reason = reason_;

@@ -31,7 +31,6 @@ namespace hexcomb {
 
 struct Peeling_options {
   std::size_t max_hexes = 10'000'000;
-  std::size_t max_layers = static_cast<std::size_t>(-1);
   // Side bits are (vertices) x (chords) bits; above this many the surface
   // has too many chords for peeling to be worth it.
   std::size_t max_side_bits = std::size_t{1} << 33;
