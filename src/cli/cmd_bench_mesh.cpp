@@ -21,8 +21,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <map>
 
 namespace hexcomb::cli {
