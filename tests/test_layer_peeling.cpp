@@ -39,7 +39,8 @@ bool certified_on(const Quad_surface& s, const std::vector<Hex>& hexes, std::siz
 }  // namespace
 
 TEST_CASE("peeling a box's boundary gives its grid, one slice per chord but the cube's three") {
-  for (const std::array<std::size_t, 3> n : {std::array<std::size_t, 3>{1, 1, 1}, {2, 3, 4}, {1, 5, 2}, {7, 2, 3}, {6, 6, 6}}) {
+  for (const std::array<std::size_t, 3> n :
+       {std::array<std::size_t, 3>{1, 1, 1}, {2, 3, 4}, {1, 5, 2}, {7, 2, 3}, {6, 6, 6}}) {
     CAPTURE(n[0]);
     CAPTURE(n[1]);
     CAPTURE(n[2]);

@@ -113,7 +113,8 @@ nlohmann::json mesh_in_child(const std::string& path, const Mesh_options& option
   }
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
-    j = {{"file", path}, {"exit_code", exit_check_failed},
+    j = {{"file", path},
+         {"exit_code", exit_check_failed},
          {"error", WIFSIGNALED(status) ? fmt::format("killed by signal {}", WTERMSIG(status)) : "no result"}};
   }
   j["peak_memory_bytes"] = static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux reports KiB
@@ -142,8 +143,10 @@ int run(Bench_mesh_options o) {
 const bool registered = register_command([](CLI::App& app, Action& action) {
   auto o = std::make_shared<Bench_mesh_options>();
   auto* sub = bench_command(app)->add_subcommand(
-      "mesh", "hexcomb mesh on each surface in a process of its own: hexes, the path of each part, seconds, peak memory");
-  sub->add_option("SURFACE", o->paths, "Quad surfaces (any format the readers read; the first mesh of a file)")->required();
+      "mesh",
+      "hexcomb mesh on each surface in a process of its own: hexes, the path of each part, seconds, peak memory");
+  sub->add_option("SURFACE", o->paths, "Quad surfaces (any format the readers read; the first mesh of a file)")
+      ->required();
   sub->add_option("--strategy", o->strategy, "auto, search, construct or arrangement")->capture_default_str();
   sub->add_flag("--geometry", o->geometry, "Also place the interior vertices (timed with the rest)");
   sub->add_option("--time-limit", o->mesh.search.time_limit_seconds, "Seconds for the search")

@@ -18,7 +18,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-
 #include <iostream>
 #include <memory>
 #include <numeric>
@@ -57,8 +56,9 @@ std::shared_ptr<const Mesh_database> read_known_meshes(const std::string& path) 
 std::string provenance_text(const Mesh_result& r, const std::string& known_meshes) {
   if (r.strategy == "construct" && !r.insertions.empty())
     return fmt::format("by {} peeled layers ({} hexes) on the construction's mesh of the core they leave",
-                       r.insertions.size(), std::accumulate(r.insertions.begin(), r.insertions.end(), std::size_t{0},
-                                                            [](std::size_t n, const Surface_insertion& i) { return n + i.layer_hexes; }));
+                       r.insertions.size(),
+                       std::accumulate(r.insertions.begin(), r.insertions.end(), std::size_t{0},
+                                       [](std::size_t n, const Surface_insertion& i) { return n + i.layer_hexes; }));
   if (r.store == Mesh_store::none) return "by " + r.strategy;
   const std::string store = r.store == Mesh_store::grown_database
                                 ? std::string("the grown database")

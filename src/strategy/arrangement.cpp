@@ -341,8 +341,7 @@ Arrangement_result arrange_surfaces(const Quad_surface& surface, const Arrangeme
     Layer_peeling p = peel_layers(surface, po);
     if (p.reached_cube()) {
       std::string why;
-      if (take_certified(result, surface, std::move(p.hexes), p.vertex_count, insertions_of(p), why))
-        return result;
+      if (take_certified(result, surface, std::move(p.hexes), p.vertex_count, insertions_of(p), why)) return result;
       peeling = fmt::format("the {} peeled layers fail the certificate ({})", p.layers.size(), why);
     } else {
       peeling = p.reason;

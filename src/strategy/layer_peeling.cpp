@@ -87,9 +87,7 @@ class Peeler {
  private:
   bool bit(Vertex_id v, std::size_t c) const { return (bits_[v * words_ + c / 64] >> (c % 64)) & 1; }
   bool is_simple(std::size_t c) const { return (simple_[c / 64] >> (c % 64)) & 1; }
-  std::size_t side_size(std::size_t c, bool b) const {
-    return b ? count1_[c] : alive_count_ - length_[c] - count1_[c];
-  }
+  std::size_t side_size(std::size_t c, bool b) const { return b ? count1_[c] : alive_count_ - length_[c] - count1_[c]; }
 
   // Which side of every chord each vertex lies on, from vertex 0: an edge is
   // crossed by exactly one chord, so walking along it flips that chord's bit.

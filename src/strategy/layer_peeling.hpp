@@ -43,7 +43,7 @@ struct Peeled_layer {
 };
 
 struct Layer_peeling {
-  std::vector<Hex> hexes;        // input vertex ids first, interior ones after
+  std::vector<Hex> hexes;  // input vertex ids first, interior ones after
   std::size_t vertex_count = 0;
   std::vector<Peeled_layer> layers;  // outermost first; the cube's hex is last in hexes
   std::string reason;                // why peeling stopped short of the cube; empty when it got there

@@ -57,15 +57,18 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
   boundary.vertex_count = surface.vertex_count();
   boundary.quads = surface.quads();
   if (options.progress)
-    options.progress(fmt::format("{}: {} hexes by {}{}", surface.name(), h.certified ? h.certified->hex_count() : h.hexes.size(),
-               strategy, h.certified ? " (certified)" : ", certifying"));
+    options.progress(fmt::format("{}: {} hexes by {}{}", surface.name(),
+                                 h.certified ? h.certified->hex_count() : h.hexes.size(), strategy,
+                                 h.certified ? " (certified)" : ", certifying"));
   Hex_mesh mesh = h.certified ? std::move(*h.certified) : Hex_mesh::from_hexes(std::move(h.hexes), h.vertex_count);
   Certificate cert = h.certified ? Certificate{} : certify(mesh, &boundary);
   if (!cert.valid()) {
     const std::string first = cert.violations.empty() ? std::string() : cert.violations.front().detail;
-    throw Mesh_failure(Mesh_failure::Kind::failed_check, fmt::format("{}: the {} strategy produced a mesh that fails the certificate ({} violations; first: {} {})",
-                                      surface.name(), strategy, cert.violation_count,
-                                      cert.violations.empty() ? "" : to_string(cert.violations.front().rule), first));
+    throw Mesh_failure(
+        Mesh_failure::Kind::failed_check,
+        fmt::format("{}: the {} strategy produced a mesh that fails the certificate ({} violations; first: {} {})",
+                    surface.name(), strategy, cert.violation_count,
+                    cert.violations.empty() ? "" : to_string(cert.violations.front().rule), first));
   }
   Mesh_result r{std::move(mesh), std::move(cert), strategy, h.vertex_count - surface.vertex_count(), h.nodes_explored,
                 h.store, h.stored_hexes, 0, {}, std::move(h.insertions)};
@@ -94,17 +97,20 @@ Hexes run_search(const Quad_surface& surface, const Search_options& options) {
   Search_result s = search_hexes(surface, options);
   if (s.status == Search_result::Status::solved)
     return {std::move(s.hexes), s.vertex_count, s.nodes_explored, {}, s.store, s.stored_hexes, {}};
-  throw Mesh_failure(Mesh_failure::Kind::limit, fmt::format("{}: search stopped by the {}: every budget up to {} {} exhausted, {} nodes in {:.1f} s",
-                                    surface.name(), s.limit_reason, s.best_depth_reached,
-                                    options.fewest_hexes ? "hexes" : "hexes placed before a database match",
-                                    s.nodes_explored, s.seconds));
+  throw Mesh_failure(
+      Mesh_failure::Kind::limit,
+      fmt::format("{}: search stopped by the {}: every budget up to {} {} exhausted, {} nodes in {:.1f} s",
+                  surface.name(), s.limit_reason, s.best_depth_reached,
+                  options.fewest_hexes ? "hexes" : "hexes placed before a database match", s.nodes_explored,
+                  s.seconds));
 }
 
 // The arrangement strategy, or a limit Mesh_failure with why it did not mesh.
 Hexes run_arrangement(const Quad_surface& surface, const Arrangement_options& options) {
   Arrangement_result a = arrange_surfaces(surface, options);
   if (a.ok()) return {{}, a.vertex_count, 0, std::move(a.insertions), Mesh_store::none, 0, std::move(a.mesh)};
-  throw Mesh_failure(Mesh_failure::Kind::limit, fmt::format("{}: the arrangement strategy did not mesh it: {}", surface.name(), a.reason));
+  throw Mesh_failure(Mesh_failure::Kind::limit,
+                     fmt::format("{}: the arrangement strategy did not mesh it: {}", surface.name(), a.reason));
 }
 
 Hexes run_construct(const Quad_surface& surface, construct::Templates templates) {
@@ -121,7 +127,8 @@ Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options
       return certified(surface, run_construct(surface, construct::Templates::bare), "construct", options, start);
     } catch (const Mesh_failure& f) {
       if (f.kind() != Mesh_failure::Kind::failed_check) throw;
-      if (options.progress) options.progress(fmt::format("{}: the bare templates do not fit here; pillowed ones", surface.name()));
+      if (options.progress)
+        options.progress(fmt::format("{}: the bare templates do not fit here; pillowed ones", surface.name()));
     }
   }
   return certified(surface, run_construct(surface, construct::Templates::pillowed), "construct", options, start);
@@ -149,9 +156,10 @@ std::optional<Mesh_result> peeled_and_constructed(const Quad_surface& surface, c
   if (!core) return std::nullopt;
   if (options.progress)
     options.progress(fmt::format("{}: {} layers peeled ({} hexes), construction of the {}-quad core", surface.name(),
-               p.layers.size(), p.hexes.size(), core->quad_count()));
+                                 p.layers.size(), p.hexes.size(), core->quad_count()));
   std::vector<construct::Templates> templates{construct::Templates::pillowed};
-  if (core->quad_count() <= options.construct_bare_max_quads) templates.insert(templates.begin(), construct::Templates::bare);
+  if (core->quad_count() <= options.construct_bare_max_quads)
+    templates.insert(templates.begin(), construct::Templates::bare);
   for (construct::Templates t : templates) {
     construct::Construction c = construct::construct_hexes(*core, t);
     // The core's own vertices are the layers' innermost ones; its interior
@@ -161,7 +169,8 @@ std::optional<Mesh_result> peeled_and_constructed(const Quad_surface& surface, c
     h.vertex_count = p.vertex_count + c.vertex_count - core->vertex_count();
     for (Hex hex : c.hexes) {
       for (Vertex_id& v : hex)
-        v = v < core->vertex_count() ? p.left_ids[v] : static_cast<Vertex_id>(p.vertex_count + (v - core->vertex_count()));
+        v = v < core->vertex_count() ? p.left_ids[v]
+                                     : static_cast<Vertex_id>(p.vertex_count + (v - core->vertex_count()));
       h.hexes.push_back(hex);
     }
     h.insertions = insertions_of(p);
@@ -191,7 +200,8 @@ std::string source_of(const Mesh_result& r) {
 Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& options) {
   const auto start = Clock::now();
   if (const auto problems = hexability_problems(surface); !problems.empty())
-    throw Mesh_failure(Mesh_failure::Kind::no_mesh, fmt::format("{}: no hex mesh exists: {}", surface.name(), problems.front().message()),
+    throw Mesh_failure(Mesh_failure::Kind::no_mesh,
+                       fmt::format("{}: no hex mesh exists: {}", surface.name(), problems.front().message()),
                        to_string(problems.front().rule));
   switch (options.strategy) {
     case Strategy::search: return certified(surface, run_search(surface, options.search), "search", options, start);
@@ -213,7 +223,8 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
         a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
         // Larger inputs get the near-linear peeling alone.
         if (surface.quad_count() > options.automatic_arrangement_max_quads) a.eliminate = false;
-        if (options.progress) options.progress(fmt::format("{}: arrangement{}", surface.name(), a.eliminate ? "" : " (peeling)"));
+        if (options.progress)
+          options.progress(fmt::format("{}: arrangement{}", surface.name(), a.eliminate ? "" : " (peeling)"));
         return certified(surface, run_arrangement(surface, a), "arrangement", options, start);
       } catch (const Mesh_failure& f) {
         if (f.kind() != Mesh_failure::Kind::limit) throw;

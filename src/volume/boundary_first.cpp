@@ -14,7 +14,8 @@ Boundary_first boundary_first(const Hex_mesh& mesh) {
   for (int pass = 0; pass < 2; ++pass)
     for (std::size_t v = 0; v < id.size(); ++v)
       if (on_boundary[v] == (pass == 0)) id[v] = next++;
-  const std::size_t boundary_vertices = static_cast<std::size_t>(std::count(on_boundary.begin(), on_boundary.end(), true));
+  const std::size_t boundary_vertices =
+      static_cast<std::size_t>(std::count(on_boundary.begin(), on_boundary.end(), true));
   std::vector<Hex> hexes = mesh.hexes();
   for (Hex& h : hexes)
     for (Vertex_id& v : h) v = id[v];
@@ -26,7 +27,8 @@ Boundary_first boundary_first(const Hex_mesh& mesh) {
   boundary.quads = old_boundary.quads;
   for (Quad& q : boundary.quads)
     for (Vertex_id& v : q) v = id[v];
-  if (!points.empty()) boundary.points.assign(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(boundary_vertices));
+  if (!points.empty())
+    boundary.points.assign(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(boundary_vertices));
   return {Hex_mesh::from_hexes(std::move(hexes), mesh.vertex_count(), std::move(points)), std::move(boundary)};
 }
 

@@ -2,10 +2,10 @@
 // certifies the result.  It never returns a mesh that failed certify().
 #pragma once
 
-#include "hexcomb/strategy/mesh_failure.hpp"
-#include "hexcomb/strategy/progress.hpp"
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
+#include "hexcomb/strategy/mesh_failure.hpp"
+#include "hexcomb/strategy/progress.hpp"
 #include "hexcomb/strategy/search.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/volume/certificate.hpp"
