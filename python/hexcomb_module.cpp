@@ -580,6 +580,7 @@ py::list insertions_list(const std::vector<Surface_insertion>& insertions) {
     d["closed_sheets"] = i.closed_sheets;
     d["recovery_pillows"] = i.recovery_pillows;
     d["recovery_hexes"] = i.recovery_hexes;
+    d["stored_hexes"] = i.stored_hexes;
     l.append(d);
   }
   return l;

@@ -193,18 +193,22 @@ TEST_CASE("auto peels what it can off a gmsh surface and constructs only the cor
   CHECK(r.certificate.valid());
   CHECK(r.strategy == "construct");
   CHECK(source_of(r) == "shell and construct");
-  // Innermost first: the pillow on the core, the untangling, the two layers.
-  REQUIRE(r.insertions.size() >= 4);
-  CHECK(r.insertions.front().kind == Surface_insertion::Kind::pillow);
-  CHECK(r.insertions[1].kind == Surface_insertion::Kind::untangle);
+  // Innermost first: the construction of the core (more than the search's
+  // 30 quads), the pillow on it, the untangling, the two layers.
+  REQUIRE(r.insertions.size() >= 5);
+  CHECK(r.insertions.front().kind == Surface_insertion::Kind::construct);
+  CHECK(r.insertions[1].kind == Surface_insertion::Kind::pillow);
+  CHECK(r.insertions[2].kind == Surface_insertion::Kind::untangle);
   CHECK(r.insertions.back().kind == Surface_insertion::Kind::peel);
+  CHECK(r.insertions.front().quads == r.insertions[1].quads);
+  CHECK(r.insertions.front().quads > o.dead_end_search_max_quads);
   std::size_t peeled = 0;
   for (const Surface_insertion& i : r.insertions)
     if (i.kind == Surface_insertion::Kind::peel) peeled += i.layer_hexes;
   CHECK(peeled == p.hexes.size());
   // The core (the pillow's quads) is smaller than the 88 quads peeling
   // leaves, and so is its construction.
-  CHECK(r.insertions.front().quads < 88);
+  CHECK(r.insertions[1].quads < 88);
   CHECK(r.mesh.hex_count() < 80 * 88 + peeled);
   CHECK(r.mesh.hex_count() < 80 * s.quad_count());
 }

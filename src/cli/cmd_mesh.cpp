@@ -54,24 +54,40 @@ std::shared_ptr<const Mesh_database> read_known_meshes(const std::string& path) 
 
 // How the mesh was made, in words: a stored part is always named.
 std::string provenance_text(const Mesh_result& r, const std::string& known_meshes) {
-  if (r.strategy == "construct" && !r.insertions.empty()) {
-    // Per kind (peels, flips, pillow): how many and their hexes.
+  using Kind = Surface_insertion::Kind;
+  const auto local = std::find_if(r.insertions.begin(), r.insertions.end(), [](const Surface_insertion& i) {
+    return i.kind == Kind::search || i.kind == Kind::construct;
+  });
+  if (local != r.insertions.end()) {
+    // The parts around the innermost mesh, outside in: how many and their hexes.
     std::vector<std::string> parts;
-    for (auto kind : {Surface_insertion::Kind::peel, Surface_insertion::Kind::untangle, Surface_insertion::Kind::pillow}) {
+    for (auto kind : {Kind::peel, Kind::untangle, Kind::pillow, Kind::layer}) {
       std::size_t count = 0, hexes = 0, removed = 0;
       for (const Surface_insertion& i : r.insertions)
-        if (i.kind == kind) {
+        if (i.kind == kind || (kind == Kind::layer && (i.kind == Kind::cut || i.kind == Kind::column))) {
           ++count;
-          hexes += i.layer_hexes;
+          hexes += i.layer_hexes + i.column_hexes + i.triple_hexes + i.recovery_hexes;
           removed += i.chord_self_intersections;
         }
       if (count == 0) continue;
-      if (kind == Surface_insertion::Kind::peel) parts.push_back(fmt::format("{} peeled layers ({} hexes)", count, hexes));
-      else if (kind == Surface_insertion::Kind::untangle)
+      if (kind == Kind::peel)
+        parts.push_back(fmt::format("{} peeled layers ({} hexes)", count, hexes));
+      else if (kind == Kind::untangle)
         parts.push_back(fmt::format("untangling flips ({} hexes, {} self-crossings of chords removed)", hexes, removed));
-      else parts.push_back(fmt::format("a pillow ({} hexes)", hexes));
+      else if (kind == Kind::pillow)
+        parts.push_back(fmt::format("a pillow ({} hexes)", hexes));
+      else
+        parts.push_back(fmt::format("{} surface{} of the arrangement ({} hexes with recovery)", count,
+                                    count == 1 ? "" : "s", hexes));
     }
-    return fmt::format("by {} on the construction's mesh of the core they leave", fmt::join(parts, ", "));
+    const std::string inner = fmt::format("the {}'s mesh of the {}-quad core",
+                                          local->kind == Kind::construct ? "construction" : "search", local->quads);
+    const std::string stored = local->stored_hexes == 0
+                                   ? ""
+                                   : fmt::format(" ({} of its {} hexes from a stored mesh of the grown database)",
+                                                 local->stored_hexes, local->layer_hexes);
+    if (parts.empty()) return "by " + inner + stored;
+    return fmt::format("by {} on {} they leave{}", fmt::join(parts, ", "), inner, stored);
   }
   if (r.store == Mesh_store::none) return "by " + r.strategy;
   const std::string store = r.store == Mesh_store::grown_database
@@ -167,7 +183,8 @@ int run(Mesh_cli_options o) {
                             {"self_intersection_columns", i.self_intersection_columns},
                             {"closed_sheets", i.closed_sheets},
                             {"recovery_pillows", i.recovery_pillows},
-                            {"recovery_hexes", i.recovery_hexes}});
+                            {"recovery_hexes", i.recovery_hexes},
+                            {"stored_hexes", i.stored_hexes}});
       j["surfaces"] = std::move(surfaces);
     }
     j["quality"] = quality_json(r.mesh, labels);

@@ -98,13 +98,18 @@ class Eliminator {
   explicit Eliminator(const Arrangement_options& options) : options_(options), start_(std::chrono::steady_clock::now()) {}
 
   std::optional<Level_mesh> mesh(const Quad_surface& s) {
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > options_.time_limit_seconds)
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >
+        options_.time_limit_seconds) {
+      // Out of time, a dead-end mesher finishes the descent here.
+      if (std::optional<Level_mesh> m = local_mesh(options_.dead_end, s)) return m;
       throw Out_of_budget{fmt::format("time limit of {} s reached", options_.time_limit_seconds)};
+    }
     if (auto h = cube_hex(s)) return Level_mesh{{*h}, 8, {}};
     // Collapse orders commute, so the same smaller surface is reached many
     // times; one that failed once fails again.
     const std::u16string code = canonical_form(s.quads(), false).code;
     if (failed_.contains(code)) return std::nullopt;
+    if (std::optional<Level_mesh> m = local_mesh(options_.direct, s)) return m;
     std::optional<Level_mesh> m = mesh_uncached(s);
     if (!m) failed_.insert(code);
     return m;
@@ -177,12 +182,31 @@ class Eliminator {
           if (!best || m->hexes.size() < best->hexes.size()) best = std::move(m);
       if (best) return best;
     }
+    if (std::optional<Level_mesh> m = local_mesh(options_.dead_end, s)) return m;
     if (!any_collapse)
       note(fmt::format("no chord of a {}-quad surface collapses to a smaller closed surface ({} chords, {} of them "
                        "self-intersecting)",
                        s.quad_count(), chords.size(),
                        std::count_if(crossings.begin(), crossings.end(), [](std::size_t x) { return x != 0; })));
     return std::nullopt;
+  }
+
+  // A local mesher's mesh of s (options' direct or dead_end), where it gives
+  // one.  s is an even sphere, not always 3-connected: then no mesh of it is
+  // valid, but a construction's can become valid with the layers around it
+  // (recovery), which the levels above certify wherever their surface is
+  // hexable.
+  static std::optional<Level_mesh> local_mesh(
+      const std::function<std::optional<Dead_end_mesh>(const Quad_surface&)>& mesher, const Quad_surface& s) {
+    if (!mesher) return std::nullopt;
+    std::optional<Dead_end_mesh> m = mesher(s);
+    if (!m) return std::nullopt;
+    Surface_insertion rec;
+    rec.kind = m->kind;
+    rec.quads = s.quad_count();
+    rec.layer_hexes = m->hexes.size();
+    rec.stored_hexes = m->stored_hexes;
+    return Level_mesh{std::move(m->hexes), m->vertex_count, {rec}};
   }
 
   void note(std::string r) {
@@ -326,6 +350,8 @@ const char* to_string(Surface_insertion::Kind kind) {
     case Surface_insertion::Kind::peel: return "peel";
     case Surface_insertion::Kind::untangle: return "untangle";
     case Surface_insertion::Kind::pillow: return "pillow";
+    case Surface_insertion::Kind::search: return "search";
+    case Surface_insertion::Kind::construct: return "construct";
   }
   return "unknown";
 }

@@ -50,6 +50,14 @@ struct Hexes {
   std::optional<Hex_mesh> certified;  // the hexes' mesh when the strategy certified it against the surface
 };
 
+// A mesh of a surface on its vertex ids (interior vertices after), with the
+// parts it was made of, innermost first.
+struct Level_hexes {
+  std::vector<Hex> hexes;
+  std::size_t vertex_count = 0;
+  std::vector<Surface_insertion> insertions;
+};
+
 // Certifies hexes against the input surface; never lets an invalid mesh out
 // (a mesh the strategy itself certified against the surface is not certified
 // twice: on a million hexes that is seconds).  Then places the interior vertices when asked (the certificate is
@@ -269,14 +277,82 @@ std::optional<Quad_surface> hexable(const Quad_soup& soup) {
   return std::nullopt;
 }
 
+// The search's mesh of a small hexable surface inside auto (the
+// elimination's direct mesher, arrangement.hpp), within a node budget so that
+// the result is the same on every machine.
+std::optional<Dead_end_mesh> searched(const Quad_surface& s, const Mesh_options& options) {
+  if (s.quad_count() > options.dead_end_search_max_quads || !hexability_problems(s).empty()) return std::nullopt;
+  Search_options so = options.search;
+  so.node_limit = options.dead_end_search_nodes;
+  so.progress = {};
+  so.known_meshes = nullptr;  // a stored part is the grown database's, as the record says
+  Search_result r = search_hexes(s, so);
+  if (r.status != Search_result::Status::solved) return std::nullopt;
+  return Dead_end_mesh{std::move(r.hexes), r.vertex_count, Surface_insertion::Kind::search, r.stored_hexes};
+}
+
+// A dead end of the elimination inside auto: the search where it meshes
+// it, else the construction, bare where that certifies.  A surface that is
+// not 3-connected (a level in between) gets the pillowed construction, for
+// the levels above to make valid.
+Dead_end_mesh dead_end_mesh(const Quad_surface& s, const Mesh_options& options) {
+  if (std::optional<Dead_end_mesh> m = searched(s, options)) return std::move(*m);
+  if (s.quad_count() <= options.construct_bare_max_quads && hexability_problems(s).empty()) {
+    Quad_soup boundary;
+    boundary.vertex_count = s.vertex_count();
+    boundary.quads = s.quads();
+    construct::Construction c = construct::construct_hexes(s, construct::Templates::bare);
+    if (certify(Hex_mesh::from_hexes(c.hexes, c.vertex_count), &boundary, 1).valid())
+      return Dead_end_mesh{std::move(c.hexes), c.vertex_count, Surface_insertion::Kind::construct, 0};
+  }
+  construct::Construction c = construct::construct_hexes(s, construct::Templates::pillowed);
+  return Dead_end_mesh{std::move(c.hexes), c.vertex_count, Surface_insertion::Kind::construct, 0};
+}
+
+Level_hexes level_hexes(const Quad_surface& s, Dead_end_mesh m) {
+  Surface_insertion rec;
+  rec.kind = m.kind;
+  rec.quads = s.quad_count();
+  rec.layer_hexes = m.hexes.size();
+  rec.stored_hexes = m.stored_hexes;
+  return {std::move(m.hexes), m.vertex_count, {rec}};
+}
+
+// Meshes of auto's core on its vertex ids, fewest hexes first: the
+// elimination of the arrangement down to its dead ends, meshed there by
+// dead_end_mesh (the core's chords are what peeling and untangling left, so
+// the elimination goes on where they stopped), and the core's own dead-end
+// mesh.  Both are valid meshes of the core; the whole can still fail where
+// the core's mesh meets the shell.
+std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_options& options) {
+  std::vector<Level_hexes> out;
+  if (core.quad_count() <= options.automatic_arrangement_max_quads) {
+    Arrangement_options a = options.arrangement;
+    a.peel = false;
+    a.compose = false;
+    a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
+    a.max_hexes = std::max(a.max_hexes, options.dead_end_max_hexes);
+    // A recovery step certifies the whole mesh once per shrink set tried:
+    // on a constructed dead end of thousands of hexes, a few are worth it.
+    a.recovery.time_limit_seconds = std::min(a.recovery.time_limit_seconds, options.dead_end_recovery_seconds);
+    a.direct = [&](const Quad_surface& s) { return searched(s, options); };
+    a.dead_end = [&](const Quad_surface& s) { return std::optional<Dead_end_mesh>(dead_end_mesh(s, options)); };
+    Arrangement_result r = arrange_surfaces(core, a);
+    if (r.ok()) out.push_back({std::move(r.hexes), r.vertex_count, std::move(r.insertions)});
+  }
+  out.push_back(level_hexes(core, dead_end_mesh(core, options)));
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Level_hexes& a, const Level_hexes& b) { return a.hexes.size() < b.hexes.size(); });
+  return out;
+}
+
 // auto's last step before the whole-surface construction: a shell of
 // peeled layers (simple chords' disks under their thin sides) and untangling
 // flips (lenses of self-crossing chords closed by hexes on the boundary),
-// each making room for the other, on the construction's mesh of the core
-// they leave.  Nothing when the shell is empty, the core is not a hexable
-// sphere, or the whole does not certify.
-std::optional<Mesh_result> shelled_and_constructed(const Quad_surface& surface, const Mesh_options& options,
-                                                   Clock::time_point start) {
+// each making room for the other, around a mesh of the core they leave
+// (core_mesh).  Nothing when the core is not a hexable sphere or the whole
+// does not certify.
+std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_options& options, Clock::time_point start) {
   Shell shell(surface);
   Peeling_options po;
   po.max_hexes = options.arrangement.max_peeled_hexes;
@@ -308,10 +384,8 @@ std::optional<Mesh_result> shelled_and_constructed(const Quad_surface& surface, 
       options.progress(fmt::format("{}: shell of {} hexes, {} quads left", surface.name(), shell.hexes.size(),
                                    shell.left.quads.size()));
   }
-  if (shell.insertions.empty()) return std::nullopt;
   std::reverse(shell.insertions.begin(), shell.insertions.end());
   auto result = [&](Hexes h, const std::string& strategy) -> std::optional<Mesh_result> {
-    h.insertions = shell.insertions;
     try {
       return certified(surface, std::move(h), strategy, options, start);
     } catch (const Mesh_failure& f) {
@@ -322,7 +396,8 @@ std::optional<Mesh_result> shelled_and_constructed(const Quad_surface& surface, 
   };
   // Layers and flips down to the cube, no construction: the arrangement's
   // interior surfaces, laid from the boundary.
-  if (reached_cube) return result({shell.hexes, shell.vertex_count, 0, {}, Mesh_store::none, 0, {}}, "arrangement");
+  if (reached_cube)
+    return result({shell.hexes, shell.vertex_count, 0, shell.insertions, Mesh_store::none, 0, {}}, "arrangement");
   const std::optional<Quad_surface> core = hexable(shell.left);
   if (!core) return std::nullopt;
   if (std::any_of(shell.insertions.begin(), shell.insertions.end(),
@@ -335,19 +410,26 @@ std::optional<Mesh_result> shelled_and_constructed(const Quad_surface& surface, 
     shell.insertions.insert(shell.insertions.begin(), rec);
   }
   if (options.progress)
-    options.progress(fmt::format("{}: construction of the {}-quad core inside a shell of {} hexes", surface.name(),
-                                 core->quad_count(), shell.hexes.size()));
-  std::vector<construct::Templates> templates{construct::Templates::pillowed};
-  if (core->quad_count() <= options.construct_bare_max_quads)
-    templates.insert(templates.begin(), construct::Templates::bare);
-  for (construct::Templates t : templates) {
-    construct::Construction c = construct::construct_hexes(*core, t);
+    options.progress(fmt::format("{}: the {}-quad core inside a shell of {} hexes", surface.name(), core->quad_count(),
+                                 shell.hexes.size()));
+  for (Level_hexes& inner : core_meshes(*core, options)) {
+    // With no shell, the core's construction is the whole surface's, which
+    // the caller runs and reports as that.
+    if (shell.insertions.empty() && inner.insertions.size() == 1 &&
+        inner.insertions.front().kind == Surface_insertion::Kind::construct)
+      continue;
     // The core's own vertices are the shell's innermost ones; its interior
     // vertices come after every vertex of the shell.
     Shell whole = shell;
-    whole.add_hexes(c.hexes, c.vertex_count);
+    whole.add_hexes(inner.hexes, inner.vertex_count);
+    std::vector<Surface_insertion> insertions = std::move(inner.insertions);
+    insertions.insert(insertions.end(), shell.insertions.begin(), shell.insertions.end());
+    const bool constructed_part = std::any_of(insertions.begin(), insertions.end(), [](const Surface_insertion& i) {
+      return i.kind == Surface_insertion::Kind::construct;
+    });
     if (std::optional<Mesh_result> r =
-            result({std::move(whole.hexes), whole.vertex_count, 0, {}, Mesh_store::none, 0, {}}, "construct"))
+            result({std::move(whole.hexes), whole.vertex_count, 0, std::move(insertions), Mesh_store::none, 0, {}},
+                   constructed_part ? "construct" : "arrangement"))
       return r;
   }
   return std::nullopt;
@@ -356,11 +438,29 @@ std::optional<Mesh_result> shelled_and_constructed(const Quad_surface& surface, 
 }  // namespace
 
 std::string source_of(const Mesh_result& r) {
-  if (r.strategy == "construct" && !r.insertions.empty()) {
-    const bool peels_only = std::all_of(r.insertions.begin(), r.insertions.end(), [](const Surface_insertion& i) {
-      return i.kind == Surface_insertion::Kind::peel;
+  using Kind = Surface_insertion::Kind;
+  const auto any = [&](std::initializer_list<Kind> kinds) {
+    return std::any_of(r.insertions.begin(), r.insertions.end(), [&](const Surface_insertion& i) {
+      return std::find(kinds.begin(), kinds.end(), i.kind) != kinds.end();
     });
-    return peels_only ? "peeled layers and construct" : "shell and construct";
+  };
+  if (any({Kind::search, Kind::construct}) || (r.strategy == "construct" && !r.insertions.empty())) {
+    std::vector<std::string> parts;
+    if (any({Kind::untangle, Kind::pillow}))
+      parts.push_back("shell");
+    else if (any({Kind::peel}))
+      parts.push_back("peeled layers");
+    if (any({Kind::cut, Kind::layer, Kind::column})) parts.push_back("arrangement");
+    if (any({Kind::search})) {
+      const bool stored = std::any_of(r.insertions.begin(), r.insertions.end(),
+                                      [](const Surface_insertion& i) { return i.stored_hexes > 0; });
+      parts.push_back("search");
+      if (stored) parts.push_back("grown database");
+    }
+    if (any({Kind::construct})) parts.push_back("construct");
+    std::string out = parts.front();
+    for (std::size_t i = 1; i < parts.size(); ++i) out += (i + 1 == parts.size() ? " and " : ", ") + parts[i];
+    return out;
   }
   if (r.strategy != "search") return r.strategy;
   const bool all_stored = r.stored_hexes == r.mesh.hex_count();
@@ -404,7 +504,7 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
       } catch (const Mesh_failure& f) {
         if (f.kind() != Mesh_failure::Kind::limit) throw;
       }
-      if (std::optional<Mesh_result> r = shelled_and_constructed(surface, options, start)) return std::move(*r);
+      if (std::optional<Mesh_result> r = shelled(surface, options, start)) return std::move(*r);
       if (options.progress) options.progress(fmt::format("{}: linear construction", surface.name()));
       return constructed(surface, options, start);
     }

@@ -190,6 +190,7 @@ class Cut_search {
 std::optional<Inserted_surface> insert_surface(const Hex_mesh& inner, const Quad_surface& collapsed,
                                                std::span<const std::int8_t> side, const Quad_surface& target,
                                                const Surface_insertion_options& options) {
+  if (inner.hex_count() > options.max_inner_hexes) return std::nullopt;
   Cut_search search(inner, target, options);
   if (!search.set_boundary(collapsed, side)) return std::nullopt;
   return search.run();

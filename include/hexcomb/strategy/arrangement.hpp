@@ -55,28 +55,12 @@
 #include "hexcomb/volume/hex_mesh.hpp"
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace hexcomb {
-
-struct Arrangement_options {
-  // First, simple-chord disks peeled off as layers under their thin sides
-  // down to the cube, with one certificate at the end (near-linear; a box's
-  // slices come off this way): kept when it certifies.
-  bool peel = true;
-  std::size_t max_peeled_hexes = 10'000'000;
-  // Then the elimination with backtracking over chords, sides and cuts,
-  // bounded by the clock and max_hexes, and composition.
-  bool eliminate = true;
-  double time_limit_seconds = 10.0;
-  std::size_t max_hexes = 20000;
-  Repair_options recovery;              // for the cylinders inserted after a layer
-  Surface_insertion_options insertion;  // the search for a cut
-  bool compose = true;                  // fall back on composition by base points
-  Composition_options composition;
-};
 
 // One interior surface inserted, on the surface where it was inserted.  A
 // cut insertion (surface_insertion.hpp) is any surface bounded by the chord;
@@ -87,9 +71,11 @@ struct Arrangement_options {
 // the hexes that close lenses of self-crossing chords from the boundary
 // (chord_self_intersections: the self-crossings they removed, layer_hexes:
 // their hexes); a pillow is one hex per quad of the surface, stacked on a
-// copy of it (between untangling flips and a construction).
+// copy of it (between untangling flips and a construction); search and
+// construct are no surface but the mesh of what is left inside the others
+// (layer_hexes: its hexes), found by the search or the linear construction.
 struct Surface_insertion {
-  enum class Kind { cut, layer, column, peel, untangle, pillow };
+  enum class Kind { cut, layer, column, peel, untangle, pillow, search, construct };
   Kind kind = Kind::layer;
   std::size_t quads = 0;                     // quads of the surface it was inserted into
   std::size_t chord_length = 0;              // quads of the chord's strip, with multiplicity
@@ -107,9 +93,45 @@ struct Surface_insertion {
   std::size_t closed_sheets = 0;             // column: the cylinders
   std::size_t recovery_pillows = 0;
   std::size_t recovery_hexes = 0;
+  std::size_t stored_hexes = 0;  // search: its hexes that come from a stored mesh (search.hpp)
 };
 
 const char* to_string(Surface_insertion::Kind kind);
+
+struct Dead_end_mesh {
+  std::vector<Hex> hexes;
+  std::size_t vertex_count = 0;
+  Surface_insertion::Kind kind = Surface_insertion::Kind::construct;  // search or construct: the mesher
+  std::size_t stored_hexes = 0;  // search: hexes of a stored mesh it ended on (search.hpp)
+};
+
+struct Arrangement_options {
+  // First, simple-chord disks peeled off as layers under their thin sides
+  // down to the cube, with one certificate at the end (near-linear; a box's
+  // slices come off this way): kept when it certifies.
+  bool peel = true;
+  std::size_t max_peeled_hexes = 10'000'000;
+  // Then the elimination with backtracking over chords, sides and cuts,
+  // bounded by the clock and max_hexes, and composition.
+  bool eliminate = true;
+  double time_limit_seconds = 10.0;
+  std::size_t max_hexes = 20000;
+  Repair_options recovery;              // for the cylinders inserted after a layer
+  Surface_insertion_options insertion;  // the search for a cut
+  bool compose = true;                  // fall back on composition by base points
+  Composition_options composition;
+  // A mesh tried on every surface of the elimination before its chords are
+  // collapsed (auto: the search on small ones, whose meshes are far smaller
+  // than what collapsing down to a dead end gives); nothing: collapse.
+  std::function<std::optional<Dead_end_mesh>(const Quad_surface&)> direct;
+  // A mesh for a dead end of the elimination (a hexable surface no chord
+  // collapse meshes, or any surface reached once the clock has run out), on
+  // its vertex ids with interior vertices after.  Empty: a dead end is a
+  // failure, as in the paper.  auto's shell sets it to the search and the
+  // construction, so that the elimination's surfaces are inserted around a
+  // local mesh of what they cannot reach (the local fallback).
+  std::function<std::optional<Dead_end_mesh>(const Quad_surface&)> dead_end;
+};
 
 struct Arrangement_result {
   enum class Status { meshed, not_handled, limit };

@@ -33,17 +33,28 @@ struct Mesh_options {
   // automatic: inputs with at most this many quads are tried by the search
   // first (with search.time_limit_seconds), then every input by the
   // arrangement (beyond automatic_arrangement_max_quads by its peeling
-  // alone, without the elimination's backtracking), then every input that is
-  // left by the linear construction, which always succeeds: first on the
-  // core left inside a shell of peeled layers and untangling flips (lenses
-  // of self-crossing chords closed from the boundary), where the shell takes
-  // anything off and the whole certifies, else on the whole surface.
+  // alone, without the elimination's backtracking), then by a shell of
+  // peeled layers and untangling flips (lenses of self-crossing chords
+  // closed from the boundary) around a mesh of the core they leave (see
+  // below), and last by the linear construction of the whole surface, which
+  // always succeeds.
   std::size_t automatic_search_max_quads = 20;
   std::size_t automatic_arrangement_max_quads = 1000;
   // automatic: the arrangement's time there (its backtracking over collapse
   // orders branches on every chord, and on large inputs it rarely succeeds,
   // so auto does not wait arrangement.time_limit_seconds for it).
   double automatic_arrangement_seconds = 2.0;
+  // automatic: the core left inside the shell goes to the elimination
+  // (arrangement.hpp) when it has at most automatic_arrangement_max_quads
+  // quads, and each dead end the elimination reaches is meshed by the search
+  // when it has at most dead_end_search_max_quads quads (with at most
+  // dead_end_search_nodes nodes), else by the construction.  The
+  // elimination's meshes may then grow to dead_end_max_hexes hexes, and each
+  // recovery after one of its layers takes dead_end_recovery_seconds at most.
+  std::size_t dead_end_search_max_quads = 30;
+  std::uint64_t dead_end_search_nodes = 20'000;
+  std::size_t dead_end_max_hexes = 2'000'000;
+  double dead_end_recovery_seconds = 2.0;  // per recovery after a layer there
   // The construction first tries its bare templates (64 hexes per quad) on
   // inputs of at most this many quads and keeps that mesh if it certifies;
   // otherwise, and on larger inputs, it uses the pillowed ones (80 per quad).
@@ -82,9 +93,12 @@ struct Mesh_result {
 // (the search ended on a stored mesh the generator grew), "grown database"
 // (the whole boundary is such a mesh: no hex searched), and likewise
 // "search and known mesh" and "known mesh" for the meshes a caller supplied;
-// "peeled layers and construct" for the construction of a peeled core, and
-// "shell and construct" for the construction of the core left inside peeled
-// layers and untangling flips.
+// and for a mesh made of parts (insertions), the parts outside in: "peeled
+// layers" (peels only) or "shell" (peels, untangling flips, a pillow), then
+// "arrangement" (the elimination's layers and cuts), then the mesher of what
+// is left inside, "search" (then "grown database" when it ended on a stored
+// mesh) and "construct": "shell and construct", "shell, arrangement and
+// search", "peeled layers, search and grown database", ...
 std::string source_of(const Mesh_result& r);
 
 Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& options);

@@ -36,6 +36,9 @@ struct Surface_insertion_options {
   std::size_t max_nodes = 5000000;    // side choices tried, over all deepening rounds
   std::size_t max_candidates = 5000;  // complete cuts inflated and certified
   double time_limit_seconds = 2.0;
+  // Larger inner meshes get no search: it descends one level per hex (the
+  // stack), and over thousands of hexes its budget ends long before a cut.
+  std::size_t max_inner_hexes = 4000;
   // Accept the first cut whose inflation is bounded by the target even when
   // it is not valid (the paper's arrangement before convexity recovery).
   bool accept_invalid = false;

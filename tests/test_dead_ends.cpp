@@ -1,0 +1,88 @@
+// auto's core: the elimination of the arrangement goes on where peeling and
+// untangling stopped, down to dead ends that a local mesher fills (the
+// search on small hexable surfaces, else the construction).  The clocks of
+// the elimination and its recovery are set out of reach, so that the path
+// depends on node budgets only, as on every machine.
+#include <doctest/doctest.h>
+
+#include "corpus_path.hpp"
+
+#include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/surface/random_surface.hpp"
+
+#include <algorithm>
+#include <cstddef>
+
+using namespace hexcomb;
+
+namespace {
+
+Mesh_options unclocked() {
+  Mesh_options o;
+  o.place_vertices = false;
+  o.automatic_arrangement_seconds = 1e6;
+  o.arrangement.time_limit_seconds = 1e6;
+  o.dead_end_recovery_seconds = 1e6;
+  return o;
+}
+
+const Surface_insertion* find_kind(const Mesh_result& r, Surface_insertion::Kind kind) {
+  const auto it = std::find_if(r.insertions.begin(), r.insertions.end(),
+                               [&](const Surface_insertion& i) { return i.kind == kind; });
+  return it == r.insertions.end() ? nullptr : &*it;
+}
+
+}  // namespace
+
+TEST_CASE("the elimination shrinks box_q100's core before the construction meshes what is left") {
+  const Quad_surface s = Quad_surface::from_soup(io::read_surface(test::corpus("gmsh/box_q100.txt")));
+  const Mesh_result r = mesh_surface(s, unclocked());
+  CHECK(r.certificate.valid());
+  CHECK(r.strategy == "construct");
+  CHECK(source_of(r) == "shell, arrangement and construct");
+  // Innermost first: the dead end's construction, the elimination's layers,
+  // then the pillow on the core the shell left.
+  REQUIRE(r.insertions.size() >= 3);
+  const Surface_insertion& dead_end = r.insertions.front();
+  CHECK(dead_end.kind == Surface_insertion::Kind::construct);
+  const Surface_insertion* pillow = find_kind(r, Surface_insertion::Kind::pillow);
+  REQUIRE(pillow != nullptr);
+  REQUIRE(find_kind(r, Surface_insertion::Kind::layer) != nullptr);
+  // The dead end has fewer quads than the core, and its construction (at
+  // most 80 hexes a quad) is most of the mesh.
+  CHECK(dead_end.quads < pillow->quads);
+  CHECK(dead_end.layer_hexes <= 80 * dead_end.quads);
+  CHECK(r.mesh.hex_count() > dead_end.layer_hexes);
+  // Fewer hexes than constructing the core itself, shell and all.
+  std::size_t shell = 0;
+  for (const Surface_insertion& i : r.insertions)
+    if (i.kind == Surface_insertion::Kind::peel || i.kind == Surface_insertion::Kind::untangle ||
+        i.kind == Surface_insertion::Kind::pillow)
+      shell += i.layer_hexes;
+  CHECK(r.mesh.hex_count() < shell + 64 * pillow->quads);
+}
+
+TEST_CASE("the search meshes small cores left inside a shell, and the output says it") {
+  // Random 40-quad spheres are past the search's 20 quads in auto, and most
+  // keep self-crossing chords: their cores inside the shell have 20 to 30
+  // quads, which the search meshes within its node budget.
+  const Mesh_options o = unclocked();
+  std::size_t searched = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    CAPTURE(seed);
+    const Quad_surface s = Quad_surface::from_soup(random_quad_sphere(40, seed));
+    const Mesh_result r = mesh_surface(s, o);
+    CHECK(r.certificate.valid());
+    const Surface_insertion* search = find_kind(r, Surface_insertion::Kind::search);
+    if (search == nullptr) continue;
+    ++searched;
+    CHECK(search->quads <= o.dead_end_search_max_quads);
+    CHECK(search->stored_hexes <= search->layer_hexes);
+    CHECK(r.strategy == "arrangement");
+    // A part from the grown database is named.
+    CHECK((source_of(r).find("grown database") != std::string::npos) == (search->stored_hexes > 0));
+    CHECK(r.mesh.hex_count() < 200);
+  }
+  CHECK(searched >= 2);
+}
