@@ -319,6 +319,25 @@ py::dict triple_dict(const Triple_circuit& t) {
   return d;
 }
 
+// As `hexcomb chords --json` gives it (pairing_json, cmd_chords.cpp).
+py::dict pairing_dict(const Self_intersection_pairing& p) {
+  py::list pairs;
+  for (const Point_pair& x : p.pairs) {
+    py::dict d;
+    d["kind"] = to_string(x.kind);
+    d["points"] = py::make_tuple(x.p, x.q);
+    d["type"] = to_string(x.type);
+    d["pieces"] = py::make_tuple(x.piece_a, x.piece_b);
+    pairs.append(d);
+  }
+  py::dict d;
+  d["pairs"] = pairs;
+  d["pieces"] = p.pieces;
+  d["rounds"] = p.rounds;
+  d["unpaired"] = p.unpaired ? py::object(py::int_(*p.unpaired)) : py::object(py::none());
+  return d;
+}
+
 py::dict decomposition_dict(const Circuit_report& r) {
   py::dict d;
   d["self_intersections"] = r.curve.minimum_order.size();
@@ -388,6 +407,7 @@ py::dict chords_dict(const Quad_surface& s, std::optional<std::size_t> window, i
       if (r.points.size() == 2) j["pair_type"] = to_string(point_type(r.points[0], r.points[1]));
       j["surface_class"] = to_string(r.surface_class);
       if (r.points.size() >= 2) j["decomposition"] = decomposition_dict(r.circuits);
+      if (!r.points.empty()) j["pairing"] = pairing_dict(r.pairing);
     }
     chords.append(j);
   }

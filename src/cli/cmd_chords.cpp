@@ -67,6 +67,20 @@ nlohmann::json decomposition_json(const Circuit_report& r) {
   return j;
 }
 
+// The greedy pairing of self_intersection_pairing.hpp: every pair with its
+// kind, type and pieces, and the point left for a partner chord.
+nlohmann::json pairing_json(const Self_intersection_pairing& p) {
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const Point_pair& x : p.pairs)
+    pairs.push_back({{"kind", to_string(x.kind)},
+                     {"points", {x.p, x.q}},
+                     {"type", to_string(x.type)},
+                     {"pieces", {x.piece_a, x.piece_b}}});
+  nlohmann::json j{{"pairs", pairs}, {"pieces", p.pieces}, {"rounds", p.rounds}};
+  j["unpaired"] = p.unpaired ? nlohmann::json(*p.unpaired) : nlohmann::json(nullptr);
+  return j;
+}
+
 nlohmann::json analysis_json(const Quad_surface& s, const Chord_analysis& a) {
   nlohmann::json chords = nlohmann::json::array();
   for (std::size_t c = 0; c < a.chords.size(); ++c) {
@@ -89,6 +103,7 @@ nlohmann::json analysis_json(const Quad_surface& s, const Chord_analysis& a) {
       if (r.points.size() == 2) j["pair_type"] = to_string(point_type(r.points[0], r.points[1]));
       j["surface_class"] = to_string(r.surface_class);
       if (r.points.size() >= 2) j["decomposition"] = decomposition_json(r.circuits);
+      if (!r.points.empty()) j["pairing"] = pairing_json(r.pairing);
     }
     chords.push_back(j);
   }
@@ -141,6 +156,12 @@ void print_text(const Quad_surface& s, const Chord_analysis& a) {
         fmt::print("; best decomposition:");
         for (const auto& t : d.triples) fmt::print(" (P=q{}, Q=q{}, {})", t.p, t.q, to_string(t.type));
         if (!d.unpaired.empty()) fmt::print(", {} points unpaired", d.unpaired.size());
+      }
+      if (!r.points.empty()) {
+        std::array<std::size_t, 3> kinds{};
+        for (const Point_pair& x : r.pairing.pairs) ++kinds[static_cast<std::size_t>(x.kind)];
+        fmt::print("; paired: {} triple-circuit, {} interleaved and {} crossing pairs{}", kinds[0], kinds[1], kinds[2],
+                   r.pairing.unpaired ? fmt::format(", q{} left for a partner chord", *r.pairing.unpaired) : "");
       }
     }
     fmt::print("\n");

@@ -38,8 +38,10 @@ Chord_analysis analyze_chords(const Quad_surface& surface, std::optional<std::si
     Chord_report& r = a.reports[c];
     r.points = self_intersection_points(a.chords, *a.window, c);
     r.surface_class = surface_class(r.points);
+    Closed_curve curve = chord_curve(a.chords, *a.window, c);
+    r.pairing = pair_self_intersections(curve);
     if (r.points.size() >= 2 && r.points.size() <= options.max_points)
-      r.circuits = report_circuits(chord_curve(a.chords, *a.window, c), options);
+      r.circuits = report_circuits(std::move(curve), options);
     if (r.points.size() % 2 == 1) odd.push_back(c);
   }
   // Pairs whose connected cycle has at most max_points points: the others

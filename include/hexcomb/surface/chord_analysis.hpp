@@ -1,11 +1,13 @@
 // The whole chord analysis of a quad sphere in one call (what `hexcomb
 // chords` reports): chords, window orders, self-intersecting points and their
-// types, the surface class of every chord, circuit decompositions, and the
+// types, the surface class of every chord, circuit decompositions (enumerated
+// up to a few points, and one greedy pairing at any number), and the
 // connected cycles of chord pairs that must bound one surface together.
 #pragma once
 
 #include "hexcomb/surface/circuits.hpp"
 #include "hexcomb/surface/connected_cycle.hpp"
+#include "hexcomb/surface/self_intersection_pairing.hpp"
 
 #include <optional>
 #include <vector>
@@ -35,6 +37,7 @@ struct Chord_report {
   std::vector<Self_intersection_point> points;
   Surface_class surface_class = Surface_class::disk;
   Circuit_report circuits;
+  Self_intersection_pairing pairing;  // at any number of points
 };
 
 struct Connected_report {
