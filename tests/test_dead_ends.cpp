@@ -23,7 +23,6 @@ Mesh_options unclocked() {
   o.place_vertices = false;
   o.automatic_arrangement_seconds = 1e6;
   o.arrangement.time_limit_seconds = 1e6;
-  o.dead_end_recovery_seconds = 1e6;
   return o;
 }
 

@@ -98,8 +98,7 @@ class Eliminator {
   explicit Eliminator(const Arrangement_options& options) : options_(options), start_(std::chrono::steady_clock::now()) {}
 
   std::optional<Level_mesh> mesh(const Quad_surface& s) {
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >
-        options_.time_limit_seconds) {
+    if (seconds_left() < 0) {
       // Out of time, a dead-end mesher finishes the descent here.
       if (std::optional<Level_mesh> m = local_mesh(options_.dead_end, s)) return m;
       throw Out_of_budget{fmt::format("time limit of {} s reached", options_.time_limit_seconds)};
@@ -146,6 +145,9 @@ class Eliminator {
     });
     bool any_collapse = false;
     for (std::size_t c : order) {
+      // Out of time with a dead-end mesher: no other chord is tried, the
+      // dead-end mesh of this level below is the answer.
+      if (options_.dead_end && seconds_left() < 0) break;
       const std::optional<Chord_collapse> col = collapse_chord(s, chords, c);
       if (!col) continue;
       // The smaller surface in its own compact ids.
@@ -207,6 +209,11 @@ class Eliminator {
     rec.layer_hexes = m->hexes.size();
     rec.stored_hexes = m->stored_hexes;
     return Level_mesh{std::move(m->hexes), m->vertex_count, {rec}};
+  }
+
+  double seconds_left() const {
+    return options_.time_limit_seconds -
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
 
   void note(std::string r) {
@@ -297,7 +304,13 @@ class Eliminator {
     boundary.quads = s.quads();
     Hex_mesh m = Hex_mesh::from_hexes(out.hexes, out.vertex_count);
     if (hexability_problems(s).empty() && !certify(m, &boundary, 1).valid()) {
-      const Repair_result r = repair(m, &boundary, options_.recovery);
+      Repair_options recovery = options_.recovery;
+      // With a dead-end mesher the elimination always ends in a mesh, so its
+      // clock bounds the recoveries too (each certifies the whole mesh once
+      // per shrink set tried, and a dead end's construction is large).
+      if (options_.dead_end)
+        recovery.time_limit_seconds = std::min(recovery.time_limit_seconds, std::max(0.0, seconds_left()));
+      const Repair_result r = repair(m, &boundary, recovery);
       if (!r.ok()) {
         note(fmt::format("recovery after inserting the disk of a {}-quad chord into a {}-quad surface failed: {}",
                          chord_length, s.quad_count(), r.reason));

@@ -332,9 +332,6 @@ std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_option
     a.compose = false;
     a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
     a.max_hexes = std::max(a.max_hexes, options.dead_end_max_hexes);
-    // A recovery step certifies the whole mesh once per shrink set tried:
-    // on a constructed dead end of thousands of hexes, a few are worth it.
-    a.recovery.time_limit_seconds = std::min(a.recovery.time_limit_seconds, options.dead_end_recovery_seconds);
     a.direct = [&](const Quad_surface& s) { return searched(s, options); };
     a.dead_end = [&](const Quad_surface& s) { return std::optional<Dead_end_mesh>(dead_end_mesh(s, options)); };
     Arrangement_result r = arrange_surfaces(core, a);

@@ -49,12 +49,12 @@ struct Mesh_options {
   // quads, and each dead end the elimination reaches is meshed by the search
   // when it has at most dead_end_search_max_quads quads (with at most
   // dead_end_search_nodes nodes), else by the construction.  The
-  // elimination's meshes may then grow to dead_end_max_hexes hexes, and each
-  // recovery after one of its layers takes dead_end_recovery_seconds at most.
+  // elimination's meshes may then grow to dead_end_max_hexes hexes; its
+  // clock (automatic_arrangement_seconds) bounds the recoveries after its
+  // layers as well.
   std::size_t dead_end_search_max_quads = 30;
   std::uint64_t dead_end_search_nodes = 20'000;
   std::size_t dead_end_max_hexes = 2'000'000;
-  double dead_end_recovery_seconds = 2.0;  // per recovery after a layer there
   // The construction first tries its bare templates (64 hexes per quad) on
   // inputs of at most this many quads and keeps that mesh if it certifies;
   // otherwise, and on larger inputs, it uses the pillowed ones (80 per quad).
