@@ -293,9 +293,10 @@ std::optional<Dead_end_mesh> searched(const Quad_surface& s, const Mesh_options&
 
 // A dead end of the elimination inside auto: the search where it meshes
 // it, else the construction, bare where that certifies.  A surface that is
-// not 3-connected (a level in between) gets the pillowed construction, for
-// the levels above to make valid.
-Dead_end_mesh dead_end_mesh(const Quad_surface& s, const Mesh_options& options) {
+// not 3-connected (a level in between) has no valid mesh; it gets the
+// construction with the `unchecked` templates, for the levels above to make
+// valid.
+Dead_end_mesh dead_end_mesh(const Quad_surface& s, const Mesh_options& options, construct::Templates unchecked) {
   if (std::optional<Dead_end_mesh> m = searched(s, options)) return std::move(*m);
   if (s.quad_count() <= options.construct_bare_max_quads && hexability_problems(s).empty()) {
     Quad_soup boundary;
@@ -305,7 +306,8 @@ Dead_end_mesh dead_end_mesh(const Quad_surface& s, const Mesh_options& options) 
     if (certify(Hex_mesh::from_hexes(c.hexes, c.vertex_count), &boundary, 1).valid())
       return Dead_end_mesh{std::move(c.hexes), c.vertex_count, Surface_insertion::Kind::construct, 0};
   }
-  construct::Construction c = construct::construct_hexes(s, construct::Templates::pillowed);
+  const bool hexable = hexability_problems(s).empty();
+  construct::Construction c = construct::construct_hexes(s, hexable ? construct::Templates::pillowed : unchecked);
   return Dead_end_mesh{std::move(c.hexes), c.vertex_count, Surface_insertion::Kind::construct, 0};
 }
 
@@ -333,11 +335,16 @@ std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_option
     a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
     a.max_hexes = std::max(a.max_hexes, options.dead_end_max_hexes);
     a.direct = [&](const Quad_surface& s) { return searched(s, options); };
-    a.dead_end = [&](const Quad_surface& s) { return std::optional<Dead_end_mesh>(dead_end_mesh(s, options)); };
-    Arrangement_result r = arrange_surfaces(core, a);
-    if (r.ok()) out.push_back({std::move(r.hexes), r.vertex_count, std::move(r.insertions)});
+    // Dead ends that are not 3-connected get the bare templates (64 hexes a
+    // quad) in one run and the pillowed ones (80) in another: recovery above
+    // them mends either on some cores and not on others.
+    for (construct::Templates t : {construct::Templates::bare, construct::Templates::pillowed}) {
+      a.dead_end = [&](const Quad_surface& s) { return std::optional<Dead_end_mesh>(dead_end_mesh(s, options, t)); };
+      Arrangement_result r = arrange_surfaces(core, a);
+      if (r.ok()) out.push_back({std::move(r.hexes), r.vertex_count, std::move(r.insertions)});
+    }
   }
-  out.push_back(level_hexes(core, dead_end_mesh(core, options)));
+  out.push_back(level_hexes(core, dead_end_mesh(core, options, construct::Templates::pillowed)));
   std::stable_sort(out.begin(), out.end(),
                    [](const Level_hexes& a, const Level_hexes& b) { return a.hexes.size() < b.hexes.size(); });
   return out;
