@@ -44,7 +44,7 @@ int main(int argc, char** argv) try {
     side[h] = 1;
   }
   const Sheet_inflation r = inflate_sheet(cut, side);
-  if (!r.sheet) return fail("no sheet: " + r.problem);
+  if (!r.sheet) return fail("no sheet: " + r.reason);
   const Hex_mesh inflated = Hex_mesh::from_hexes(r.sheet->hexes, r.sheet->vertex_count, r.sheet->points);
   fmt::print("{} hexes -> {} (+{} along the sheet, +{} in self-intersection columns, +{} at triple points)\n",
              mesh.hex_count(), inflated.hex_count(), r.sheet->sheet_hexes, r.sheet->column_hexes,

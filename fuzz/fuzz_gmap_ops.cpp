@@ -189,7 +189,7 @@ void run_inflation(FuzzedDataProvider& in) {
   }
   const Sheet_inflation r = inflate_sheet(cut, side);
   if (!r.sheet) {
-    fuzz::require(!r.problem.empty(), "a cut that does not inflate gives no reason");
+    fuzz::require(!r.reason.empty(), "a cut that does not inflate gives no reason");
     return;
   }
   const Inflated_sheet& s = *r.sheet;
@@ -240,12 +240,12 @@ void run_complex_layers(FuzzedDataProvider& in) {
         });
         if (chosen.empty()) return;
         step = insert_layer(k, chosen);
-        if (!step.complex) fuzz::fail("a surface the enumerator gave does not go in: " + step.problem);
+        if (!step.complex) fuzz::fail("a surface the enumerator gave does not go in: " + step.reason);
         break;
       }
     }
     if (!step.complex) {
-      fuzz::require(!step.problem.empty(), "a refused layer gives no reason");
+      fuzz::require(!step.reason.empty(), "a refused layer gives no reason");
       continue;
     }
     const Hex_complex& next = *step.complex;

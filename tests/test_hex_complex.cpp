@@ -76,7 +76,7 @@ TEST_CASE("collapsing any sheet of the 3x3x3 grid gives the 3x3x2 grid; a layer 
   const std::vector<Dart> half(faces.begin(), faces.begin() + 4);
   const Layer_insertion bad = insert_layer(smaller, half);
   CHECK_FALSE(bad.complex);
-  CHECK(bad.problem.find("interior edge") != std::string::npos);
+  CHECK(bad.reason.find("interior edge") != std::string::npos);
 }
 
 TEST_CASE("pillowing hexes of a complex is the mesh pillow") {
@@ -306,7 +306,7 @@ TEST_CASE("folded layers: Table 1's disk put back from its trace, and the grid's
   Folded_layer odd{{Hex_complex::dart(13, 8)}, {1}};
   const Layer_insertion refused = insert_folded(big, odd);
   CHECK_FALSE(refused.complex);
-  CHECK(refused.problem.find("cannot be paired") != std::string::npos);
+  CHECK(refused.reason.find("cannot be paired") != std::string::npos);
 }
 
 TEST_CASE("the recipe's 38-hex mesh of Schneiders' pyramid: certified with the pyramid's vertex ids, not in the database") {

@@ -93,11 +93,11 @@ TEST_CASE("a self-intersection that ends inside the ball breaks the local rules 
   const auto s = sides(2, [](auto i, auto j, auto k) { return k == 0 ? int(i ^ j) : 0; });
   const Sheet_inflation r = inflate_sheet(cut, s);
   CHECK_FALSE(r.sheet);
-  CHECK(r.problem.find("not an immersion at vertex 13") != std::string::npos);
+  CHECK(r.reason.find("not an immersion at vertex 13") != std::string::npos);
   CHECK(cut.vertex_problem(13, s));
   // Sides that do not fit the mesh are refused, not read past.
-  CHECK(inflate_sheet(cut, std::vector<std::int8_t>(5, 0)).problem == "5 sides for 8 hexes and 24 boundary quads");
-  CHECK(inflate_sheet(cut, std::vector<std::int8_t>(8, 2)).problem == "a side is 2, not 0 or 1");
+  CHECK(inflate_sheet(cut, std::vector<std::int8_t>(5, 0)).reason == "5 sides for 8 hexes and 24 boundary quads");
+  CHECK(inflate_sheet(cut, std::vector<std::int8_t>(8, 2)).reason == "a side is 2, not 0 or 1");
   // All hexes on one side: no surface, nothing added.
   const Sheet_inflation none = inflate_sheet(cut, std::vector<std::int8_t>(8, 1));
   REQUIRE(none.sheet);

@@ -155,8 +155,9 @@ int run_insert(const Sheet_cli_options& o) {
   if (o.along_boundary) side.resize(file.mesh.hex_count() + cut.boundary_face_count(), 0);
   const Sheet_inflation r = inflate_sheet(cut, side);
   if (!r.sheet)
-    throw Failure{exit_check_failed, fmt::format("{}: the interface of the {} hexes is not an immersed surface: {}; nothing written",
-                                                 o.hexes_path, set.size(), r.problem)};
+    throw Failure{exit_check_failed,
+                  fmt::format("{}: the interface of the {} hexes is not an immersed surface: {}; nothing written",
+                              o.hexes_path, set.size(), r.reason)};
   if (r.sheet->sheet_hexes == 0)
     throw Failure{exit_check_failed, fmt::format("{}: the {} hexes have no interface to inflate", o.hexes_path, set.size())};
   const Hex_mesh m = compacted(r.sheet->hexes, r.sheet->vertex_count, r.sheet->points);
@@ -242,7 +243,7 @@ struct Self_intersection_column {
   bool closed = false;
   std::vector<std::array<std::int64_t, 4>> end_quads;                   // none when closed
   std::vector<std::pair<std::int64_t, std::int64_t>> collapses_gluing;  // per diagonal of the first end that collapses
-  std::string why_not;                                                  // why the last diagonal tried does not collapse
+  std::string reason;                                                   // why the last diagonal tried does not collapse
 };
 
 struct Self_intersecting_sheet {
@@ -296,7 +297,7 @@ Columns_report sheet_columns(const io::Hex_mesh_file& file) {
       for (std::size_t corner = 0; corner < 2; ++corner)
         for (int j = 0; j < 8; ++j) {
           const Dart d = Hex_complex::dart(h, 8 * f + j);
-          if (m.vertex(d) != q[corner] || !collapse_column(k, d, &col.why_not)) continue;
+          if (m.vertex(d) != q[corner] || !collapse_column(k, d, &col.reason)) continue;
           col.collapses_gluing.emplace_back(node(q[corner]), node(q[corner + 2]));
           break;
         }
@@ -315,7 +316,7 @@ nlohmann::json to_json(const Self_intersection_column& c) {
   nlohmann::json glued = nlohmann::json::array();
   for (auto [a, b] : c.collapses_gluing) glued.push_back({a, b});
   nlohmann::json j{{"hexes", c.hexes}, {"closed", c.closed}, {"end_quads", c.end_quads}, {"collapses_gluing", glued}};
-  if (!c.closed && c.collapses_gluing.empty()) j["why_not"] = c.why_not;
+  if (!c.closed && c.collapses_gluing.empty()) j["why_not"] = c.reason;
   return j;
 }
 
@@ -355,7 +356,7 @@ void print_text(const Columns_report& r, const std::string& path) {
       } else {
         line += fmt::format(", from quad {} to quad {}", json_text(c.end_quads[0], -1), json_text(c.end_quads[1], -1));
         for (auto [a, b] : c.collapses_gluing) line += fmt::format(", collapses gluing {} and {}", a, b);
-        if (c.collapses_gluing.empty()) line += ", collapses along neither diagonal: " + c.why_not;
+        if (c.collapses_gluing.empty()) line += ", collapses along neither diagonal: " + c.reason;
       }
       fmt::print("{}\n", line);
     }

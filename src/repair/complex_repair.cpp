@@ -18,7 +18,7 @@ Complex_repair_result as_mesh_then_repair(Hex_complex current, const Repair_opti
   while (!(mesh = current.to_hex_mesh(&problem))) {
     if (out.complex_pillows >= options.max_pillows || current.hex_count() > options.max_hexes) {
       out.reason = fmt::format("still no mesh after {} pillows ({} hexes): hex {}: {}", out.complex_pillows,
-                               current.hex_count(), problem.hex, problem.why);
+                               current.hex_count(), problem.hex, problem.reason);
       out.repair.status = Repair_status::limit;
       return out;
     }
@@ -35,7 +35,7 @@ Complex_repair_result as_mesh_then_repair(Hex_complex current, const Repair_opti
       if (!step.complex && set.size() > 1) step = pillow_hexes(current, std::vector<std::size_t>{h});
     }
     if (!step.complex) {
-      out.reason = fmt::format("hex {} ({}) cannot be pillowed: {}", problem.hex, problem.why, step.problem);
+      out.reason = fmt::format("hex {} ({}) cannot be pillowed: {}", problem.hex, problem.reason, step.reason);
       out.repair.status = Repair_status::unrepairable;
       return out;
     }

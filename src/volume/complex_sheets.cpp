@@ -85,11 +85,11 @@ Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> f
   std::vector<bool> chosen(all.size(), false);
   for (const Dart x : faces) {
     if (x >= darts) {
-      out.problem = fmt::format("dart {} is not in the complex ({} darts)", x, darts);
+      out.reason = fmt::format("dart {} is not in the complex ({} darts)", x, darts);
       return out;
     }
     if (kind == Layer::pillow && g.is_free(x, 3)) {
-      out.problem = fmt::format("face of dart {} is on the boundary, which a pillow may not touch", x);
+      out.reason = fmt::format("face of dart {} is on the boundary, which a pillow may not touch", x);
       return out;
     }
     chosen[all.of_dart[x]] = true;
@@ -110,9 +110,9 @@ Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> f
       f.erase(std::unique(f.begin(), f.end()), f.end());
       const bool border_allowed = (kind == Layer::sheet) == boundary;
       if (f.size() > 2 || (f.size() == 1 && !border_allowed)) {
-        out.problem = fmt::format("the surface has {} faces at {} edge (a {} may end only at {} edges)", f.size(),
-                                  boundary ? "a boundary" : "an interior", kind == Layer::sheet ? "sheet" : "pillow",
-                                  kind == Layer::sheet ? "boundary" : "interior");
+        out.reason = fmt::format("the surface has {} faces at {} edge (a {} may end only at {} edges)", f.size(),
+                                 boundary ? "a boundary" : "an interior", kind == Layer::sheet ? "sheet" : "pillow",
+                                 kind == Layer::sheet ? "boundary" : "interior");
         return out;
       }
     }
@@ -139,7 +139,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
   const std::size_t darts = g.number_of_darts();
   const Hex_complex::Cells all = complex.faces();
   if (layer.copies.size() != layer.faces.size()) {
-    out.problem = "one copy count per face is needed";
+    out.reason = "one copy count per face is needed";
     return out;
   }
   // Per face: its index in the layer, or -1.
@@ -147,12 +147,12 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
   for (std::size_t i = 0; i < layer.faces.size(); ++i) {
     const Dart x = layer.faces[i];
     if (x >= darts || layer.copies[i] == 0) {
-      out.problem = fmt::format("face {} of the layer: dart {} or its copy count {} is out of range", i, x,
-                                layer.copies[i]);
+      out.reason =
+          fmt::format("face {} of the layer: dart {} or its copy count {} is out of range", i, x, layer.copies[i]);
       return out;
     }
     if (slot[all.of_dart[x]] >= 0) {
-      out.problem = fmt::format("face of dart {} is listed twice", x);
+      out.reason = fmt::format("face of dart {} is listed twice", x);
       return out;
     }
     slot[all.of_dart[x]] = static_cast<int>(i);
@@ -235,7 +235,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
         candidates.push_back({last_exit, first_entry, 0});
       }
       if (total_copies % 2 == 1) {
-        out.problem = fmt::format("{} copies around an interior edge cannot be paired", total_copies);
+        out.reason = fmt::format("{} copies around an interior edge cannot be paired", total_copies);
         return out;
       }
     }
@@ -256,13 +256,13 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
       const std::size_t h = result.add_hex();
       out.new_hexes.push_back(h);
       if (!result.glue(below, Hex_complex::dart(h, bottom))) {
-        out.problem = fmt::format("face of dart {} cannot take a hex", x);
+        out.reason = fmt::format("face of dart {} cannot take a hex", x);
         return out;
       }
       below = Hex_complex::dart(h, top);
     }
     if (above != x && !result.glue(above, below)) {
-      out.problem = fmt::format("face of dart {} cannot take a hex", x);
+      out.reason = fmt::format("face of dart {} cannot take a hex", x);
       return out;
     }
   }
@@ -283,7 +283,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
     }
     if (r.alpha(a, 3) == b) continue;
     if (!result.glue(a, b)) {
-      out.problem = fmt::format("copies at the faces of darts {} and {} do not fit", p.from, p.to);
+      out.reason = fmt::format("copies at the faces of darts {} and {} do not fit", p.from, p.to);
       return out;
     }
   }

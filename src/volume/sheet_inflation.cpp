@@ -456,16 +456,18 @@ Sheet_inflation inflate_sheet(const Sheet_cut& cut, std::span<const std::int8_t>
   Sheet_inflation result;
   const std::size_t n = cut.mesh().hex_count();
   if (side.size() != n && side.size() != n + cut.boundary_face_count()) {
-    result.problem = fmt::format("{} sides for {} hexes and {} boundary quads", side.size(), n, cut.boundary_face_count());
+    result.reason =
+        fmt::format("{} sides for {} hexes and {} boundary quads", side.size(), n, cut.boundary_face_count());
     return result;
   }
   for (std::int8_t x : side)
     if (x != 0 && x != 1) {
-      result.problem = fmt::format("a side is {}, not 0 or 1", static_cast<int>(x));
+      result.reason = fmt::format("a side is {}, not 0 or 1", static_cast<int>(x));
       return result;
     }
   Sheet_inflator inflator{cut, side, {}, {}, {}, {}};
-  if (auto p = inflator.run()) result.problem = std::move(*p);
+  if (auto p = inflator.run())
+    result.reason = std::move(*p);
   else result.sheet = std::move(inflator.out);
   return result;
 }

@@ -49,7 +49,7 @@ enum class Layer { sheet, pillow };
 struct Layer_insertion {
   std::optional<Hex_complex> complex;
   std::vector<std::size_t> new_hexes;  // per face, in the order given: 1 (sheet) or 2 (pillow, bottom first)
-  std::string problem;                 // why the faces are not such a surface
+  std::string reason;                  // why the faces are not such a surface
 };
 Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> faces, Layer kind = Layer::sheet);
 

@@ -74,7 +74,7 @@ class Hex_complex {
   struct Mesh_problem {
     std::size_t hex = 0;
     std::size_t across = 0;  // the hex glued to it at the face in question (hex itself when none)
-    std::string why;
+    std::string reason;
   };
   std::optional<Hex_mesh> to_hex_mesh(Mesh_problem* problem = nullptr) const;
   // The mesh in the vertex ids of a surface its boundary is isomorphic to,

@@ -130,7 +130,7 @@ struct Inflated_sheet {
 
 struct Sheet_inflation {
   std::optional<Inflated_sheet> sheet;
-  std::string problem;  // why the cut does not inflate, when there is no sheet
+  std::string reason;  // why the cut does not inflate, when there is no sheet
 };
 
 // side: 0 or 1 per hex of cut.mesh(), then optionally per boundary quad.
