@@ -82,9 +82,27 @@ std::string provenance_text(const Mesh_result& r, const std::string& known_meshe
                      r.mesh.hex_count() - r.stored_hexes, r.stored_hexes, store);
 }
 
-int run(Mesh_cli_options o) {
-  check_hex_output(o.output, o.known_meshes.empty() ? std::vector<std::string>{o.path}
-                                                     : std::vector<std::string>{o.path, o.known_meshes});
+// What `hexcomb mesh` reports, computed by mesh_report and printed, once the
+// mesh is written, as text or as JSON.
+struct Mesh_report {
+  std::string name;  // the surface's
+  std::size_t quads = 0;
+  Mesh_result result;
+  Sheet_labels labels;  // of the mesh: its VTK fields and its quality per sheet
+  io::Hex_write_options write_options;
+};
+
+// mesh_surface, its failure given the CLI's exit code.
+Mesh_result meshed(const Quad_surface& surface, const Mesh_options& options) {
+  try {
+    return mesh_surface(surface, options);
+  } catch (const Mesh_failure& f) {
+    throw Failure{exit_code(f.kind()), f.what(), f.rule()};
+  }
+}
+
+// Reads the inputs and meshes the surface, all under --memory-limit.
+Mesh_report mesh_report(Mesh_cli_options& o) {
   try {
     o.options.strategy = strategy_from_string(o.strategy);
   } catch (const std::invalid_argument& e) {
@@ -98,84 +116,98 @@ int run(Mesh_cli_options o) {
   if (!o.known_meshes.empty()) o.options.search.known_meshes = read_known_meshes(o.known_meshes);
   const Quad_surface surface = load_surface(o.path, o.mesh);
   if (stderr_is_terminal()) o.options.search.progress = o.options.progress = print_progress;
-  Mesh_result r = [&] {
-    try {
-      return mesh_surface(surface, o.options);
-    } catch (const Mesh_failure& f) {
-      throw Failure{exit_code(f.kind()), f.what(), f.rule()};
-    }
-  }();
-  // The mesh is valid either way; its geometry is not, and that is said.
-  if (r.placement && !r.placement->placed_well()) {
-    const char* why = r.placement->undone               ? ", the placement was undone"
-                      : r.placement->time_limit_reached ? ", time limit reached (--placement-time-limit)"
-                                                        : "";
-    fmt::print(
-        stderr,
-        "warning: {}: the placement leaves {} of {} hexes inverted or degenerate (min scaled Jacobian {:.3g}{}); "
-        "the best positions found are written\n",
-        surface.name(), r.placement->final.inverted, r.mesh.hex_count(), r.placement->final.min, why);
+  Mesh_report r{surface.name(), surface.quad_count(), meshed(surface, o.options), {}, {}};
+  r.labels = sheet_labels(r.result.mesh);
+  r.write_options.vtk_fields = mesh_fields(r.result.mesh, r.labels, r.result.strategy);
+  return r;
+}
+
+// The mesh is valid either way; its geometry is not, and that is said.
+void print_placement_warning(const Mesh_report& r) {
+  const std::optional<geometry::Placement_report>& p = r.result.placement;
+  if (!p || p->placed_well()) return;
+  const char* why = p->undone               ? ", the placement was undone"
+                    : p->time_limit_reached ? ", time limit reached (--placement-time-limit)"
+                                            : "";
+  fmt::print(stderr,
+             "warning: {}: the placement leaves {} of {} hexes inverted or degenerate (min scaled Jacobian {:.3g}{}); "
+             "the best positions found are written\n",
+             r.name, p->final.inverted, r.result.mesh.hex_count(), p->final.min, why);
+}
+
+// The interior surfaces as inserted, innermost first (arrangement.hpp), by
+// the arrangement or peeled before a construction of the core.
+nlohmann::json insertions_json(const std::vector<Surface_insertion>& insertions) {
+  nlohmann::json surfaces = nlohmann::json::array();
+  for (const Surface_insertion& i : insertions)
+    surfaces.push_back({{"kind", to_string(i.kind)},
+                        {"into_quads", i.quads},
+                        {"chord_length", i.chord_length},
+                        {"chord_self_intersections", i.chord_self_intersections},
+                        {"sheet_hexes", i.layer_hexes},
+                        {"column_hexes", i.column_hexes},
+                        {"inner_hexes", i.inner_hexes},
+                        {"cylinder_hexes", i.cylinder_hexes},
+                        {"triple_hexes", i.triple_hexes},
+                        {"orientable", i.orientable},
+                        {"euler_characteristic", i.euler_characteristic},
+                        {"self_intersection_columns", i.self_intersection_columns},
+                        {"closed_sheets", i.closed_sheets},
+                        {"recovery_pillows", i.recovery_pillows},
+                        {"recovery_hexes", i.recovery_hexes}});
+  return surfaces;
+}
+
+nlohmann::json to_json(const Mesh_report& report, const Mesh_cli_options& o) {
+  const Mesh_result& r = report.result;
+  nlohmann::json j{{"input", o.path},
+                   {"name", report.name},
+                   {"quads", report.quads},
+                   {"strategy", r.strategy},
+                   {"source", source_of(r)},
+                   {"hexes", r.mesh.hex_count()},
+                   {"stored_hexes", r.stored_hexes},
+                   {"vertices", r.mesh.vertex_count()},
+                   {"interior_vertices", r.interior_vertices},
+                   {"seconds", r.seconds},
+                   {"nodes_explored", r.nodes_explored},
+                   {"certified", r.certificate.valid()},
+                   {"output", o.output.path}};
+  if (r.placement) {
+    j["placement"] = {{"boundary_on_sphere", r.placement->boundary_on_sphere},
+                      {"min_scaled_jacobian", r.placement->final.min},
+                      {"mean_scaled_jacobian", r.placement->final.mean},
+                      {"inverted_hexes", r.placement->final.inverted},
+                      {"placed_well", r.placement->placed_well()},
+                      {"optimised_hexes", r.placement->optimised_hexes},
+                      {"time_limit_reached", r.placement->time_limit_reached},
+                      {"undone", r.placement->undone},
+                      {"seconds", r.placement->seconds}};
+  } else if (o.options.place_vertices) {
+    j["placement"] = {
+        {"skipped", fmt::format("more than {} hexes (--max-placement-hexes)", o.options.max_placement_hexes)}};
   }
-  const Sheet_labels labels = sheet_labels(r.mesh);
-  io::Hex_write_options write_options;
-  write_options.vtk_fields = mesh_fields(r.mesh, labels, r.strategy);
-  heap_cap.release();
-  write_hex_output(o.output, r.mesh, write_options);
-  if (common().json) {
-    nlohmann::json j{{"input", o.path},
-                     {"name", surface.name()},
-                     {"quads", surface.quad_count()},
-                     {"strategy", r.strategy},
-                     {"source", source_of(r)},
-                     {"hexes", r.mesh.hex_count()},
-                     {"stored_hexes", r.stored_hexes},
-                     {"vertices", r.mesh.vertex_count()},
-                     {"interior_vertices", r.interior_vertices},
-                     {"seconds", r.seconds},
-                     {"nodes_explored", r.nodes_explored},
-                     {"certified", r.certificate.valid()},
-                     {"output", o.output.path}};
-    if (r.placement) {
-      j["placement"] = {{"boundary_on_sphere", r.placement->boundary_on_sphere},
-                        {"min_scaled_jacobian", r.placement->final.min},
-                        {"mean_scaled_jacobian", r.placement->final.mean},
-                        {"inverted_hexes", r.placement->final.inverted},
-                        {"placed_well", r.placement->placed_well()},
-                        {"optimised_hexes", r.placement->optimised_hexes},
-                        {"time_limit_reached", r.placement->time_limit_reached},
-                        {"undone", r.placement->undone},
-                        {"seconds", r.placement->seconds}};
-    } else if (o.options.place_vertices) {
-      j["placement"] = {{"skipped", fmt::format("more than {} hexes (--max-placement-hexes)", o.options.max_placement_hexes)}};
-    }
-    if (!r.insertions.empty()) {
-      // The interior surfaces as inserted, innermost first (arrangement.hpp),
-      // by the arrangement or peeled before a construction of the core.
-      nlohmann::json surfaces = nlohmann::json::array();
-      for (const Surface_insertion& i : r.insertions)
-        surfaces.push_back({{"kind", to_string(i.kind)},
-                            {"into_quads", i.quads},
-                            {"chord_length", i.chord_length},
-                            {"chord_self_intersections", i.chord_self_intersections},
-                            {"sheet_hexes", i.layer_hexes},
-                            {"column_hexes", i.column_hexes},
-                            {"inner_hexes", i.inner_hexes},
-                            {"cylinder_hexes", i.cylinder_hexes},
-                            {"triple_hexes", i.triple_hexes},
-                            {"orientable", i.orientable},
-                            {"euler_characteristic", i.euler_characteristic},
-                            {"self_intersection_columns", i.self_intersection_columns},
-                            {"closed_sheets", i.closed_sheets},
-                            {"recovery_pillows", i.recovery_pillows},
-                            {"recovery_hexes", i.recovery_hexes}});
-      j["surfaces"] = std::move(surfaces);
-    }
-    j["quality"] = quality_json(r.mesh, labels);
-    print_json(j);
-  } else {
-    fmt::print("{}: {} hexes ({} interior vertices) {}, certified, in {:.2f} s; written to {}\n", surface.name(),
-               r.mesh.hex_count(), r.interior_vertices, provenance_text(r, o.known_meshes), r.seconds, o.output.path);
-  }
+  if (!r.insertions.empty()) j["surfaces"] = insertions_json(r.insertions);
+  j["quality"] = quality_json(r.mesh, report.labels);
+  return j;
+}
+
+void print_text(const Mesh_report& report, const Mesh_cli_options& o) {
+  const Mesh_result& r = report.result;
+  fmt::print("{}: {} hexes ({} interior vertices) {}, certified, in {:.2f} s; written to {}\n", report.name,
+             r.mesh.hex_count(), r.interior_vertices, provenance_text(r, o.known_meshes), r.seconds, o.output.path);
+}
+
+int run(Mesh_cli_options o) {
+  check_hex_output(o.output, o.known_meshes.empty() ? std::vector<std::string>{o.path}
+                                                    : std::vector<std::string>{o.path, o.known_meshes});
+  const Mesh_report r = mesh_report(o);
+  print_placement_warning(r);
+  write_hex_output(o.output, r.result.mesh, r.write_options);
+  if (common().json)
+    print_json(to_json(r, o));
+  else
+    print_text(r, o);
   return exit_ok;
 }
 
