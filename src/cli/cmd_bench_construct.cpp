@@ -32,74 +32,106 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// One surface's run: what the construction built, and the seconds and the
+// process's peak memory after each stage.
+struct Construct_run {
+  std::string file;
+  std::size_t quads = 0;
+  std::size_t hexes = 0, core_hexes = 0, a16_cells = 0, b18_cells = 0;
+  bool certified = false;
+  std::size_t violations = 0;
+  double seconds_read = 0, seconds_construct = 0, seconds_mesh = 0, seconds_certify = 0, seconds_write = 0;
+  std::size_t peak_read = 0, peak_construct = 0, peak_mesh = 0, peak_certify = 0, peak_write = 0;
+  std::size_t mesh_bytes = 0;  // Hex_mesh::memory_bytes
+};
+
+Construct_run construct_run(const std::string& path, const std::string& output_dir) {
+  Construct_run r;
+  r.file = path;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Quad_surface s = Quad_surface::from_soup(io::read_surface(path));
+  if (const auto problems = hexability_problems(s); !problems.empty())
+    throw Failure{exit_no_mesh, fmt::format("{}: no hex mesh exists: {}", path, problems.front().message())};
+  r.quads = s.quad_count();
+  r.seconds_read = seconds_since(t0);
+  r.peak_read = peak_memory_bytes();
+
+  const auto t1 = std::chrono::steady_clock::now();
+  construct::Construction c = construct::construct_hexes(s);
+  r.seconds_construct = seconds_since(t1);
+  r.peak_construct = peak_memory_bytes();
+  r.hexes = c.hexes.size();
+  r.core_hexes = c.core_hexes;
+  r.a16_cells = c.a16_cells;
+  r.b18_cells = c.b18_cells;
+  Quad_soup boundary;
+  boundary.name = s.name();
+  boundary.vertex_count = s.vertex_count();
+  boundary.quads = s.quads();
+
+  const auto t2 = std::chrono::steady_clock::now();
+  const Hex_mesh mesh = Hex_mesh::from_hexes(std::move(c.hexes), c.vertex_count);
+  r.seconds_mesh = seconds_since(t2);
+  r.peak_mesh = peak_memory_bytes();
+  r.mesh_bytes = mesh.memory_bytes();
+
+  const auto t3 = std::chrono::steady_clock::now();
+  const Certificate cert = certify(mesh, &boundary);
+  r.seconds_certify = seconds_since(t3);
+  r.certified = cert.valid();
+  r.violations = cert.violation_count;
+  r.peak_certify = peak_memory_bytes();
+
+  if (!output_dir.empty()) {
+    const auto t4 = std::chrono::steady_clock::now();
+    io::write_hex_mesh(
+        (std::filesystem::path(output_dir) / (std::filesystem::path(path).stem().string() + "_construct.vtu")).string(),
+        mesh);
+    r.seconds_write = seconds_since(t4);
+  }
+  r.peak_write = peak_memory_bytes();
+  return r;
+}
+
+nlohmann::json to_json(const Construct_run& r) {
+  const auto per_hex = [&](std::size_t x) { return static_cast<double>(x) / static_cast<double>(r.hexes); };
+  return {
+      {"file", r.file},
+      {"quads", r.quads},
+      {"hexes", r.hexes},
+      {"core_hexes", r.core_hexes},
+      {"a16_cells", r.a16_cells},
+      {"b18_cells", r.b18_cells},
+      {"hexes_per_quad", static_cast<double>(r.hexes) / static_cast<double>(r.quads)},
+      {"certified", r.certified},
+      {"violations", r.violations},
+      {"seconds_read", r.seconds_read},
+      {"seconds_construct", r.seconds_construct},
+      {"seconds_mesh", r.seconds_mesh},
+      {"seconds_certify", r.seconds_certify},
+      {"seconds_write", r.seconds_write},
+      {"seconds_total", r.seconds_read + r.seconds_construct + r.seconds_mesh + r.seconds_certify + r.seconds_write},
+      {"peak_memory_bytes_after",
+       {{"read", r.peak_read},
+        {"construct", r.peak_construct},
+        {"mesh", r.peak_mesh},
+        {"certify", r.peak_certify},
+        {"write", r.peak_write}}},
+      {"peak_memory_bytes_so_far", r.peak_write},
+      {"peak_bytes_per_hex", per_hex(r.peak_write)},
+      {"mesh_bytes_per_hex", per_hex(r.mesh_bytes)}};
+}
+
 int run(const Bench_construct_options& o) {
   nlohmann::json runs = nlohmann::json::array();
-  int code = exit_ok;
+  bool certified = true;
   for (const std::string& path : o.paths) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const Quad_surface s = Quad_surface::from_soup(io::read_surface(path));
-    if (const auto problems = hexability_problems(s); !problems.empty())
-      throw Failure{exit_no_mesh, fmt::format("{}: no hex mesh exists: {}", path, problems.front().message())};
-    const double read = seconds_since(t0);
-    const std::size_t peak_read = peak_memory_bytes();
-
-    const auto t1 = std::chrono::steady_clock::now();
-    construct::Construction c = construct::construct_hexes(s);
-    const double build = seconds_since(t1);
-    const std::size_t peak_construct = peak_memory_bytes();
-    const std::size_t hexes = c.hexes.size();
-    Quad_soup boundary;
-    boundary.name = s.name();
-    boundary.vertex_count = s.vertex_count();
-    boundary.quads = s.quads();
-
-    const auto t2 = std::chrono::steady_clock::now();
-    const Hex_mesh mesh = Hex_mesh::from_hexes(std::move(c.hexes), c.vertex_count);
-    const double mesh_seconds = seconds_since(t2);
-    const std::size_t peak_mesh = peak_memory_bytes();
-
-    const auto t3 = std::chrono::steady_clock::now();
-    const Certificate cert = certify(mesh, &boundary);
-    const double certify_seconds = seconds_since(t3);
-    if (!cert.valid()) code = exit_check_failed;
-    const std::size_t peak_certify = peak_memory_bytes();
-
-    double write = 0;
-    if (!o.output_dir.empty()) {
-      const auto t4 = std::chrono::steady_clock::now();
-      io::write_hex_mesh(
-          (std::filesystem::path(o.output_dir) / (std::filesystem::path(path).stem().string() + "_construct.vtu"))
-              .string(),
-          mesh);
-      write = seconds_since(t4);
-    }
-    runs.push_back({{"file", path},
-                    {"quads", s.quad_count()},
-                    {"hexes", hexes},
-                    {"core_hexes", c.core_hexes},
-                    {"a16_cells", c.a16_cells},
-                    {"b18_cells", c.b18_cells},
-                    {"hexes_per_quad", static_cast<double>(hexes) / static_cast<double>(s.quad_count())},
-                    {"certified", cert.valid()},
-                    {"violations", cert.violation_count},
-                    {"seconds_read", read},
-                    {"seconds_construct", build},
-                    {"seconds_mesh", mesh_seconds},
-                    {"seconds_certify", certify_seconds},
-                    {"seconds_write", write},
-                    {"seconds_total", read + build + mesh_seconds + certify_seconds + write},
-                    {"peak_memory_bytes_after",
-                     {{"read", peak_read},
-                      {"construct", peak_construct},
-                      {"mesh", peak_mesh},
-                      {"certify", peak_certify},
-                      {"write", peak_memory_bytes()}}},
-                    {"peak_memory_bytes_so_far", peak_memory_bytes()},
-                    {"peak_bytes_per_hex", static_cast<double>(peak_memory_bytes()) / static_cast<double>(hexes)},
-                    {"mesh_bytes_per_hex", static_cast<double>(mesh.memory_bytes()) / static_cast<double>(hexes)}});
+    const Construct_run r = construct_run(path, o.output_dir);
+    certified = certified && r.certified;
+    runs.push_back(to_json(r));
   }
   print_json(nlohmann::json{{"bench", "construct"}, {"runs", runs}, {"peak_memory_bytes", peak_memory_bytes()}});
-  return code;
+  return certified ? exit_ok : exit_check_failed;
 }
 
 const bool registered = register_command([](CLI::App& app, Action& action) {
