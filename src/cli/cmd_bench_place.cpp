@@ -40,18 +40,30 @@ bool restart_peak_memory() {
   return clear && (clear << "5").flush();
 }
 
-int run(const Bench_place_options& o) {
-  nlohmann::json j;
-  std::optional<Hex_mesh> mesh = [&] {
-    if (!o.mesh.empty()) {
-      j["mesh"] = o.mesh;
-      io::Hex_mesh_file file = io::read_hex_mesh(o.mesh);
-      if (!file.mesh.has_points()) throw Failure{exit_bad_input, o.mesh + ": the mesh has no coordinates"};
-      return std::move(file.mesh);
-    }
-    j["mesh"] = fmt::format("grid {0}x{0}x{0}", o.n);
-    return hex_grid(o.n, o.n, o.n);
-  }();
+// What `bench place` measures: the mesh placed, the memory before and
+// during the placement, and the placement's own report.
+struct Bench_place_report {
+  std::string mesh;  // the file, or "grid NxNxN"
+  std::size_t hexes = 0;
+  std::size_t interior_vertices = 0;
+  std::size_t input_peak_memory_bytes = 0;
+  // true: peak_memory_bytes is the placement's (with the hexes and points it is given)
+  bool peak_memory_restarted = false;
+  geometry::Placement_report placement;
+  std::size_t peak_memory_bytes = 0;
+};
+
+Hex_mesh mesh_to_place(const Bench_place_options& o) {
+  if (o.mesh.empty()) return hex_grid(o.n, o.n, o.n);
+  io::Hex_mesh_file file = io::read_hex_mesh(o.mesh);
+  if (!file.mesh.has_points()) throw Failure{exit_bad_input, o.mesh + ": the mesh has no coordinates"};
+  return std::move(file.mesh);
+}
+
+Bench_place_report bench_place(const Bench_place_options& o) {
+  Bench_place_report r;
+  r.mesh = o.mesh.empty() ? fmt::format("grid {0}x{0}x{0}", o.n) : o.mesh;
+  std::optional<Hex_mesh> mesh = mesh_to_place(o);
   std::vector<bool> on_boundary(mesh->vertex_count(), false);
   for (const Quad& q : mesh->boundary().quads)
     for (Vertex_id v : q) on_boundary[v] = true;
@@ -66,28 +78,41 @@ int run(const Bench_place_options& o) {
   for (double& c : centroid) c /= double(std::max<std::size_t>(boundary_vertices, 1));
   for (std::size_t v = 0; v < points.size(); ++v)
     if (!on_boundary[v]) points[v] = centroid;
-  j["hexes"] = mesh->hex_count();
-  j["interior_vertices"] = points.size() - boundary_vertices;
+  r.hexes = mesh->hex_count();
+  r.interior_vertices = points.size() - boundary_vertices;
   const std::vector<Hex> hexes = mesh->hexes();
   mesh.reset();  // the G-map is not the placement's: its memory is given back first
-  j["input_peak_memory_bytes"] = peak_memory_bytes();
-  // true: peak_memory_bytes is the placement's (with the hexes and points it is given)
-  j["peak_memory_restarted"] = restart_peak_memory();
+  r.input_peak_memory_bytes = peak_memory_bytes();
+  r.peak_memory_restarted = restart_peak_memory();
 
   geometry::Placement_options options = Mesh_options{}.placement;
   if (o.time_limit) options.time_limit_seconds = *o.time_limit;
-  const geometry::Placement_report r = geometry::place_interior_vertices(hexes, points, on_boundary, options);
-  j["seconds"] = r.seconds;
-  j["harmonic_seconds"] = r.harmonic_seconds;
-  j["harmonic"] = quality(r.harmonic);
-  j["final"] = quality(r.final);
-  j["placed_well"] = r.placed_well();
-  j["local_problems"] = r.local_problems;
-  j["optimised_hexes"] = r.optimised_hexes;
-  j["whole_mesh"] = r.whole_mesh;
-  j["time_limit_reached"] = r.time_limit_reached;
-  j["peak_memory_bytes"] = peak_memory_bytes();
-  print_json(j);
+  r.placement = geometry::place_interior_vertices(hexes, points, on_boundary, options);
+  r.peak_memory_bytes = peak_memory_bytes();
+  return r;
+}
+
+nlohmann::json to_json(const Bench_place_report& r) {
+  const geometry::Placement_report& p = r.placement;
+  return {{"mesh", r.mesh},
+          {"hexes", r.hexes},
+          {"interior_vertices", r.interior_vertices},
+          {"input_peak_memory_bytes", r.input_peak_memory_bytes},
+          {"peak_memory_restarted", r.peak_memory_restarted},
+          {"seconds", p.seconds},
+          {"harmonic_seconds", p.harmonic_seconds},
+          {"harmonic", quality(p.harmonic)},
+          {"final", quality(p.final)},
+          {"placed_well", p.placed_well()},
+          {"local_problems", p.local_problems},
+          {"optimised_hexes", p.optimised_hexes},
+          {"whole_mesh", p.whole_mesh},
+          {"time_limit_reached", p.time_limit_reached},
+          {"peak_memory_bytes", r.peak_memory_bytes}};
+}
+
+int run(const Bench_place_options& o) {
+  print_json(to_json(bench_place(o)));
   return exit_ok;
 }
 
