@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace hexcomb::cli {
 namespace {
@@ -31,56 +32,85 @@ struct Render_cli_options {
   geometry::Render_options render;
 };
 
+// What `render` draws and reports, computed by render_report and, once the
+// picture is written, printed as text or as JSON.
+struct Render_report {
+  Hex_mesh mesh;
+  // A mesh without coordinates is drawn with its boundary on the sphere.
+  std::optional<geometry::Placement_report> placement;  // when its interior was placed
+  geometry::Hex_colors colors;
+};
+
+// The listed sheets in palette colours (the first listed wins in a hex two
+// of them cross), every other hex grey; by default the largest sheet.
+geometry::Hex_colors sheet_colors(const Hex_mesh& mesh, std::vector<std::size_t> shown, const std::string& path) {
+  const Sheet_analysis sa = sheets(mesh);
+  if (shown.empty() && !sa.sheets.empty()) {
+    std::size_t largest = 0;
+    for (std::size_t s = 1; s < sa.sheets.size(); ++s)
+      if (sa.sheets[s].hexes.size() > sa.sheets[largest].hexes.size()) largest = s;
+    shown.push_back(largest);
+  }
+  geometry::Hex_colors colors{geometry::Render_coloring::group, std::vector<double>(mesh.hex_count(), -1.0)};
+  for (std::size_t k = shown.size(); k-- > 0;) {
+    if (shown[k] >= sa.sheets.size())
+      throw Failure{exit_usage,
+                    fmt::format("{}: there is no sheet {} (the mesh has {})", path, shown[k], sa.sheets.size())};
+    for (std::size_t h : sa.sheets[shown[k]].hexes) colors.values[h] = double(k);
+  }
+  return colors;
+}
+
+Render_report render_report(const Render_cli_options& o) {
+  Render_report r{io::read_hex_mesh(o.path).mesh, std::nullopt, {}};
+  if (r.mesh.hex_count() == 0) throw Failure{exit_bad_input, fmt::format("{}: the file holds no hexahedron", o.path)};
+  if (o.place || !r.mesh.has_points()) r.placement = geometry::place_interior_vertices(r.mesh);
+  if (o.color == "sheet")
+    r.colors = sheet_colors(r.mesh, o.sheets, o.path);
+  else
+    r.colors = {geometry::Render_coloring::quality, geometry::scaled_jacobians(r.mesh.hexes(), r.mesh.points())};
+  return r;
+}
+
+void write_picture(const Render_report& r, const Render_cli_options& o, const std::string& ext) {
+  geometry::Render_options options = o.render;
+  options.view = o.view == "cutaway" ? geometry::Render_view::cutaway : geometry::Render_view::exploded;
+  if (ext == ".svg") {
+    const std::string svg = geometry::render_svg(r.mesh, r.colors, options);
+    io::write_atomically(o.output, [&](std::ostream& out) { out << svg; });
+  } else {
+    const std::vector<std::uint8_t> png = geometry::encode_png(geometry::render_image(r.mesh, r.colors, options));
+    io::write_atomically(o.output, [&](std::ostream& out) {
+      out.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    });
+  }
+}
+
+nlohmann::json to_json(const Render_report& r, const Render_cli_options& o) {
+  nlohmann::json placed = nullptr;
+  if (r.placement)
+    placed = {{"boundary_on_sphere", r.placement->boundary_on_sphere}, {"seconds", r.placement->seconds}};
+  // The quality is computed here: the text does not print it.
+  return {{"input", o.path},
+          {"output", o.output},
+          {"view", o.view},
+          {"color", o.color},
+          {"hexes", r.mesh.hex_count()},
+          {"placed", placed},
+          {"quality", quality_json(r.mesh)}};
+}
+
 int run(const Render_cli_options& o) {
   const std::string ext = std::filesystem::path(o.output).extension().string();
   if (ext != ".svg" && ext != ".png")
     throw Failure{exit_usage, fmt::format("{}: the output must end in .svg or .png", o.output)};
   check_output(o.output, {o.path});
-  geometry::Render_options options = o.render;
-  options.view = o.view == "cutaway" ? geometry::Render_view::cutaway : geometry::Render_view::exploded;
-
-  io::Hex_mesh_file file = io::read_hex_mesh(o.path);
-  Hex_mesh& mesh = file.mesh;
-  if (mesh.hex_count() == 0) throw Failure{exit_bad_input, fmt::format("{}: the file holds no hexahedron", o.path)};
-  // A mesh without coordinates is drawn with its boundary on the sphere.
-  nlohmann::json placed = nullptr;
-  if (o.place || !mesh.has_points()) {
-    const geometry::Placement_report r = geometry::place_interior_vertices(mesh);
-    placed = {{"boundary_on_sphere", r.boundary_on_sphere}, {"seconds", r.seconds}};
-  }
-  geometry::Hex_colors colors{geometry::Render_coloring::quality, geometry::scaled_jacobians(mesh.hexes(), mesh.points())};
-  if (o.color == "sheet") {
-    // The listed sheets in palette colours (the first listed wins in a hex
-    // two of them cross), every other hex grey; by default the largest sheet.
-    const Sheet_analysis sa = sheets(mesh);
-    std::vector<std::size_t> shown = o.sheets;
-    if (shown.empty() && !sa.sheets.empty()) {
-      std::size_t largest = 0;
-      for (std::size_t s = 1; s < sa.sheets.size(); ++s)
-        if (sa.sheets[s].hexes.size() > sa.sheets[largest].hexes.size()) largest = s;
-      shown.push_back(largest);
-    }
-    colors = {geometry::Render_coloring::group, std::vector<double>(mesh.hex_count(), -1.0)};
-    for (std::size_t k = shown.size(); k-- > 0;) {
-      if (shown[k] >= sa.sheets.size())
-        throw Failure{exit_usage, fmt::format("{}: there is no sheet {} (the mesh has {})", o.path, shown[k], sa.sheets.size())};
-      for (std::size_t h : sa.sheets[shown[k]].hexes) colors.values[h] = double(k);
-    }
-  }
-  if (ext == ".svg") {
-    const std::string svg = geometry::render_svg(mesh, colors, options);
-    io::write_atomically(o.output, [&](std::ostream& out) { out << svg; });
-  } else {
-    const std::vector<std::uint8_t> png = geometry::encode_png(geometry::render_image(mesh, colors, options));
-    io::write_atomically(o.output, [&](std::ostream& out) {
-      out.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
-    });
-  }
+  const Render_report r = render_report(o);
+  write_picture(r, o, ext);
   if (common().json)
-    print_json(nlohmann::json{{"input", o.path}, {"output", o.output}, {"view", o.view}, {"color", o.color},
-                                {"hexes", mesh.hex_count()}, {"placed", placed}, {"quality", quality_json(mesh)}});
+    print_json(to_json(r, o));
   else
-    fmt::print("{}: {} hexes drawn to {}\n", o.path, mesh.hex_count(), o.output);
+    fmt::print("{}: {} hexes drawn to {}\n", o.path, r.mesh.hex_count(), o.output);
   return exit_ok;
 }
 
