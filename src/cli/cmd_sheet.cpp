@@ -143,8 +143,15 @@ std::vector<std::size_t> read_hex_set(const std::string& path, std::size_t hex_c
   return out;
 }
 
-int run_insert(const Sheet_cli_options& o) {
-  check_hex_output(o.output, {o.mesh_path, o.hexes_path});
+// What `sheet insert` made, computed by insert_sheet and printed, once the
+// mesh is certified and written, as text or as JSON.
+struct Insert_report {
+  std::size_t hexes_before = 0;
+  std::size_t sheet_hexes = 0, column_hexes = 0, triple_hexes = 0;  // as in Inflated_sheet
+  Hex_mesh mesh;                                                    // compacted
+};
+
+Insert_report insert_sheet(const Sheet_cli_options& o) {
   const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
   const std::vector<std::size_t> set = read_hex_set(o.hexes_path, file.mesh.hex_count());
   const Sheet_cut cut(file.mesh);
@@ -160,30 +167,42 @@ int run_insert(const Sheet_cli_options& o) {
                               o.hexes_path, set.size(), r.reason)};
   if (r.sheet->sheet_hexes == 0)
     throw Failure{exit_check_failed, fmt::format("{}: the {} hexes have no interface to inflate", o.hexes_path, set.size())};
-  const Hex_mesh m = compacted(r.sheet->hexes, r.sheet->vertex_count, r.sheet->points);
-  certified_write(m, o.output, o.mesh_path);
-  if (common().json) {
-    const Sheet_analysis a = sheets(m);
-    nlohmann::json added = nlohmann::json::array();
-    for (std::uint32_t id : inflated_sheets(a, file.mesh.hex_count(), r.sheet->sheet_hexes))
-      added.push_back(sheet_json(a.sheets[id]));
-    print_json(nlohmann::json{{"input", o.mesh_path},
-                              {"hexes_before", file.mesh.hex_count()},
-                              {"sheet_hexes", r.sheet->sheet_hexes},
-                              {"column_hexes", r.sheet->column_hexes},
-                              {"triple_hexes", r.sheet->triple_hexes},
-                              {"hexes", m.hex_count()},
-                              {"boundary_quads", m.boundary().quads.size()},
-                              {"new_sheets", added},
-                              {"certified", true},
-                              {"output", o.output.path}});
-  } else {
-    fmt::print(
-        "{}: sheet inserted, {} hexes -> {} (+{} along it, +{} in self-intersection columns, +{} at triple "
-        "points), certified; written to {}\n",
-        o.mesh_path, file.mesh.hex_count(), m.hex_count(), r.sheet->sheet_hexes, r.sheet->column_hexes,
-        r.sheet->triple_hexes, o.output.path);
-  }
+  return {file.mesh.hex_count(), r.sheet->sheet_hexes, r.sheet->column_hexes, r.sheet->triple_hexes,
+          compacted(r.sheet->hexes, r.sheet->vertex_count, r.sheet->points)};
+}
+
+nlohmann::json to_json(const Insert_report& r, const Sheet_cli_options& o) {
+  // The new sheets are found here: the text does not list them.
+  const Sheet_analysis a = sheets(r.mesh);
+  nlohmann::json added = nlohmann::json::array();
+  for (std::uint32_t id : inflated_sheets(a, r.hexes_before, r.sheet_hexes)) added.push_back(sheet_json(a.sheets[id]));
+  return {{"input", o.mesh_path},
+          {"hexes_before", r.hexes_before},
+          {"sheet_hexes", r.sheet_hexes},
+          {"column_hexes", r.column_hexes},
+          {"triple_hexes", r.triple_hexes},
+          {"hexes", r.mesh.hex_count()},
+          {"boundary_quads", r.mesh.boundary().quads.size()},
+          {"new_sheets", added},
+          {"certified", true},
+          {"output", o.output.path}};
+}
+
+void print_text(const Insert_report& r, const Sheet_cli_options& o) {
+  fmt::print(
+      "{}: sheet inserted, {} hexes -> {} (+{} along it, +{} in self-intersection columns, +{} at triple "
+      "points), certified; written to {}\n",
+      o.mesh_path, r.hexes_before, r.mesh.hex_count(), r.sheet_hexes, r.column_hexes, r.triple_hexes, o.output.path);
+}
+
+int run_insert(const Sheet_cli_options& o) {
+  check_hex_output(o.output, {o.mesh_path, o.hexes_path});
+  const Insert_report r = insert_sheet(o);
+  certified_write(r.mesh, o.output, o.mesh_path);
+  if (common().json)
+    print_json(to_json(r, o));
+  else
+    print_text(r, o);
   return exit_ok;
 }
 
@@ -193,7 +212,14 @@ struct Spanning_cli_options {
   Spanning_options spanning;
 };
 
-int run_spanning(Spanning_cli_options& o) {
+// What `sheet spanning` found, computed by spanning_report and printed as
+// text or as JSON.
+struct Spanning_report {
+  Spanning_result result;
+  double seconds = 0;
+};
+
+Spanning_report spanning_report(Spanning_cli_options& o) {
   const Quad_surface s = load_surface(o.surface_path, o.mesh);
   const std::size_t chords = Chords(s).size();
   if (chords != 1)
@@ -203,36 +229,53 @@ int run_spanning(Spanning_cli_options& o) {
   const bool tty = stderr_is_terminal();
   if (tty) o.spanning.progress = [](std::size_t n) { fmt::print(stderr, "\r{} gluings tried", n); };
   const auto t0 = std::chrono::steady_clock::now();
-  const auto r = spanning_surfaces(s, o.spanning);
+  auto r = spanning_surfaces(s, o.spanning);
   if (tty) fmt::print(stderr, "\n");
   if (!r)
     throw Failure{exit_check_failed, fmt::format("{}: {} quads cannot hold {} triple points and {} bare curves",
                                                  o.surface_path, s.quad_count(), o.spanning.triple_points,
                                                  o.spanning.bare_curves)};
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {std::move(*r), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+}
+
+nlohmann::json to_json(const Spanning_report& r, const Spanning_cli_options& o) {
   nlohmann::json list = nlohmann::json::array();
-  for (const Spanning_surface& x : r->surfaces) {
+  for (const Spanning_surface& x : r.result.surfaces) {
     nlohmann::json bare = nlohmann::json::array();
     for (const auto& b : x.bare_curves) bare.push_back({b[0], b[1]});
-    list.push_back({{"orientable", x.orientable}, {"euler_characteristic", x.euler_characteristic},
-                    {"self_intersection_columns", x.self_intersection_columns}, {"bare_curves", bare}});
+    list.push_back({{"orientable", x.orientable},
+                    {"euler_characteristic", x.euler_characteristic},
+                    {"self_intersection_columns", x.self_intersection_columns},
+                    {"bare_curves", bare}});
   }
-  if (common().json) {
-    print_json(nlohmann::json{{"surface", o.surface_path}, {"triple_points", o.spanning.triple_points},
-                                {"bare_curves", o.spanning.bare_curves}, {"gluings_tried", r->gluings_tried},
-                                {"complexes_found", r->complexes_found}, {"surfaces", list}, {"seconds", seconds}});
-  } else {
-    fmt::print("{}: {} surfaces spanning its chord with {} triple points and {} bare curves ({} gluings, {:.1f} s)\n",
-               o.surface_path, r->surfaces.size(), o.spanning.triple_points, o.spanning.bare_curves, r->gluings_tried,
-               seconds);
-    for (std::size_t i = 0; i < r->surfaces.size(); ++i) {
-      const Spanning_surface& x = r->surfaces[i];
-      fmt::print("  {}: {}, Euler characteristic {}, {} columns", i, x.orientable ? "orientable" : "non-orientable",
-                 x.euler_characteristic, x.self_intersection_columns);
-      for (const auto& b : x.bare_curves) fmt::print(", bare curve between quads {} and {}", b[0], b[1]);
-      fmt::print("\n");
-    }
+  return {{"surface", o.surface_path},
+          {"triple_points", o.spanning.triple_points},
+          {"bare_curves", o.spanning.bare_curves},
+          {"gluings_tried", r.result.gluings_tried},
+          {"complexes_found", r.result.complexes_found},
+          {"surfaces", list},
+          {"seconds", r.seconds}};
+}
+
+void print_text(const Spanning_report& r, const Spanning_cli_options& o) {
+  fmt::print("{}: {} surfaces spanning its chord with {} triple points and {} bare curves ({} gluings, {:.1f} s)\n",
+             o.surface_path, r.result.surfaces.size(), o.spanning.triple_points, o.spanning.bare_curves,
+             r.result.gluings_tried, r.seconds);
+  for (std::size_t i = 0; i < r.result.surfaces.size(); ++i) {
+    const Spanning_surface& x = r.result.surfaces[i];
+    fmt::print("  {}: {}, Euler characteristic {}, {} columns", i, x.orientable ? "orientable" : "non-orientable",
+               x.euler_characteristic, x.self_intersection_columns);
+    for (const auto& b : x.bare_curves) fmt::print(", bare curve between quads {} and {}", b[0], b[1]);
+    fmt::print("\n");
   }
+}
+
+int run_spanning(Spanning_cli_options& o) {
+  const Spanning_report r = spanning_report(o);
+  if (common().json)
+    print_json(to_json(r, o));
+  else
+    print_text(r, o);
   return exit_ok;
 }
 
