@@ -8,6 +8,7 @@
 // the hex target 4 (F/6)^1.5 + 4 F.
 #include "command.hpp"
 #include "report.hpp"
+#include "strategy_option.hpp"
 #include "surface_input.hpp"
 
 #include "hexcomb/strategy/mesher.hpp"
@@ -122,11 +123,7 @@ nlohmann::json mesh_in_child(const std::string& path, const Mesh_options& option
 }
 
 int run(Bench_mesh_options o) {
-  try {
-    o.mesh.strategy = strategy_from_string(o.strategy);
-  } catch (const std::invalid_argument& e) {
-    throw Failure{exit_usage, e.what()};
-  }
+  o.mesh.strategy = strategy_option(o.strategy);
   o.mesh.place_vertices = o.geometry;
   nlohmann::json runs = nlohmann::json::array();
   int code = exit_ok;
@@ -147,7 +144,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
       "hexcomb mesh on each surface in a process of its own: hexes, the path of each part, seconds, peak memory");
   sub->add_option("SURFACE", o->paths, "Quad surfaces (any format the readers read; the first mesh of a file)")
       ->required();
-  sub->add_option("--strategy", o->strategy, "auto, search, construct or arrangement")->capture_default_str();
+  add_strategy_option(sub, o->strategy);
   sub->add_flag("--geometry", o->geometry, "Also place the interior vertices (timed with the rest)");
   sub->add_option("--time-limit", o->mesh.search.time_limit_seconds, "Seconds for the search")
       ->check(non_negative())

@@ -3,10 +3,11 @@
 // bounded by the surface, written in the format of OUT's extension.
 #include "command.hpp"
 #include "memory_limit.hpp"
-#include "output.hpp"
-#include "report.hpp"
 #include "mesh_fields.hpp"
+#include "output.hpp"
 #include "quality_json.hpp"
+#include "report.hpp"
+#include "strategy_option.hpp"
 #include "surface_input.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
@@ -103,11 +104,7 @@ Mesh_result meshed(const Quad_surface& surface, const Mesh_options& options) {
 
 // Reads the inputs and meshes the surface, all under --memory-limit.
 Mesh_report mesh_report(Mesh_cli_options& o) {
-  try {
-    o.options.strategy = strategy_from_string(o.strategy);
-  } catch (const std::invalid_argument& e) {
-    throw Failure{exit_usage, e.what()};
-  }
+  o.options.strategy = strategy_option(o.strategy);
   // --arrangement-time-limit bounds composition as well as collapse orders.
   o.options.arrangement.composition.time_limit_seconds = o.options.arrangement.time_limit_seconds;
   // The limit bounds the work, not the writing and reporting after it.
@@ -216,7 +213,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("mesh", "Fill a quad surface with a certified all-hex mesh");
   add_surface_argument(sub, o->path);
   add_hex_output(sub, o->output, "Output hex mesh, written only on success");
-  sub->add_option("--strategy", o->strategy, "auto, search, construct or arrangement")->capture_default_str();
+  add_strategy_option(sub, o->strategy);
   sub->add_option("--time-limit", o->options.search.time_limit_seconds, "Search time limit in seconds")->capture_default_str()->check(non_negative());
   sub->add_option("--max-hexes", o->options.search.max_hexes, "Largest mesh the search looks for")->capture_default_str()->check(non_negative());
   sub->add_option("--improve", o->options.search.improve_seconds,
