@@ -34,10 +34,7 @@ struct Stopwatch {
     return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
            static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
   }
-  nlohmann::json elapsed() const {
-    return {{"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count()},
-            {"cpu_seconds", cpu_seconds() - cpu}};
-  }
+  nlohmann::json elapsed() const { return {{"seconds", seconds_since(wall)}, {"cpu_seconds", cpu_seconds() - cpu}}; }
 };
 
 int run(const Bench_certify_options& o) {

@@ -28,10 +28,6 @@ struct Bench_construct_options {
   std::string output_dir;  // when set, each mesh is written there as VTU
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // One surface's run: what the construction built, and the seconds and the
 // process's peak memory after each stage.
 struct Construct_run {

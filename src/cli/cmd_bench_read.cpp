@@ -19,10 +19,6 @@ struct Bench_read_options {
   int repeat = 3;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 int run(const Bench_read_options& o) {
   nlohmann::json runs = nlohmann::json::array();
   for (const std::string& path : o.paths) {

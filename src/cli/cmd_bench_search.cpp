@@ -60,7 +60,7 @@ Search_result arranged(const Quad_surface& s, const Bench_search_options& o, boo
   ao.composition.column_search_seconds = o.column_search_seconds;
   Arrangement_result a = arrange_surfaces(s, ao);
   Search_result r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = seconds_since(t0);
   r.status = a.ok() ? Search_result::Status::solved : Search_result::Status::limit_reached;
   r.hexes = std::move(a.hexes);
   r.vertex_count = a.vertex_count;
@@ -175,7 +175,7 @@ Bench_search_report bench_search(const Bench_search_options& o) {
   Bench_search_report report;
   const auto t0 = std::chrono::steady_clock::now();
   const Mesh_database& db = Mesh_database::builtin();
-  report.database_load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.database_load_seconds = seconds_since(t0);
   report.database_max_hexes = db.max_hexes();
   report.database_boundaries = db.boundary_count();
   report.database_meshes = db.mesh_count();

@@ -54,10 +54,6 @@ constexpr Format formats[] = {{"vtk", "vtk", "vtk", false},       {"vtk-binary",
                               {"msh-binary", "msh", "msh", true}, {"nas", "nas", "nastran", false},
                               {"mesh", "mesh", "medit", false}};
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 int run(const Bench_write_options& o) {
   const Hex_mesh mesh = o.mesh.empty() ? hex_grid(o.n, o.n, o.n) : io::read_hex_mesh(o.mesh).mesh;
   nlohmann::json runs = nlohmann::json::array();

@@ -178,10 +178,6 @@ struct Bench_chords_options {
   int repeat = 3;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // Best of o.repeat runs of f, in seconds.
 template <typename F>
 double best_seconds(int repeat, F&& f) {

@@ -59,7 +59,7 @@ int run(const Database_cli_options& o) {
     band.drop_boundaries_larger_than(o.band_keep_quads);
     db.merge(band);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = seconds_since(t0);
   write_include(o.output, db, fmt::format("generate search-database --max-hexes {} --max-boundary-quads {} --meshes-per-boundary {}{}",
                                            o.growth.max_hexes, o.growth.max_boundary_quads, o.growth.meshes_per_boundary,
                                            o.band.max_boundary_quads > 0

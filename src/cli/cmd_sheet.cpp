@@ -235,7 +235,7 @@ Spanning_report spanning_report(Spanning_cli_options& o) {
     throw Failure{exit_check_failed, fmt::format("{}: {} quads cannot hold {} triple points and {} bare curves",
                                                  o.surface_path, s.quad_count(), o.spanning.triple_points,
                                                  o.spanning.bare_curves)};
-  return {std::move(*r), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+  return {std::move(*r), seconds_since(t0)};
 }
 
 nlohmann::json to_json(const Spanning_report& r, const Spanning_cli_options& o) {

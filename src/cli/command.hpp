@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <functional>
 #include <string>
 
@@ -38,6 +39,8 @@ CLI::App* bench_command(CLI::App& app);
 CLI::App* generate_command(CLI::App& app);
 // Peak resident memory of this process so far, in bytes (from getrusage).
 std::size_t peak_memory_bytes();
+// Wall-clock seconds since t0, for the timings the commands report.
+double seconds_since(std::chrono::steady_clock::time_point t0);
 // The exit code of the CLI contract for a failure of mesh_surface().
 int exit_code(Mesh_failure::Kind kind);
 // The library's progress lines, one per line on stderr.

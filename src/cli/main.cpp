@@ -96,6 +96,10 @@ std::size_t peak_memory_bytes() {
   return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux reports KiB
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 int exit_code(Mesh_failure::Kind kind) {
   switch (kind) {
     case Mesh_failure::Kind::no_mesh: return exit_no_mesh;
