@@ -85,7 +85,7 @@ endforeach()
 
 add_library(hexcomb INTERFACE)
 add_library(hexcomb::hexcomb ALIAS hexcomb)
-target_link_libraries(hexcomb INTERFACE hexcomb_strategy hexcomb_io)
+target_link_libraries(hexcomb INTERFACE hexcomb_mesher hexcomb_io)
 
 # The command-line tool.
 file(GLOB HEXCOMB_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)

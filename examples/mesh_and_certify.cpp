@@ -8,7 +8,7 @@
 // 3 for a malformed file, 4 when no mesh exists, 5 when a limit was reached.
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/volume/certificate.hpp"
 
 #include <fmt/format.h>

@@ -6,7 +6,7 @@
 // input must be rejected with a reason that is true (odd, not 3-connected).
 #include "fuzz_support.hpp"
 
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/surface/random_surface.hpp"
 #include "hexcomb/volume/certificate.hpp"
 

@@ -10,7 +10,7 @@
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/surface_io.hpp"
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/surface/chord_analysis.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/surface/surface_summary.hpp"

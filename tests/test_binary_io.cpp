@@ -14,7 +14,7 @@
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/io/vtu.hpp"
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/hex_grid.hpp"

@@ -8,7 +8,7 @@
 #include "corpus_path.hpp"
 
 #include "hexcomb/io/surface_io.hpp"
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/surface/random_surface.hpp"
 
 #include <algorithm>

@@ -7,8 +7,8 @@
 #include "corpus_path.hpp"
 
 #include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
-#include "hexcomb/strategy/mesher.hpp"
 #include "hexcomb/surface/random_surface.hpp"
 #include "hexcomb/volume/boundary_first.hpp"
 #include "hexcomb/volume/certificate.hpp"

@@ -4,9 +4,9 @@
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/strategy/cavity_canonical.hpp"
 #include "hexcomb/strategy/mesh_database.hpp"
-#include "hexcomb/strategy/mesher.hpp"
 #include "hexcomb/strategy/search.hpp"
 #include "hexcomb/strategy/search_detail.hpp"
 #include "hexcomb/surface/random_surface.hpp"

@@ -4,8 +4,8 @@
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/strategy/cavity_canonical.hpp"
-#include "hexcomb/strategy/mesher.hpp"
 #include "hexcomb/surface/chords.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/defects.hpp"

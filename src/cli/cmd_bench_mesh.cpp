@@ -11,7 +11,7 @@
 #include "strategy_option.hpp"
 #include "surface_input.hpp"
 
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/surface/chords.hpp"
 
 #include <fmt/format.h>

@@ -9,7 +9,7 @@
 
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/io/hex_io.hpp"
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
 
 #include <fmt/format.h>

@@ -13,8 +13,8 @@
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/line_reader.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/strategy/mesh_database.hpp"
-#include "hexcomb/strategy/mesher.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

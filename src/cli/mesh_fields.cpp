@@ -1,7 +1,7 @@
 #include "mesh_fields.hpp"
 
 #include "hexcomb/geometry/scaled_jacobian.hpp"
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 
 namespace hexcomb::cli {

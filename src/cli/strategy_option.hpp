@@ -2,7 +2,7 @@
 // (bench mesh reports it so), turned into a Strategy when the command runs.
 #pragma once
 
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -8,10 +8,10 @@
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/repair/repair.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
 #include "hexcomb/strategy/arrangement_claim.hpp"
-#include "hexcomb/strategy/mesher.hpp"
 #include "hexcomb/volume/certificate.hpp"
 
 #include <fmt/format.h>

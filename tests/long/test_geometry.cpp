@@ -6,7 +6,7 @@
 
 #include "hexcomb/geometry/scaled_jacobian.hpp"
 #include "hexcomb/io/surface_io.hpp"
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 
 #include <optional>
 #include <string>

@@ -1,12 +1,12 @@
-#include "hexcomb/strategy/mesher.hpp"
+#include "hexcomb/mesher/mesher.hpp"
 
 #include "hexcomb/strategy/construct.hpp"
 
+#include "../strategy/cavity.hpp"
+#include "../strategy/layer_peeling.hpp"
+#include "../strategy/untangling.hpp"
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
-#include "cavity.hpp"
-#include "layer_peeling.hpp"
-#include "untangling.hpp"
 
 #include <algorithm>
 
@@ -82,8 +82,16 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
                     surface.name(), strategy, cert.violation_count,
                     cert.violations.empty() ? "" : to_string(cert.violations.front().rule), first));
   }
-  Mesh_result r{std::move(mesh), std::move(cert), strategy, h.vertex_count - surface.vertex_count(), h.nodes_explored,
-                h.store, h.stored_hexes, 0, {}, std::move(h.insertions)};
+  Mesh_result r{std::move(mesh),
+                std::move(cert),
+                strategy,
+                h.vertex_count - surface.vertex_count(),
+                h.nodes_explored,
+                h.store,
+                h.stored_hexes,
+                0,
+                {},
+                std::move(h.insertions)};
   if (options.place_vertices) {
     if (surface.has_points()) {
       // Interior vertices start at the centroid of the boundary; they stay
@@ -91,7 +99,8 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
       std::vector<Point> points = surface.points();
       Point c{0, 0, 0};
       for (const Point& p : points)
-        for (int k = 0; k < 3; ++k) c[static_cast<std::size_t>(k)] += p[static_cast<std::size_t>(k)] / static_cast<double>(points.size());
+        for (int k = 0; k < 3; ++k)
+          c[static_cast<std::size_t>(k)] += p[static_cast<std::size_t>(k)] / static_cast<double>(points.size());
       points.resize(r.mesh.vertex_count(), c);
       r.mesh.set_points(std::move(points));
     }
@@ -155,7 +164,7 @@ struct Shell {
   std::vector<Hex> hexes;
   std::size_t vertex_count = 0;
   Quad_soup left;
-  std::vector<Vertex_id> left_ids;  // vertex v of left is vertex left_ids[v] of hexes
+  std::vector<Vertex_id> left_ids;            // vertex v of left is vertex left_ids[v] of hexes
   std::vector<Surface_insertion> insertions;  // outermost first while built; reversed when done
 
   explicit Shell(const Quad_surface& surface) : vertex_count(surface.vertex_count()) {
@@ -210,7 +219,8 @@ struct Shell {
           std::uint8_t mh = 0, mg = 0;
           for (int a = 0; a < 8; ++a)
             for (int b = 0; b < 8; ++b)
-              if (h[static_cast<std::size_t>(a)] < n && h[static_cast<std::size_t>(a)] == g[static_cast<std::size_t>(b)]) {
+              if (h[static_cast<std::size_t>(a)] < n &&
+                  h[static_cast<std::size_t>(a)] == g[static_cast<std::size_t>(b)]) {
                 mh = static_cast<std::uint8_t>(mh | (1u << a));
                 mg = static_cast<std::uint8_t>(mg | (1u << b));
               }
@@ -485,7 +495,8 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
   switch (options.strategy) {
     case Strategy::search: return certified(surface, run_search(surface, options.search), "search", options, start);
     case Strategy::construct: return constructed(surface, options, start);
-    case Strategy::arrangement: return certified(surface, run_arrangement(surface, options.arrangement), "arrangement", options, start);
+    case Strategy::arrangement:
+      return certified(surface, run_arrangement(surface, options.arrangement), "arrangement", options, start);
     case Strategy::automatic: {
       // The search first on small inputs (smallest meshes, within its budget),
       // then the arrangement of interior surfaces on mid-sized ones, then the
