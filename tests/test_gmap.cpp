@@ -1,7 +1,9 @@
-// The G-map kernel: the axioms, sewing whole orbits, orbits and cells, duals.
+// The kernel: the G-map axioms, sewing whole orbits, orbits and cells, duals,
+// and the union-find the layers above share.
 #include "corpus_path.hpp"
 
 #include "hexcomb/kernel/gmap.hpp"
+#include "hexcomb/kernel/union_find.hpp"
 
 #include <doctest/doctest.h>
 
@@ -185,4 +187,21 @@ TEST_CASE("a Moebius strip of one square is non-orientable") {
   g.link_alpha(1, 5, 2);
   CHECK(g.is_valid());
   CHECK_FALSE(g.is_orientable());
+}
+
+TEST_CASE("union-find: the smallest index represents its class, whatever the order of the unions") {
+  Union_find u(6);
+  CHECK(u.count() == 6);
+  CHECK(u.unite(5, 3));
+  CHECK(u.unite(3, 4));
+  CHECK_FALSE(u.unite(4, 5));  // already one class
+  CHECK(u.unite(4, 1));
+  CHECK(u.count() == 3);  // {1, 3, 4, 5}, {0}, {2}
+  for (std::uint32_t x : {1u, 3u, 4u, 5u}) CHECK(u.find(x) == 1);
+  CHECK(u.find(0) == 0);
+  CHECK(u.find(2) == 2);
+  u.reset(2);
+  CHECK(u.size() == 2);
+  CHECK(u.count() == 2);
+  CHECK(u.find(1) == 1);
 }

@@ -1,10 +1,11 @@
 #include "hexcomb/repair/pillow.hpp"
 
+#include "hexcomb/kernel/union_find.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 #include <stdexcept>
 
 namespace hexcomb {
@@ -16,11 +17,6 @@ std::vector<bool> membership(const Hex_mesh& mesh, std::span<const std::size_t> 
   for (std::size_t h : shrink_set)
     if (h < in.size()) in[h] = true;
   return in;
-}
-
-std::size_t find_root(std::vector<std::size_t>& parent, std::size_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
 }
 
 int position(const Quad& q, Vertex_id v) {
@@ -82,18 +78,16 @@ std::optional<std::string> pillow_problem(const Hex_mesh& mesh, std::span<const 
 
   // No pinched vertex: the dS corners at a vertex form one fan, i.e. one class
   // when corners of two quads sharing an edge at that vertex are joined.
-  std::vector<std::size_t> parent(4 * faces.size());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  Union_find fans(4 * faces.size());
+  const auto corner = [&](std::size_t q, Vertex_id v) {
+    return static_cast<std::uint32_t>(4 * q + static_cast<std::size_t>(position(faces[q].vertices, v)));
+  };
   for (const auto& [edge, quads] : quads_of_edge)
-    for (Vertex_id v : {edge.first, edge.second}) {
-      const std::size_t c1 = 4 * quads[0] + static_cast<std::size_t>(position(faces[quads[0]].vertices, v));
-      const std::size_t c2 = 4 * quads[1] + static_cast<std::size_t>(position(faces[quads[1]].vertices, v));
-      parent[find_root(parent, c1)] = find_root(parent, c2);
-    }
+    for (Vertex_id v : {edge.first, edge.second}) fans.unite(corner(quads[0], v), corner(quads[1], v));
   std::map<Vertex_id, std::size_t> fan_of_vertex;
-  for (std::size_t c = 0; c < parent.size(); ++c) {
+  for (std::uint32_t c = 0; c < fans.size(); ++c) {
     const Vertex_id v = faces[c / 4].vertices[c % 4];
-    const std::size_t root = find_root(parent, c);
+    const std::size_t root = fans.find(c);
     const auto [it, inserted] = fan_of_vertex.emplace(v, root);
     if (!inserted && it->second != root)
       return fmt::format("the boundary surface of the shrink set is pinched at vertex {} (its quads there form several fans)", v);

@@ -1,34 +1,28 @@
 #include "hexcomb/surface/chord_collapse.hpp"
 
+#include "hexcomb/kernel/union_find.hpp"
+
 #include <algorithm>
 #include <map>
-#include <numeric>
 
 namespace hexcomb {
 
 std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords& chords, std::size_t c) {
   const std::size_t n = s.quad_count();
   std::vector<bool> strip(n, false);
-  std::vector<Vertex_id> parent(s.vertex_count());
-  std::iota(parent.begin(), parent.end(), Vertex_id{0});
-  const auto root = [&](Vertex_id x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  Union_find classes(s.vertex_count());
   for (Dart d : chords.darts(c)) {
     const std::size_t q = Quad_surface::quad_of(d);
     const auto e = static_cast<std::size_t>(Quad_surface::side_of(d));
     strip[q] = true;
     const Quad& quad = s.quads()[q];
     // The chord crosses the rungs (sides e and e+2): their ends are glued.
-    for (auto [x, y] : {std::pair{quad[e], quad[(e + 1) % 4]}, std::pair{quad[(e + 3) % 4], quad[(e + 2) % 4]}}) {
-      const Vertex_id a = root(x), b = root(y);
-      parent[std::max(a, b)] = std::min(a, b);  // the smallest id represents its class
-    }
+    for (auto [x, y] : {std::pair{quad[e], quad[(e + 1) % 4]}, std::pair{quad[(e + 3) % 4], quad[(e + 2) % 4]}})
+      classes.unite(x, y);
   }
   Chord_collapse out;
   out.rep.resize(s.vertex_count());
-  for (Vertex_id v = 0; v < s.vertex_count(); ++v) out.rep[v] = root(v);
+  for (Vertex_id v = 0; v < s.vertex_count(); ++v) out.rep[v] = classes.find(v);
   for (std::size_t q = 0; q < n; ++q) {
     if (strip[q]) continue;
     out.kept.push_back(q);

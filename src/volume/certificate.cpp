@@ -1,6 +1,7 @@
 #include "hexcomb/volume/certificate.hpp"
 
 #include "hex_incidence.hpp"
+#include "hexcomb/kernel/union_find.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 #include "reference_tables.hpp"
 #include "tuple_index.hpp"
@@ -10,7 +11,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <numeric>
 
 namespace hexcomb {
 
@@ -33,29 +33,6 @@ namespace {
 namespace ref = reference_hex;
 namespace tab = reference_tables;
 using Face_use = Hex_mesh::Face_use;
-
-// Union-find over a few local indices.
-class Components {
- public:
-  explicit Components(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void join(std::uint32_t a, std::uint32_t b) { parent_[find(a)] = find(b); }
-  std::size_t count() {
-    std::size_t c = 0;
-    for (std::uint32_t x = 0; x < parent_.size(); ++x) c += find(x) == x;
-    return c;
-  }
-  void reset(std::size_t n) {
-    parent_.resize(n);
-    std::iota(parent_.begin(), parent_.end(), 0u);
-  }
-
- private:
-  std::vector<std::uint32_t> parent_;
-};
 
 // The mesh's cells as the certificate counts them: only hexes with 8
 // distinct vertices take part, and a face is the set of such hexes' faces
@@ -409,7 +386,7 @@ class Checker {
     std::vector<std::array<Cells::Face, 3>> corner_faces;  // per corner, its faces_at_corner
     std::vector<Vertex_id> link_vertices;
     std::vector<Vertex_id> rim;  // edges at the vertex, once per boundary face through them
-    Components comp(0);
+    Union_find comp(0);
     boundary_pieces_.reset(boundary_faces_.size());
     for (Vertex_id v = 0; v < mesh_.vertex_count(); ++v) {
       const std::size_t k = cx_.corner_count(v);
@@ -443,7 +420,7 @@ class Checker {
           const Cells::Face face = corner_faces[t][static_cast<std::size_t>(i)] = cx_.face(x);
           fin |= face.uses > 2;
           le += face.smallest == x;
-          if (face.uses == 2) comp.join(t, cx_.corner_index(v, face.other / 6));
+          if (face.uses == 2) comp.unite(t, cx_.corner_index(v, face.other / 6));
           if (face.uses == 1)
             for (auto side : {(pos + 1) % 4, (pos + 3) % 4})
               rim.push_back(hex[static_cast<std::size_t>(fc[static_cast<std::size_t>(side)])]);
@@ -487,7 +464,7 @@ class Checker {
   template <typename Edge_use, typename Broken_edge>
   void edges_at(Vertex_id u, std::vector<Edge_use>& at, const std::vector<std::array<Cells::Face, 3>>& corner_faces,
                 std::vector<Broken_edge>& broken) {
-    Components& comp = edge_fans_;
+    Union_find& comp = edge_fans_;
     std::sort(at.begin(), at.end());
     for (std::size_t i = 0; i < at.size();) {
       std::size_t j = i + 1;
@@ -512,14 +489,14 @@ class Checker {
             if (rim == Cells::absent)
               rim = b;
             else
-              boundary_pieces_.join(b, rim);
+              boundary_pieces_.unite(b, rim);
           } else {
             const std::uint32_t other_hex = face.other / 6;
             const Edge_use* s = std::lower_bound(use, use + k, Edge_use{use[t].to, other_hex, 0, 0, {}});
             if (s == use + k || s->hex != other_hex) continue;
             const auto& fo = tab::faces_of_edge[static_cast<std::size_t>(s->edge)];
             if (fo[0] == static_cast<int>(face.other % 6) || fo[1] == static_cast<int>(face.other % 6))
-              comp.join(t, static_cast<std::uint32_t>(s - use));
+              comp.unite(t, static_cast<std::uint32_t>(s - use));
           }
         }
       }
@@ -550,14 +527,14 @@ class Checker {
       boundary_vertices += on_boundary_vertex[v];
     }
     // A ball with a toroidal cavity has both numbers right: count pieces too.
-    Components hex_pieces(hexes_.size());
+    Union_find hex_pieces(hexes_.size());
     for_each_proper_face([&](Face_use u) {
       const Cells::Face f = cx_.face(u);
       if (f.smallest != u) return;
       ++face_count;
-      if (f.uses == 2) hex_pieces.join(u / 6, f.other / 6);
+      if (f.uses == 2) hex_pieces.unite(u / 6, f.other / 6);
       if (f.uses > 2)
-        for (Face_use w : cx_.face_uses(u)) hex_pieces.join(u / 6, w / 6);
+        for (Face_use w : cx_.face_uses(u)) hex_pieces.unite(u / 6, w / 6);
     });
     const long edges = static_cast<long>(edge_count_), boundary_edges = static_cast<long>(boundary_edge_count_);
     const long chi = used - edges + face_count - static_cast<long>(cx_.proper_hexes);
@@ -585,8 +562,8 @@ class Checker {
   std::size_t cap_;
   Cells cx_;
   std::vector<Face_use> boundary_faces_;  // increasing
-  Components boundary_pieces_{0};         // over boundary_faces_, joined around edges
-  Components edge_fans_{0};               // the hexes around one edge, joined through faces
+  Union_find boundary_pieces_{0};         // over boundary_faces_, joined around edges
+  Union_find edge_fans_{0};               // the hexes around one edge, joined through faces
   std::size_t edge_count_ = 0, boundary_edge_count_ = 0;
   Certificate cert_;
 };

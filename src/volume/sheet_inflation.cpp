@@ -1,5 +1,6 @@
 #include "hexcomb/volume/sheet_inflation.hpp"
 
+#include "hexcomb/kernel/union_find.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 
 #include <fmt/format.h>
@@ -21,11 +22,6 @@ int corner_of_vertex(const Hex& h, Vertex_id v) {
   for (int k = 0; k < 8; ++k)
     if (h[static_cast<std::size_t>(k)] == v) return k;
   return -1;
-}
-
-std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
 }
 
 // True when b lists the corners of a in the same cyclic order (a shared face
@@ -188,10 +184,9 @@ std::size_t Sheet_cut::face_node(Vertex_id v, std::uint32_t b) const {
 
 std::vector<std::uint32_t> Sheet_cut::regions(Vertex_id v, std::span<const std::int8_t> side, std::size_t* count) const {
   const auto& s = stars_[v];
-  std::vector<std::uint32_t> parent(s.size() + vertex_faces_[v].size());
-  std::iota(parent.begin(), parent.end(), 0u);
+  Union_find nodes(s.size() + vertex_faces_[v].size());
   const auto join = [&](std::size_t i, std::size_t j) {
-    parent[find_root(parent, static_cast<std::uint32_t>(i))] = find_root(parent, static_cast<std::uint32_t>(j));
+    nodes.unite(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
   };
   for (std::size_t i = 0; i < s.size(); ++i)
     for (int f : ref::faces_at_corner(corner_of_vertex(mesh_->hexes()[s[i]], v))) {
@@ -211,10 +206,10 @@ std::vector<std::uint32_t> Sheet_cut::regions(Vertex_id v, std::span<const std::
     if (face_side(edge.ends[0], side) == face_side(edge.ends[1], side))
       join(face_node(v, edge.ends[0]), face_node(v, edge.ends[1]));
   }
-  std::vector<std::uint32_t> label(parent.size(), no_hex), out(parent.size());
+  std::vector<std::uint32_t> label(nodes.size(), no_hex), out(nodes.size());
   std::size_t next = 0;
-  for (std::size_t i = 0; i < parent.size(); ++i) {
-    const std::uint32_t r = find_root(parent, static_cast<std::uint32_t>(i));
+  for (std::uint32_t i = 0; i < nodes.size(); ++i) {
+    const std::uint32_t r = nodes.find(i);
     if (label[r] == no_hex) label[r] = static_cast<std::uint32_t>(next++);
     out[i] = label[r];
   }
@@ -485,18 +480,14 @@ std::vector<std::uint32_t> inflated_sheets(const Sheet_analysis& analysis, std::
 std::optional<Collapsed_sheet> collapse_sheet(const Hex_mesh& mesh, std::size_t sheet) {
   const Sheet_analysis analysis = sheets(mesh);
   if (sheet >= analysis.sheets.size()) return std::nullopt;
-  std::vector<std::uint32_t> parent(mesh.vertex_count());
-  std::iota(parent.begin(), parent.end(), 0u);
+  Union_find classes(mesh.vertex_count());
   const Gmap<3>& g = mesh.map();
-  for (Dart d = 0; d < g.number_of_darts(); ++d) {
-    if (analysis.sheet_of_dart[d] != sheet) continue;
-    const std::uint32_t a = find_root(parent, mesh.vertex(d)), b = find_root(parent, mesh.vertex(g.alpha(d, 0)));
-    parent[std::max(a, b)] = std::min(a, b);  // the smallest id represents its class
-  }
+  for (Dart d = 0; d < g.number_of_darts(); ++d)
+    if (analysis.sheet_of_dart[d] == sheet) classes.unite(mesh.vertex(d), mesh.vertex(g.alpha(d, 0)));
   Collapsed_sheet out;
   out.vertex_count = mesh.vertex_count();
   out.representative.resize(mesh.vertex_count());
-  for (Vertex_id v = 0; v < mesh.vertex_count(); ++v) out.representative[v] = find_root(parent, v);
+  for (Vertex_id v = 0; v < mesh.vertex_count(); ++v) out.representative[v] = classes.find(v);
   const auto& gone = analysis.sheets[sheet].hexes;
   for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
     if (std::binary_search(gone.begin(), gone.end(), h)) continue;

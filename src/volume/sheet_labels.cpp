@@ -1,10 +1,10 @@
 #include "hexcomb/volume/sheet_labels.hpp"
 
+#include "hexcomb/kernel/union_find.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 #include "reference_tables.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 namespace hexcomb {
 
@@ -35,11 +35,9 @@ Sheet_labels sheet_labels(const Hex_mesh& mesh) {
   // the edges with the same end vertices.
   const std::vector<Hex>& hexes = mesh.hexes();
   const std::size_t n = hexes.size();
-  std::vector<std::uint32_t> parent(3 * n);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
+  Union_find sheet(3 * n);
+  const auto at = [](std::size_t h, int direction) {
+    return static_cast<std::uint32_t>(3 * h + static_cast<std::size_t>(direction));
   };
   // The corner of face use w at vertex v (within the face: a broken hex may
   // repeat v elsewhere).
@@ -58,11 +56,7 @@ Sheet_labels sheet_labels(const Hex_mesh& mesh) {
         const int a = fc[static_cast<std::size_t>(side)], b = fc[static_cast<std::size_t>(side + 1)];
         const int a2 = corner_at(w, hexes[h][static_cast<std::size_t>(a)]);
         const int b2 = corner_at(w, hexes[h][static_cast<std::size_t>(b)]);
-        const std::uint32_t x =
-            find(static_cast<std::uint32_t>(3 * h + static_cast<std::size_t>(direction_between(a, b))));
-        const std::uint32_t y =
-            find(static_cast<std::uint32_t>(3 * h2 + static_cast<std::size_t>(direction_between(a2, b2))));
-        parent[std::max(x, y)] = std::min(x, y);
+        sheet.unite(at(h, direction_between(a, b)), at(h2, direction_between(a2, b2)));
       }
     }
   // sheets() numbers sheets by their smallest dart, and the smallest dart of
@@ -78,7 +72,7 @@ Sheet_labels sheet_labels(const Hex_mesh& mesh) {
   out.of_hex.resize(n);
   for (std::size_t h = 0; h < n; ++h)
     for (int d : by_first_dart) {
-      const std::uint32_t r = find(static_cast<std::uint32_t>(3 * h + static_cast<std::size_t>(d)));
+      const std::uint32_t r = sheet.find(at(h, d));
       if (label[r] == unset) label[r] = static_cast<std::uint32_t>(out.count++);
       out.of_hex[h][static_cast<std::size_t>(d)] = label[r];
     }
