@@ -165,6 +165,41 @@ TEST_CASE("orbits and cells") {
   CHECK(labels.size() == 48);
 }
 
+TEST_CASE("darts_of_orbit is lazy and breadth-first; one_dart_per_cell gives each cell's smallest dart") {
+  const Gmap<3> g = make_cube();
+  // The same darts in the same order as orbit(), which collects the range.
+  std::vector<Dart> lazy;
+  for (Dart d : g.darts_of_orbit(5, cell_alphas<3>(2))) lazy.push_back(d);
+  CHECK(lazy == g.orbit(5, cell_alphas<3>(2)));
+  CHECK(lazy.front() == 5);
+  CHECK(lazy.size() == 8);
+  {
+    // Stopping early, while an orbit walk of the caller holds its own mark.
+    auto outer = g.darts_of_orbit(0, all_alphas<3>());
+    std::size_t seen = 0;
+    for (Dart d : outer) {
+      CHECK(g.orbit(d, cell_alphas<3>(0)).size() == 6);
+      if (++seen == 3) break;
+    }
+  }
+  // Every scratch mark was released: all 32 can still be reserved.
+  Gmap<3> h = make_cube();
+  std::vector<Mark> marks;
+  for (int k = 0; k < Gmap<3>::max_marks; ++k) marks.push_back(h.get_new_mark());
+  CHECK_THROWS_AS(h.get_new_mark(), std::runtime_error);
+  for (Mark m : marks) h.free_mark(m);
+
+  std::vector<Dart> corners;
+  for (Dart d : g.one_dart_per_cell(0)) corners.push_back(d);
+  REQUIRE(corners.size() == 8);
+  const auto [label, n] = g.orbit_labels(cell_alphas<3>(0));
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    CHECK(label[corners[k]] == k);  // labels number the cells in order of their smallest dart
+    for (Dart e : g.cell(corners[k], 0)) CHECK(e >= corners[k]);
+  }
+  CHECK(g.number_of_cells(1) == 12);
+}
+
 TEST_CASE("marks are reserved, used and freed") {
   Gmap<2> g;
   make_square(g);

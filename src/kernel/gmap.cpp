@@ -61,51 +61,21 @@ bool Gmap<D>::match_orbits(Dart d1, Dart d2, Alpha_set s, int i,
 
 template <int D>
 std::pair<std::vector<std::uint32_t>, std::size_t> Gmap<D>::orbit_labels(Alpha_set s) const {
-  constexpr std::uint32_t unset = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> label(number_of_darts(), unset);
-  std::vector<Dart> queue;
-  std::uint32_t next = 0;
-  for (Dart d = 0; d < number_of_darts(); ++d) {
-    if (label[d] != unset) continue;
-    label[d] = next;
-    queue.assign(1, d);
-    for (std::size_t k = 0; k < queue.size(); ++k)
-      for (int i = 0; i <= D; ++i)
-        if (s & (1u << i)) {
-          const Dart n = alpha(queue[k], i);
-          if (label[n] == unset) {
-            label[n] = next;
-            queue.push_back(n);
-          }
-        }
-    ++next;
-  }
-  return {std::move(label), next};
+  return hexcomb::orbit_labels(number_of_darts(), Alpha_step{this, s});
 }
 
 template <int D>
 std::optional<std::vector<std::int8_t>> Gmap<D>::orientation() const {
   // Two-colour darts so that every non-free alpha changes the colour.
-  std::vector<std::int8_t> colour(number_of_darts(), -1);
-  std::vector<Dart> queue;
-  for (Dart d = 0; d < number_of_darts(); ++d) {
-    if (colour[d] >= 0) continue;
-    colour[d] = 0;
-    queue.assign(1, d);
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      const Dart e = queue[k];
-      for (int i = 0; i <= D; ++i) {
-        const Dart n = alpha(e, i);
-        if (n == e) continue;
-        if (colour[n] < 0) {
-          colour[n] = static_cast<std::int8_t>(1 - colour[e]);
-          queue.push_back(n);
-        } else if (colour[n] == colour[e]) {
-          return std::nullopt;
-        }
-      }
-    }
-  }
+  bool orientable = true;
+  std::vector<std::int8_t> colour = two_colouring(
+      number_of_darts(),
+      [&](Dart d, auto&& emit) {
+        for (int i = 0; i <= D; ++i)
+          if (!is_free(d, i)) emit(alpha(d, i), true);
+      },
+      [&](Dart) { orientable = false; });
+  if (!orientable) return std::nullopt;
   return colour;
 }
 

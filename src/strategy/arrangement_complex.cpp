@@ -21,13 +21,12 @@ Arrangement_complex Arrangement_complex::from_hex_mesh(const Hex_mesh& mesh) {
 
 std::size_t Arrangement_complex::boundary_crossings() const {
   std::size_t n = 0;
-  map_.for_each_cell(1, [&](Dart d) {
-    for (Dart e : map_.cell(d, 1))
+  for (Dart d : map_.one_dart_per_cell(1))
+    for (Dart e : map_.darts_of_orbit(d, cell_alphas<3>(1)))
       if (map_.is_free(e, 0)) {
         ++n;
-        return;
+        break;
       }
-  });
   return n;
 }
 
@@ -38,7 +37,7 @@ Hex_mesh Arrangement_complex::to_hex_mesh() const {
   constexpr int unmatched = -1;
   std::vector<int> local(map_.number_of_darts(), unmatched);
   std::vector<Dart> triple_points;
-  map_.for_each_cell(0, [&](Dart d) { triple_points.push_back(d); });
+  for (Dart d : map_.one_dart_per_cell(0)) triple_points.push_back(d);
   std::vector<Hex> hexes;
   for (Dart d0 : triple_points) {
     std::array<Dart, reference_hex::darts> dart_of{};

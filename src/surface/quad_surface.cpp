@@ -227,11 +227,11 @@ Quad_surface Quad_surface::from_soup(const Quad_soup& soup) {
   s.vertex_dart_.assign(nv, null_dart);
   {
     std::vector<std::uint32_t> fans(nv, 0);
-    s.map_.for_each_cell(0, [&](Dart d) {
+    for (Dart d : s.map_.one_dart_per_cell(0)) {
       const Vertex_id v = s.vertex(d);
       ++fans[v];
       s.vertex_dart_[v] = d;
-    });
+    }
     for (std::size_t v = 0; v < nv; ++v)
       if (fans[v] > 1)
         fail(soup, Surface_rule::non_manifold_vertex, nowhere,

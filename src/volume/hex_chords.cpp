@@ -1,7 +1,7 @@
 #include "hexcomb/volume/hex_chords.hpp"
 
+#include "hexcomb/kernel/orbit.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
-#include "orbit_labels.hpp"
 
 #include <tuple>
 
@@ -11,7 +11,7 @@ Hex_chord_analysis hex_chords(const Gmap<3>& g) {
   const std::size_t hex_count = g.number_of_darts() / 48;
   Hex_chord_analysis out;
   std::size_t count = 0;
-  std::tie(out.chord_of_dart, count) = detail::orbit_labels(g.number_of_darts(), [&](Dart d, auto&& emit) {
+  std::tie(out.chord_of_dart, count) = orbit_labels(g.number_of_darts(), [&](Dart d, auto&& emit) {
     emit(g.alpha(d, 0));
     emit(g.alpha(d, 1));
     emit(g.alpha(d, 3));

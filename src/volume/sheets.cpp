@@ -1,5 +1,6 @@
 #include "hexcomb/volume/sheets.hpp"
 
+#include "hexcomb/kernel/orbit.hpp"
 #include "hexcomb/volume/hex_chords.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 #include "orbit_labels.hpp"
@@ -23,7 +24,7 @@ Sheet_analysis sheets(const Gmap<3>& g) {
   const std::size_t darts = g.number_of_darts();
   Sheet_analysis out;
   std::size_t count = 0;
-  std::tie(out.sheet_of_dart, count) = detail::orbit_labels(darts, [&](Dart d, auto&& emit) {
+  std::tie(out.sheet_of_dart, count) = orbit_labels(darts, [&](Dart d, auto&& emit) {
     emit(g.alpha(d, 0));
     emit(g.alpha(d, 2));
     emit(g.alpha(d, 3));
@@ -43,26 +44,30 @@ Sheet_analysis sheets(const Gmap<3>& g) {
   out.boundary_chord_of_dart.assign(darts, interior);
   {
     std::uint32_t next = 0;
-    std::vector<Dart> queue;
-    for (Dart d = 0; d < darts; ++d) {
-      if (!g.is_free(d, 3) || out.boundary_chord_of_dart[d] != interior) continue;
-      out.boundary_chord_of_dart[d] = next;
-      queue.assign(1, d);
-      for (std::size_t k = 0; k < queue.size(); ++k)
-        for (Dart e : {g.alpha(queue[k], 0), g.alpha(queue[k], 1, 0, 1), beta2(queue[k])})
-          if (out.boundary_chord_of_dart[e] == interior) {
-            out.boundary_chord_of_dart[e] = next;
-            queue.push_back(e);
-          }
-      ++next;
-    }
+    Orbit_walk chord(
+        [&](Dart d, auto&& emit) {
+          emit(g.alpha(d, 0));
+          emit(g.alpha(d, 1, 0, 1));
+          emit(beta2(d));
+        },
+        [&](Dart e) {
+          if (out.boundary_chord_of_dart[e] != interior) return false;
+          out.boundary_chord_of_dart[e] = next;
+          return true;
+        });
+    for (Dart d = 0; d < darts; ++d)
+      if (g.is_free(d, 3) && out.boundary_chord_of_dart[d] == interior) {
+        chord.restart(d);
+        chord.run();
+        ++next;
+      }
     out.boundary_chord_count = next;
   }
 
   // The sheet's cells as a surface: quads = (hex, direction), vertices = mesh
   // edges <a0, a2, a3>, edges = <a0, a1 a0 a1, a3>.
   const auto [edge_of, edge_count] = g.orbit_labels(cell_alphas<3>(1));
-  const auto [side_of, side_count] = detail::orbit_labels(darts, [&](Dart d, auto&& emit) {
+  const auto [side_of, side_count] = orbit_labels(darts, [&](Dart d, auto&& emit) {
     emit(g.alpha(d, 0));
     emit(g.alpha(d, 3));
     emit(g.alpha(d, 1, 0, 1));
@@ -112,30 +117,18 @@ Sheet_analysis sheets(const Gmap<3>& g) {
   }
 
   // Orientability: a0 keeps a sheet dart's side, the other steps flip it.
-  std::vector<std::int8_t> colour(darts, -1);
-  std::vector<Dart> queue;
-  for (Dart d = 0; d < darts; ++d) {
-    if (colour[d] >= 0) continue;
-    colour[d] = 0;
-    queue.assign(1, d);
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      const Dart e = queue[k];
-      const std::pair<Dart, std::int8_t> next[] = {
-          {g.alpha(e, 0), colour[e]},
-          {g.alpha(e, 1, 0, 1), static_cast<std::int8_t>(1 - colour[e])},
-          {g.alpha(e, 2), static_cast<std::int8_t>(1 - colour[e])},
-          {g.alpha(e, 3), static_cast<std::int8_t>(1 - colour[e])}};
-      for (const auto& [n, c] : next) {
-        if (n == e) continue;  // alpha_3-free
-        if (colour[n] < 0) {
-          colour[n] = c;
-          queue.push_back(n);
-        } else if (colour[n] != c) {
-          out.sheets[sheet_of[e]].orientable = false;
-        }
-      }
-    }
-  }
+  two_colouring(
+      darts,
+      [&](Dart d, auto&& emit) {
+        const auto step = [&](Dart e, bool flip) {
+          if (e != d) emit(e, flip);  // not alpha_3-free
+        };
+        step(g.alpha(d, 0), false);
+        step(g.alpha(d, 1, 0, 1), true);
+        step(g.alpha(d, 2), true);
+        step(g.alpha(d, 3), true);
+      },
+      [&](Dart d) { out.sheets[sheet_of[d]].orientable = false; });
 
   for (std::size_t s = 0; s < count; ++s) {
     Sheet& sheet = out.sheets[s];

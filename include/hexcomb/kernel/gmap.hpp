@@ -10,6 +10,7 @@
 #pragma once
 
 #include "hexcomb/kernel/gmap_validity.hpp"
+#include "hexcomb/kernel/orbit.hpp"
 
 #include <array>
 #include <cstdint>
@@ -20,9 +21,6 @@
 #include <vector>
 
 namespace hexcomb {
-
-using Dart = std::uint32_t;
-inline constexpr Dart null_dart = std::numeric_limits<Dart>::max();
 
 // A set of involution indices, bit i meaning alpha_i.  Orbits are named by it.
 using Alpha_set = std::uint8_t;
@@ -143,66 +141,26 @@ class Gmap {
     for (auto& w : marks_) w &= ~(1u << m);
   }
 
-  // The darts of the orbit of d under the involutions in s, in BFS order
-  // starting with d.
+  class Orbit_range;
+  class Orbit_representatives;
+
+  // The darts of the orbit of d under the involutions in s, lazily, in BFS
+  // order starting with d (CGAL's darts_of_orbit).  The range holds a scratch
+  // mark of its own until it is destroyed, so it can run while the caller
+  // holds marks; the map must not change while it lives.
+  Orbit_range darts_of_orbit(Dart d, Alpha_set s) const { return Orbit_range(*this, d, s); }
+  // The same darts as a vector.
   std::vector<Dart> orbit(Dart d, Alpha_set s) const {
-    std::vector<Dart> out;
-    for_each_in_orbit(d, s, [&](Dart e) { out.push_back(e); });
-    return out;
+    Orbit_range r = darts_of_orbit(d, s);
+    const std::vector<Dart>& all = r.walk_.run();
+    return {all.begin(), all.end()};
   }
   std::vector<Dart> cell(Dart d, int i) const { return orbit(d, cell_alphas<D>(i)); }
 
-  // Calls f on every dart of the orbit of d under s (BFS).  Uses a private
-  // visited set so it can run while the caller holds marks.
-  template <typename F>
-  void for_each_in_orbit(Dart d, Alpha_set s, F&& f) const {
-    Mark m = acquire_scratch_mark();
-    std::vector<Dart> queue{d};
-    mark_mutable(d, m);
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      const Dart e = queue[k];
-      f(e);
-      for (int i = 0; i <= D; ++i)
-        if (s & (1u << i)) {
-          const Dart n = alpha(e, i);
-          if (!is_marked(n, m)) {
-            mark_mutable(n, m);
-            queue.push_back(n);
-          }
-        }
-    }
-    for (Dart e : queue) unmark_mutable(e, m);
-    release_scratch_mark(m);
-  }
-
-  // Calls f(representative) once per orbit of s over the whole map, with the
-  // smallest-index dart of each orbit as representative.  O(darts).
-  template <typename F>
-  void for_each_orbit(Alpha_set s, F&& f) const {
-    Mark m = acquire_scratch_mark();
-    std::vector<Dart> queue;
-    for (Dart d = 0; d < number_of_darts(); ++d) {
-      if (is_marked(d, m)) continue;
-      queue.assign(1, d);
-      mark_mutable(d, m);
-      for (std::size_t k = 0; k < queue.size(); ++k)
-        for (int i = 0; i <= D; ++i)
-          if (s & (1u << i)) {
-            const Dart n = alpha(queue[k], i);
-            if (!is_marked(n, m)) {
-              mark_mutable(n, m);
-              queue.push_back(n);
-            }
-          }
-      f(d);
-    }
-    for (Dart d = 0; d < number_of_darts(); ++d) unmark_mutable(d, m);
-    release_scratch_mark(m);
-  }
-  template <typename F>
-  void for_each_cell(int i, F&& f) const {
-    for_each_orbit(cell_alphas<D>(i), std::forward<F>(f));
-  }
+  // One dart per orbit of s over the whole map, lazily: the smallest-index
+  // dart of each orbit, in increasing order (CGAL's one_dart_per_cell).  O(darts).
+  Orbit_representatives one_dart_per_orbit(Alpha_set s) const { return Orbit_representatives(*this, s); }
+  Orbit_representatives one_dart_per_cell(int i) const { return one_dart_per_orbit(cell_alphas<D>(i)); }
 
   // The cell index of every dart for the orbits of s (0..count-1, numbered in
   // order of their smallest dart), and the number of orbits.
@@ -210,7 +168,7 @@ class Gmap {
 
   std::size_t number_of_orbits(Alpha_set s) const {
     std::size_t n = 0;
-    for_each_orbit(s, [&](Dart) { ++n; });
+    for ([[maybe_unused]] Dart d : one_dart_per_orbit(s)) ++n;
     return n;
   }
   std::size_t number_of_cells(int i) const { return number_of_orbits(cell_alphas<D>(i)); }
@@ -241,6 +199,28 @@ class Gmap {
   bool is_valid() const { return validity().ok(); }
 
  private:
+  // The steps of darts_of_orbit: alpha_i for every i in s.
+  struct Alpha_step {
+    const Gmap* map;
+    Alpha_set s;
+    template <typename Emit>
+    void operator()(Dart d, Emit&& emit) const {
+      for (int i = 0; i <= D; ++i)
+        if (s & (1u << i)) emit(map->alpha(d, i));
+    }
+  };
+  // Claims a dart by setting a scratch mark.
+  struct Mark_claim {
+    const Gmap* map;
+    Mark m;
+    bool operator()(Dart d) const {
+      if (map->is_marked(d, m)) return false;
+      map->mark_mutable(d, m);
+      return true;
+    }
+  };
+  using Alpha_walk = Orbit_walk<Alpha_step, Mark_claim>;
+
   // Breadth-first matching of the orbits of d1 and d2 under s; fills pairs.
   bool match_orbits(Dart d1, Dart d2, Alpha_set s, int i,
                     std::vector<std::pair<Dart, Dart>>& pairs) const;
@@ -261,6 +241,81 @@ class Gmap {
   std::vector<std::array<Dart, D + 1>> alpha_;
   mutable std::vector<std::uint32_t> marks_;
   mutable std::uint32_t used_marks_ = 0;
+};
+
+template <int D>
+class Gmap<D>::Orbit_range {
+ public:
+  Orbit_range(const Orbit_range&) = delete;
+  Orbit_range& operator=(const Orbit_range&) = delete;
+  ~Orbit_range() {
+    for (Dart e : walk_.claimed()) map_.unmark_mutable(e, mark_);
+    map_.release_scratch_mark(mark_);
+  }
+  typename Alpha_walk::iterator begin() { return walk_.begin(); }
+  std::default_sentinel_t end() const { return {}; }
+
+ private:
+  friend class Gmap;
+  Orbit_range(const Gmap& map, Dart d, Alpha_set s)
+      : map_(map), mark_(map.acquire_scratch_mark()), walk_(d, Alpha_step{&map, s}, Mark_claim{&map, mark_}) {}
+  const Gmap& map_;
+  Mark mark_;
+  Alpha_walk walk_;
+};
+
+template <int D>
+class Gmap<D>::Orbit_representatives {
+ public:
+  Orbit_representatives(const Orbit_representatives&) = delete;
+  Orbit_representatives& operator=(const Orbit_representatives&) = delete;
+  ~Orbit_representatives() {
+    for (Dart d = 0; d < map_.number_of_darts(); ++d) map_.unmark_mutable(d, mark_);
+    map_.release_scratch_mark(mark_);
+  }
+
+  class iterator {
+   public:
+    using value_type = Dart;
+    using difference_type = std::ptrdiff_t;
+    iterator() = default;
+    Dart operator*() const { return d_; }
+    // To the next dart not in an orbit met so far, whose orbit it then claims.
+    iterator& operator++() {
+      ++d_;
+      range_->claim_from(d_);
+      return *this;
+    }
+    void operator++(int) { ++*this; }
+    bool operator==(std::default_sentinel_t) const { return d_ >= range_->map_.number_of_darts(); }
+
+   private:
+    friend class Orbit_representatives;
+    iterator(Orbit_representatives* range, Dart d) : range_(range), d_(d) {}
+    Orbit_representatives* range_ = nullptr;
+    Dart d_ = 0;
+  };
+  iterator begin() {
+    Dart d = 0;
+    claim_from(d);
+    return {this, d};
+  }
+  std::default_sentinel_t end() const { return {}; }
+
+ private:
+  friend class Gmap;
+  Orbit_representatives(const Gmap& map, Alpha_set s)
+      : map_(map), mark_(map.acquire_scratch_mark()), walk_(Alpha_step{&map, s}, Mark_claim{&map, mark_}) {}
+  // Moves d to the first dart >= d of an orbit not met yet and marks that orbit.
+  void claim_from(Dart& d) {
+    while (d < map_.number_of_darts() && map_.is_marked(d, mark_)) ++d;
+    if (d == map_.number_of_darts()) return;
+    walk_.restart(d);
+    walk_.run();
+  }
+  const Gmap& map_;
+  Mark mark_;
+  Alpha_walk walk_;
 };
 
 extern template class Gmap<1>;
