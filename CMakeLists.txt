@@ -28,6 +28,8 @@ set(HEXCOMB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 if(HEXCOMB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # The kernel's HEXCOMB_ASSERT checks too (kernel/assert.hpp), in every target alike.
+  add_compile_definitions(HEXCOMB_ASSERTIONS=1)
 endif()
 if(HEXCOMB_LIBFUZZER)
   add_compile_options(-fsanitize=fuzzer-no-link)

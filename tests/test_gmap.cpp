@@ -7,6 +7,8 @@
 
 #include <doctest/doctest.h>
 
+#include <stdexcept>
+
 using namespace hexcomb;
 
 namespace {
@@ -239,4 +241,38 @@ TEST_CASE("union-find: the smallest index represents its class, whatever the ord
   CHECK(u.size() == 2);
   CHECK(u.count() == 2);
   CHECK(u.find(1) == 1);
+}
+
+TEST_CASE("free_mark of a mark that is not reserved throws, in every build") {
+  Gmap<2> g;
+  make_square(g);
+  const Mark m = g.get_new_mark();
+  g.free_mark(m);
+  CHECK_THROWS_AS(g.free_mark(m), std::logic_error);  // freed twice
+  CHECK_THROWS_AS(g.free_mark(5), std::logic_error);  // never handed out
+  CHECK_THROWS_AS(g.free_mark(-1), std::logic_error);
+  CHECK_THROWS_AS(g.free_mark(Gmap<2>::max_marks), std::logic_error);
+  CHECK(g.get_new_mark() == m);  // the failed frees changed nothing
+}
+
+TEST_CASE("the kernel's assertions catch a dart, an involution or a mark out of range (debug and sanitized builds)") {
+  if constexpr (!assertions_enabled) {
+    MESSAGE("HEXCOMB_ASSERT is compiled out of this build (NDEBUG without HEXCOMB_SANITIZE)");
+  } else {
+    Gmap<2> g;
+    make_square(g);
+    CHECK_THROWS_AS(g.alpha(8, 0), std::logic_error);  // 8 darts: 0..7
+    CHECK_THROWS_AS(g.alpha(0, 3), std::logic_error);  // a 2-G-map has alpha_0..alpha_2
+    CHECK_THROWS_AS(g.alpha(0, -1), std::logic_error);
+    CHECK_THROWS_AS(g.link_alpha(0, 8, 2), std::logic_error);
+    CHECK_THROWS_AS(g.darts_of_orbit(8, all_alphas<2>()), std::logic_error);
+    CHECK_THROWS_AS(g.mark(0, 3), std::logic_error);  // mark 3 was never reserved
+    const Mark m = g.get_new_mark();
+    g.mark(0, m);
+    CHECK_THROWS_AS(g.is_marked(9, m), std::logic_error);
+    g.unmark(0, m);
+    g.free_mark(m);
+    CHECK_THROWS_AS(g.is_marked(0, m), std::logic_error);  // used after it was freed
+    CHECK(g.is_valid());                                   // the failed calls changed nothing
+  }
 }

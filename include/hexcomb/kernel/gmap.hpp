@@ -9,6 +9,7 @@
 // Nothing above this header touches the alpha arrays directly.
 #pragma once
 
+#include "hexcomb/kernel/assert.hpp"
 #include "hexcomb/kernel/gmap_validity.hpp"
 #include "hexcomb/kernel/orbit.hpp"
 
@@ -83,7 +84,10 @@ class Gmap {
     marks_.reserve(n);
   }
 
-  Dart alpha(Dart d, int i) const { return alpha_[d][static_cast<std::size_t>(i)]; }
+  Dart alpha(Dart d, int i) const {
+    HEXCOMB_ASSERT(is_dart(d) && is_alpha_index(i));
+    return alpha_[d][static_cast<std::size_t>(i)];
+  }
   // alpha(d, i, j, ...) composes left to right: alpha_j(alpha_i(d)).
   template <typename... Rest>
   Dart alpha(Dart d, int i, int j, Rest... rest) const {
@@ -93,11 +97,12 @@ class Gmap {
 
   // Low-level links: they may break validity; sew/unsew keep it.
   void link_alpha(Dart d1, Dart d2, int i) {
+    HEXCOMB_ASSERT(is_dart(d1) && is_dart(d2) && is_alpha_index(i));
     alpha_[d1][static_cast<std::size_t>(i)] = d2;
     alpha_[d2][static_cast<std::size_t>(i)] = d1;
   }
   void unlink_alpha(Dart d, int i) {
-    const Dart e = alpha(d, i);
+    const Dart e = alpha(d, i);  // checks d and i
     alpha_[d][static_cast<std::size_t>(i)] = d;
     alpha_[e][static_cast<std::size_t>(i)] = e;
   }
@@ -133,11 +138,27 @@ class Gmap {
   }
   // Frees a mark, which must have been cleared by the caller (unmark_all is
   // O(darts); clearing the darts one marked is the usual O(orbit) way).
-  void free_mark(Mark m) { used_marks_ &= ~(1u << m); }
-  bool is_marked(Dart d, Mark m) const { return (marks_[d] >> m) & 1u; }
-  void mark(Dart d, Mark m) { marks_[d] |= 1u << m; }
-  void unmark(Dart d, Mark m) { marks_[d] &= ~(1u << m); }
+  // Freeing a mark that is not reserved (twice, or never handed out) throws
+  // std::logic_error in every build: it is rare, and a mark freed by mistake
+  // would be handed out again while its first owner still uses it.
+  void free_mark(Mark m) {
+    if (!is_reserved(m)) throw std::logic_error("Gmap::free_mark: the mark is not reserved");
+    used_marks_ &= ~(1u << m);
+  }
+  bool is_marked(Dart d, Mark m) const {
+    HEXCOMB_ASSERT(is_dart(d) && is_reserved(m));
+    return (marks_[d] >> m) & 1u;
+  }
+  void mark(Dart d, Mark m) {
+    HEXCOMB_ASSERT(is_dart(d) && is_reserved(m));
+    marks_[d] |= 1u << m;
+  }
+  void unmark(Dart d, Mark m) {
+    HEXCOMB_ASSERT(is_dart(d) && is_reserved(m));
+    marks_[d] &= ~(1u << m);
+  }
   void unmark_all(Mark m) {
+    HEXCOMB_ASSERT(is_reserved(m));
     for (auto& w : marks_) w &= ~(1u << m);
   }
 
@@ -148,7 +169,10 @@ class Gmap {
   // order starting with d (CGAL's darts_of_orbit).  The range holds a scratch
   // mark of its own until it is destroyed, so it can run while the caller
   // holds marks; the map must not change while it lives.
-  Orbit_range darts_of_orbit(Dart d, Alpha_set s) const { return Orbit_range(*this, d, s); }
+  Orbit_range darts_of_orbit(Dart d, Alpha_set s) const {
+    HEXCOMB_ASSERT(is_dart(d));
+    return Orbit_range(*this, d, s);
+  }
   // The same darts as a vector.
   std::vector<Dart> orbit(Dart d, Alpha_set s) const {
     Orbit_range r = darts_of_orbit(d, s);
@@ -199,6 +223,10 @@ class Gmap {
   bool is_valid() const { return validity().ok(); }
 
  private:
+  bool is_dart(Dart d) const { return d < alpha_.size(); }
+  static constexpr bool is_alpha_index(int i) { return i >= 0 && i <= D; }
+  bool is_reserved(Mark m) const { return m >= 0 && m < max_marks && ((used_marks_ >> m) & 1u); }
+
   // The steps of darts_of_orbit: alpha_i for every i in s.
   struct Alpha_step {
     const Gmap* map;
