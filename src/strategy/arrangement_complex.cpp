@@ -62,8 +62,8 @@ Hex_mesh Arrangement_complex::to_hex_mesh() const {
       }
     }
     if (queue.size() != reference_hex::darts)
-      throw std::invalid_argument(fmt::format("Arrangement_complex: the triple point of dart {} has {} flags, not 48",
-                                              d0, queue.size()));
+      throw std::invalid_argument(fmt::format("Arrangement_complex: the triple point of dart {} has {} flags, not {}",
+                                              d0, queue.size(), reference_hex::darts));
     Hex h{};
     for (int k = 0; k < reference_hex::darts; ++k)
       h[static_cast<std::size_t>(reference_hex::corner_of(k))] = chamber_vertex_[dart_of[static_cast<std::size_t>(k)]];

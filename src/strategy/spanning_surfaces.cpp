@@ -149,15 +149,14 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
       if (target.inner.degrees != deg) continue;
       for (const std::vector<Dart>& iso : all_isomorphisms(b.map, target.inner.map)) {
         Hex_complex c = target.complex;
-        const std::size_t first = c.hex_count();
+        const Dart first = Hex_mesh::dart(c.hex_count(), 0);  // the first dart of the added hexes
         for (std::size_t h = 0; h < t; ++h) c.add_hex();
         bool ok = true;
         for (std::size_t a = 0; a < slots && ok; ++a)
           if (partner[a] > static_cast<int>(a))
-            ok = c.glue(slot_dart(a, 0) + static_cast<Dart>(48 * first),
-                        slot_dart(static_cast<std::size_t>(partner[a]), orient[a]) + static_cast<Dart>(48 * first));
+            ok = c.glue(slot_dart(a, 0) + first, slot_dart(static_cast<std::size_t>(partner[a]), orient[a]) + first);
         for (Dart d = 0; d < b.of_dart.size() && ok; ++d) {
-          const Dart x = b.of_dart[d] + static_cast<Dart>(48 * first), y = target.inner.of_dart[iso[d]];
+          const Dart x = b.of_dart[d] + first, y = target.inner.of_dart[iso[d]];
           if (c.map().is_free(x, 3)) ok = c.glue(x, y);
         }
         if (!ok || c.euler_characteristic() != 1 || c.manifold_problem()) continue;

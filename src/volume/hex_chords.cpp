@@ -8,7 +8,7 @@
 namespace hexcomb {
 
 Hex_chord_analysis hex_chords(const Gmap<3>& g) {
-  const std::size_t hex_count = g.number_of_darts() / 48;
+  const std::size_t hex_count = g.number_of_darts() / reference_hex::darts;
   Hex_chord_analysis out;
   std::size_t count = 0;
   std::tie(out.chord_of_dart, count) = orbit_labels(g.number_of_darts(), [&](Dart d, auto&& emit) {

@@ -20,7 +20,7 @@ int direction(Dart d) { return ref::direction_of(Hex_mesh::local_dart(d)); }
 }  // namespace
 
 Sheet_analysis sheets(const Gmap<3>& g) {
-  const std::size_t hex_count = g.number_of_darts() / 48;
+  const std::size_t hex_count = g.number_of_darts() / ref::darts;
   const std::size_t darts = g.number_of_darts();
   Sheet_analysis out;
   std::size_t count = 0;

@@ -27,7 +27,7 @@ class Hex_complex {
   explicit Hex_complex(const Hex_mesh& mesh) : map_(mesh.map()) {}
 
   const Gmap<3>& map() const { return map_; }
-  std::size_t hex_count() const { return map_.number_of_darts() / 48; }
+  std::size_t hex_count() const { return map_.number_of_darts() / reference_hex::darts; }
   static Dart dart(std::size_t h, int k) { return Hex_mesh::dart(h, k); }
   // The dart of the opposite face above d in d's hex (reference_hex::opposite):
   // the step of a column through a hex.

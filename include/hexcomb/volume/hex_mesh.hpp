@@ -15,6 +15,7 @@
 
 #include "hexcomb/kernel/gmap.hpp"
 #include "hexcomb/surface/quad_soup.hpp"
+#include "hexcomb/volume/reference_hex.hpp"
 
 #include <array>
 #include <cstdint>
@@ -65,11 +66,13 @@ class Hex_mesh {
   // 3-G-map once built).
   std::size_t memory_bytes() const;
 
-  // Dart navigation: hex h owns darts 48h..48h+47, numbered as in
-  // reference_hex.hpp.
-  static Dart dart(std::size_t h, int k) { return static_cast<Dart>(48 * h + static_cast<std::size_t>(k)); }
-  static std::size_t hex_of(Dart d) { return d / 48; }
-  static int local_dart(Dart d) { return static_cast<int>(d % 48); }
+  // Dart navigation: hex h owns darts 48h..48h+47 (reference_hex::darts a
+  // hex), numbered as in reference_hex.hpp.
+  static Dart dart(std::size_t h, int k) {
+    return static_cast<Dart>(reference_hex::darts * h + static_cast<std::size_t>(k));
+  }
+  static std::size_t hex_of(Dart d) { return d / reference_hex::darts; }
+  static int local_dart(Dart d) { return static_cast<int>(d % reference_hex::darts); }
   Vertex_id vertex(Dart d) const;
   // The hex face (0..5 in reference_hex::faces) of a dart, and its vertices
   // in the outward cyclic order of that face.
