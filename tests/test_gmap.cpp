@@ -8,6 +8,7 @@
 #include <doctest/doctest.h>
 
 #include <stdexcept>
+#include <type_traits>
 
 using namespace hexcomb;
 
@@ -203,9 +204,14 @@ TEST_CASE("darts_of_orbit is lazy and breadth-first; one_dart_per_cell gives eac
 }
 
 TEST_CASE("marks are reserved, used and freed") {
+  // A mark is a handle of its own: no dart or int converts to one silently.
+  static_assert(!std::is_convertible_v<int, Mark> && !std::is_convertible_v<Dart, Mark>);
   Gmap<2> g;
   make_square(g);
   const Mark m = g.get_new_mark();
+  CHECK(m == Mark(0));  // the caller's marks count up from 0; scratch marks come from the top
+  CHECK(g.get_new_mark() == Mark(1));
+  g.free_mark(Mark(1));
   g.mark(3, m);
   CHECK(g.is_marked(3, m));
   CHECK_FALSE(g.is_marked(2, m));
@@ -249,9 +255,9 @@ TEST_CASE("free_mark of a mark that is not reserved throws, in every build") {
   const Mark m = g.get_new_mark();
   g.free_mark(m);
   CHECK_THROWS_AS(g.free_mark(m), std::logic_error);  // freed twice
-  CHECK_THROWS_AS(g.free_mark(5), std::logic_error);  // never handed out
-  CHECK_THROWS_AS(g.free_mark(-1), std::logic_error);
-  CHECK_THROWS_AS(g.free_mark(Gmap<2>::max_marks), std::logic_error);
+  CHECK_THROWS_AS(g.free_mark(Mark(5)), std::logic_error);  // never handed out
+  CHECK_THROWS_AS(g.free_mark(Mark(-1)), std::logic_error);
+  CHECK_THROWS_AS(g.free_mark(Mark(Gmap<2>::max_marks)), std::logic_error);
   CHECK(g.get_new_mark() == m);  // the failed frees changed nothing
 }
 
@@ -266,7 +272,7 @@ TEST_CASE("the kernel's assertions catch a dart, an involution or a mark out of 
     CHECK_THROWS_AS(g.alpha(0, -1), std::logic_error);
     CHECK_THROWS_AS(g.link_alpha(0, 8, 2), std::logic_error);
     CHECK_THROWS_AS(g.darts_of_orbit(8, all_alphas<2>()), std::logic_error);
-    CHECK_THROWS_AS(g.mark(0, 3), std::logic_error);  // mark 3 was never reserved
+    CHECK_THROWS_AS(g.mark(0, Mark(3)), std::logic_error);  // mark 3 was never reserved
     const Mark m = g.get_new_mark();
     g.mark(0, m);
     CHECK_THROWS_AS(g.is_marked(9, m), std::logic_error);

@@ -44,7 +44,18 @@ constexpr Alpha_set sewing_alphas(int i) {
   return s;
 }
 
-using Mark = int;
+// A mark: one bit of every dart's mark word, handed out by
+// Gmap::get_new_mark and given back by free_mark.  A type of its own so that a
+// mark is not mistaken for a dart, an involution index or a count.
+class Mark {
+ public:
+  constexpr explicit Mark(int index) : index_(index) {}
+  constexpr int index() const { return index_; }
+  friend constexpr bool operator==(Mark, Mark) = default;
+
+ private:
+  int index_;
+};
 
 template <int D>
 class Gmap {
@@ -129,10 +140,10 @@ class Gmap {
 
   // Marks: a mark is one bit of every dart's mark word.
   Mark get_new_mark() {
-    for (Mark m = 0; m < max_marks; ++m)
-      if (!(used_marks_ & (1u << m))) {
-        used_marks_ |= 1u << m;
-        return m;
+    for (int k = 0; k < max_marks; ++k)
+      if (!is_reserved(Mark(k))) {
+        used_marks_ |= bit(Mark(k));
+        return Mark(k);
       }
     throw std::runtime_error("Gmap: no more free marks");
   }
@@ -143,23 +154,23 @@ class Gmap {
   // would be handed out again while its first owner still uses it.
   void free_mark(Mark m) {
     if (!is_reserved(m)) throw std::logic_error("Gmap::free_mark: the mark is not reserved");
-    used_marks_ &= ~(1u << m);
+    used_marks_ &= ~bit(m);
   }
   bool is_marked(Dart d, Mark m) const {
     HEXCOMB_ASSERT(is_dart(d) && is_reserved(m));
-    return (marks_[d] >> m) & 1u;
+    return (marks_[d] & bit(m)) != 0;
   }
   void mark(Dart d, Mark m) {
     HEXCOMB_ASSERT(is_dart(d) && is_reserved(m));
-    marks_[d] |= 1u << m;
+    marks_[d] |= bit(m);
   }
   void unmark(Dart d, Mark m) {
     HEXCOMB_ASSERT(is_dart(d) && is_reserved(m));
-    marks_[d] &= ~(1u << m);
+    marks_[d] &= ~bit(m);
   }
   void unmark_all(Mark m) {
     HEXCOMB_ASSERT(is_reserved(m));
-    for (auto& w : marks_) w &= ~(1u << m);
+    for (auto& w : marks_) w &= ~bit(m);
   }
 
   class Orbit_range;
@@ -225,7 +236,9 @@ class Gmap {
  private:
   bool is_dart(Dart d) const { return d < alpha_.size(); }
   static constexpr bool is_alpha_index(int i) { return i >= 0 && i <= D; }
-  bool is_reserved(Mark m) const { return m >= 0 && m < max_marks && ((used_marks_ >> m) & 1u); }
+  static constexpr bool is_mark_index(Mark m) { return m.index() >= 0 && m.index() < max_marks; }
+  static constexpr std::uint32_t bit(Mark m) { return std::uint32_t{1} << m.index(); }
+  bool is_reserved(Mark m) const { return is_mark_index(m) && (used_marks_ & bit(m)) != 0; }
 
   // The steps of darts_of_orbit: alpha_i for every i in s.
   struct Alpha_step {
@@ -253,18 +266,19 @@ class Gmap {
   bool match_orbits(Dart d1, Dart d2, Alpha_set s, int i,
                     std::vector<std::pair<Dart, Dart>>& pairs) const;
 
+  // From the top, so that the caller's marks from get_new_mark stay 0, 1, ...
   Mark acquire_scratch_mark() const {
-    for (Mark m = max_marks - 1; m >= 0; --m)
-      if (!(used_marks_ & (1u << m))) {
-        used_marks_ |= 1u << m;
-        return m;
+    for (int k = max_marks - 1; k >= 0; --k)
+      if (!is_reserved(Mark(k))) {
+        used_marks_ |= bit(Mark(k));
+        return Mark(k);
       }
     throw std::runtime_error("Gmap: no more free marks");
   }
-  void release_scratch_mark(Mark m) const { used_marks_ &= ~(1u << m); }
+  void release_scratch_mark(Mark m) const { used_marks_ &= ~bit(m); }
   // Scratch marks are logically const: they are always cleared before return.
-  void mark_mutable(Dart d, Mark m) const { marks_[d] |= 1u << m; }
-  void unmark_mutable(Dart d, Mark m) const { marks_[d] &= ~(1u << m); }
+  void mark_mutable(Dart d, Mark m) const { marks_[d] |= bit(m); }
+  void unmark_mutable(Dart d, Mark m) const { marks_[d] &= ~bit(m); }
 
   std::vector<std::array<Dart, D + 1>> alpha_;
   mutable std::vector<std::uint32_t> marks_;
