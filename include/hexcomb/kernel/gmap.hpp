@@ -276,6 +276,20 @@ class Gmap {
     throw std::runtime_error("Gmap: no more free marks");
   }
   void release_scratch_mark(Mark m) const { used_marks_ &= ~bit(m); }
+  // A scratch mark held by an orbit range for its life (the range clears
+  // the darts it marked before the mark is released).
+  class Scratch_mark {
+   public:
+    explicit Scratch_mark(const Gmap& map) : map_(map), mark_(map.acquire_scratch_mark()) {}
+    Scratch_mark(const Scratch_mark&) = delete;
+    Scratch_mark& operator=(const Scratch_mark&) = delete;
+    ~Scratch_mark() { map_.release_scratch_mark(mark_); }
+    Mark mark() const { return mark_; }
+
+   private:
+    const Gmap& map_;
+    Mark mark_;
+  };
   // Scratch marks are logically const: they are always cleared before return.
   void mark_mutable(Dart d, Mark m) const { marks_[d] |= bit(m); }
   void unmark_mutable(Dart d, Mark m) const { marks_[d] &= ~bit(m); }
@@ -288,11 +302,8 @@ class Gmap {
 template <int D>
 class Gmap<D>::Orbit_range {
  public:
-  Orbit_range(const Orbit_range&) = delete;
-  Orbit_range& operator=(const Orbit_range&) = delete;
   ~Orbit_range() {
-    for (Dart e : walk_.claimed()) map_.unmark_mutable(e, mark_);
-    map_.release_scratch_mark(mark_);
+    for (Dart e : walk_.claimed()) map_.unmark_mutable(e, scratch_.mark());
   }
   typename Alpha_walk::iterator begin() { return walk_.begin(); }
   std::default_sentinel_t end() const { return {}; }
@@ -300,20 +311,17 @@ class Gmap<D>::Orbit_range {
  private:
   friend class Gmap;
   Orbit_range(const Gmap& map, Dart d, Alpha_set s)
-      : map_(map), mark_(map.acquire_scratch_mark()), walk_(d, Alpha_step{&map, s}, Mark_claim{&map, mark_}) {}
+      : map_(map), scratch_(map), walk_(d, Alpha_step{&map, s}, Mark_claim{&map, scratch_.mark()}) {}
   const Gmap& map_;
-  Mark mark_;
+  Scratch_mark scratch_;
   Alpha_walk walk_;
 };
 
 template <int D>
 class Gmap<D>::Orbit_representatives {
  public:
-  Orbit_representatives(const Orbit_representatives&) = delete;
-  Orbit_representatives& operator=(const Orbit_representatives&) = delete;
   ~Orbit_representatives() {
-    for (Dart d = 0; d < map_.number_of_darts(); ++d) map_.unmark_mutable(d, mark_);
-    map_.release_scratch_mark(mark_);
+    for (Dart d = 0; d < map_.number_of_darts(); ++d) map_.unmark_mutable(d, scratch_.mark());
   }
 
   class iterator {
@@ -347,16 +355,16 @@ class Gmap<D>::Orbit_representatives {
  private:
   friend class Gmap;
   Orbit_representatives(const Gmap& map, Alpha_set s)
-      : map_(map), mark_(map.acquire_scratch_mark()), walk_(Alpha_step{&map, s}, Mark_claim{&map, mark_}) {}
+      : map_(map), scratch_(map), walk_(Alpha_step{&map, s}, Mark_claim{&map, scratch_.mark()}) {}
   // Moves d to the first dart >= d of an orbit not met yet and marks that orbit.
   void claim_from(Dart& d) {
-    while (d < map_.number_of_darts() && map_.is_marked(d, mark_)) ++d;
+    while (d < map_.number_of_darts() && map_.is_marked(d, scratch_.mark())) ++d;
     if (d == map_.number_of_darts()) return;
     walk_.restart(d);
     walk_.run();
   }
   const Gmap& map_;
-  Mark mark_;
+  Scratch_mark scratch_;
   Alpha_walk walk_;
 };
 

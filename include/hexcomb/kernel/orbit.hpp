@@ -62,7 +62,9 @@ class Orbit_walk {
 
   // Walks to the end; the darts met, in order.
   const std::vector<Dart>& run() {
-    for (std::size_t k = expanded_; k < queue_.size(); ++k) expand_through(k);
+    std::size_t k = expanded_;  // a local: emit's push_back would make the member reload
+    for (; k < queue_.size(); ++k) take_steps(queue_[k]);
+    expanded_ = k;
     return queue_;
   }
   // The darts claimed so far (those visited and those queued).
@@ -70,10 +72,12 @@ class Orbit_walk {
 
  private:
   void expand_through(std::size_t k) {
-    for (; expanded_ <= k; ++expanded_)
-      step_(queue_[expanded_], [this](Dart e) {
-        if (claim_(e)) queue_.push_back(e);
-      });
+    for (; expanded_ <= k; ++expanded_) take_steps(queue_[expanded_]);
+  }
+  void take_steps(Dart d) {
+    step_(d, [this](Dart e) {
+      if (claim_(e)) queue_.push_back(e);
+    });
   }
 
   Step step_;
