@@ -282,3 +282,29 @@ TEST_CASE("the kernel's assertions catch a dart, an involution or a mark out of 
     CHECK(g.is_valid());                                   // the failed calls changed nothing
   }
 }
+
+TEST_CASE("orbit_labels and two_colouring take any step, such as a word in the alphas") {
+  // Six darts and the step d -> d + 2 (mod 6): two orbits, the even and the odd darts.
+  const auto plus_two = [](Dart d, auto&& emit) { emit((d + 2) % 6); };
+  const auto [label, count] = orbit_labels(6, plus_two);
+  CHECK(count == 2);
+  CHECK(label == std::vector<std::uint32_t>{0, 1, 0, 1, 0, 1});
+  // A cycle whose every step flips the colour: even length colours, odd length conflicts.
+  for (Dart n : {4u, 5u}) {
+    std::size_t conflicts = 0;
+    const auto colour = two_colouring(
+        n, [&](Dart d, auto&& emit) { emit((d + 1) % n, true); }, [&](Dart) { ++conflicts; });
+    CHECK((conflicts == 0) == (n % 2 == 0));
+    CHECK(colour[0] == 0);
+    CHECK(colour[1] == 1);
+  }
+  // The cube's sheets: edges glued by alpha_0, alpha_2, alpha_3 and the opposite-edge step alpha_1 alpha_0 alpha_1.
+  const Gmap<3> g = make_cube();
+  const auto sheets = orbit_labels(g.number_of_darts(), [&](Dart d, auto&& emit) {
+    emit(g.alpha(d, 0));
+    emit(g.alpha(d, 2));
+    emit(g.alpha(d, 3));
+    emit(g.alpha(d, 1, 0, 1));
+  });
+  CHECK(sheets.second == 3);  // one sheet per direction
+}
