@@ -1,9 +1,14 @@
-// The G-map kernel: the axioms, sewing whole orbits, orbits and cells, duals.
+// The kernel: the G-map axioms, sewing whole orbits, orbits and cells, duals,
+// and the union-find the layers above share.
 #include "corpus_path.hpp"
 
 #include "hexcomb/kernel/gmap.hpp"
+#include "hexcomb/kernel/union_find.hpp"
 
 #include <doctest/doctest.h>
+
+#include <stdexcept>
+#include <type_traits>
 
 using namespace hexcomb;
 
@@ -163,10 +168,50 @@ TEST_CASE("orbits and cells") {
   CHECK(labels.size() == 48);
 }
 
+TEST_CASE("darts_of_orbit is lazy and breadth-first; one_dart_per_cell gives each cell's smallest dart") {
+  const Gmap<3> g = make_cube();
+  // The same darts in the same order as orbit(), which collects the range.
+  std::vector<Dart> lazy;
+  for (Dart d : g.darts_of_orbit(5, cell_alphas<3>(2))) lazy.push_back(d);
+  CHECK(lazy == g.orbit(5, cell_alphas<3>(2)));
+  CHECK(lazy.front() == 5);
+  CHECK(lazy.size() == 8);
+  {
+    // Stopping early, while an orbit walk of the caller holds its own mark.
+    auto outer = g.darts_of_orbit(0, all_alphas<3>());
+    std::size_t seen = 0;
+    for (Dart d : outer) {
+      CHECK(g.orbit(d, cell_alphas<3>(0)).size() == 6);
+      if (++seen == 3) break;
+    }
+  }
+  // Every scratch mark was released: all 32 can still be reserved.
+  Gmap<3> h = make_cube();
+  std::vector<Mark> marks;
+  for (int k = 0; k < Gmap<3>::max_marks; ++k) marks.push_back(h.get_new_mark());
+  CHECK_THROWS_AS(h.get_new_mark(), std::runtime_error);
+  for (Mark m : marks) h.free_mark(m);
+
+  std::vector<Dart> corners;
+  for (Dart d : g.one_dart_per_cell(0)) corners.push_back(d);
+  REQUIRE(corners.size() == 8);
+  const auto [label, n] = g.orbit_labels(cell_alphas<3>(0));
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    CHECK(label[corners[k]] == k);  // labels number the cells in order of their smallest dart
+    for (Dart e : g.cell(corners[k], 0)) CHECK(e >= corners[k]);
+  }
+  CHECK(g.number_of_cells(1) == 12);
+}
+
 TEST_CASE("marks are reserved, used and freed") {
+  // A mark is a handle of its own: no dart or int converts to one silently.
+  static_assert(!std::is_convertible_v<int, Mark> && !std::is_convertible_v<Dart, Mark>);
   Gmap<2> g;
   make_square(g);
   const Mark m = g.get_new_mark();
+  CHECK(m == Mark(0));  // the caller's marks count up from 0; scratch marks come from the top
+  CHECK(g.get_new_mark() == Mark(1));
+  g.free_mark(Mark(1));
   g.mark(3, m);
   CHECK(g.is_marked(3, m));
   CHECK_FALSE(g.is_marked(2, m));
@@ -185,4 +230,81 @@ TEST_CASE("a Moebius strip of one square is non-orientable") {
   g.link_alpha(1, 5, 2);
   CHECK(g.is_valid());
   CHECK_FALSE(g.is_orientable());
+}
+
+TEST_CASE("union-find: the smallest index represents its class, whatever the order of the unions") {
+  Union_find u(6);
+  CHECK(u.count() == 6);
+  CHECK(u.unite(5, 3));
+  CHECK(u.unite(3, 4));
+  CHECK_FALSE(u.unite(4, 5));  // already one class
+  CHECK(u.unite(4, 1));
+  CHECK(u.count() == 3);  // {1, 3, 4, 5}, {0}, {2}
+  for (std::uint32_t x : {1u, 3u, 4u, 5u}) CHECK(u.find(x) == 1);
+  CHECK(u.find(0) == 0);
+  CHECK(u.find(2) == 2);
+  u.reset(2);
+  CHECK(u.size() == 2);
+  CHECK(u.count() == 2);
+  CHECK(u.find(1) == 1);
+}
+
+TEST_CASE("free_mark of a mark that is not reserved throws, in every build") {
+  Gmap<2> g;
+  make_square(g);
+  const Mark m = g.get_new_mark();
+  g.free_mark(m);
+  CHECK_THROWS_AS(g.free_mark(m), std::logic_error);  // freed twice
+  CHECK_THROWS_AS(g.free_mark(Mark(5)), std::logic_error);  // never handed out
+  CHECK_THROWS_AS(g.free_mark(Mark(-1)), std::logic_error);
+  CHECK_THROWS_AS(g.free_mark(Mark(Gmap<2>::max_marks)), std::logic_error);
+  CHECK(g.get_new_mark() == m);  // the failed frees changed nothing
+}
+
+TEST_CASE("the kernel's assertions catch a dart, an involution or a mark out of range (debug and sanitized builds)") {
+  if constexpr (!assertions_enabled) {
+    MESSAGE("HEXCOMB_ASSERT is compiled out of this build (NDEBUG without HEXCOMB_SANITIZE)");
+  } else {
+    Gmap<2> g;
+    make_square(g);
+    CHECK_THROWS_AS(g.alpha(8, 0), std::logic_error);  // 8 darts: 0..7
+    CHECK_THROWS_AS(g.alpha(0, 3), std::logic_error);  // a 2-G-map has alpha_0..alpha_2
+    CHECK_THROWS_AS(g.alpha(0, -1), std::logic_error);
+    CHECK_THROWS_AS(g.link_alpha(0, 8, 2), std::logic_error);
+    CHECK_THROWS_AS(g.darts_of_orbit(8, all_alphas<2>()), std::logic_error);
+    CHECK_THROWS_AS(g.mark(0, Mark(3)), std::logic_error);  // mark 3 was never reserved
+    const Mark m = g.get_new_mark();
+    g.mark(0, m);
+    CHECK_THROWS_AS(g.is_marked(9, m), std::logic_error);
+    g.unmark(0, m);
+    g.free_mark(m);
+    CHECK_THROWS_AS(g.is_marked(0, m), std::logic_error);  // used after it was freed
+    CHECK(g.is_valid());                                   // the failed calls changed nothing
+  }
+}
+
+TEST_CASE("orbit_labels and two_colouring take any step, such as a word in the alphas") {
+  // Six darts and the step d -> d + 2 (mod 6): two orbits, the even and the odd darts.
+  const auto plus_two = [](Dart d, auto&& emit) { emit((d + 2) % 6); };
+  const auto [label, count] = orbit_labels(6, plus_two);
+  CHECK(count == 2);
+  CHECK(label == std::vector<std::uint32_t>{0, 1, 0, 1, 0, 1});
+  // A cycle whose every step flips the colour: even length colours, odd length conflicts.
+  for (Dart n : {4u, 5u}) {
+    std::size_t conflicts = 0;
+    const auto colour = two_colouring(
+        n, [&](Dart d, auto&& emit) { emit((d + 1) % n, true); }, [&](Dart) { ++conflicts; });
+    CHECK((conflicts == 0) == (n % 2 == 0));
+    CHECK(colour[0] == 0);
+    CHECK(colour[1] == 1);
+  }
+  // The cube's sheets: edges glued by alpha_0, alpha_2, alpha_3 and the opposite-edge step alpha_1 alpha_0 alpha_1.
+  const Gmap<3> g = make_cube();
+  const auto sheets = orbit_labels(g.number_of_darts(), [&](Dart d, auto&& emit) {
+    emit(g.alpha(d, 0));
+    emit(g.alpha(d, 2));
+    emit(g.alpha(d, 3));
+    emit(g.alpha(d, 1, 0, 1));
+  });
+  CHECK(sheets.second == 3);  // one sheet per direction
 }
