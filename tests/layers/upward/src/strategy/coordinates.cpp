@@ -1,3 +1,3 @@
 // Fixture: a strategy reaching for coordinates (strategies are combinatorial).
-#include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/strategy/search.hpp"
+#include "hexcomb/geometry/embedding.hpp"
