@@ -78,10 +78,11 @@ std::size_t check_chord(const Quad_surface& s, const Chords& chords, std::size_t
     CHECK(pieces.first != pieces.second);
     ++shared[{std::min(pieces.first, pieces.second), std::max(pieces.first, pieces.second)}];
   }
-  for (const auto& [pieces, count] : shared) {
-    CAPTURE(pieces.first);
-    CAPTURE(pieces.second);
-    CHECK(count % 2 == 0);
+  for (const auto& entry : shared) {
+    const std::size_t piece_a = entry.first.first, piece_b = entry.first.second;
+    CAPTURE(piece_a);
+    CAPTURE(piece_b);
+    CHECK(entry.second % 2 == 0);
   }
   for (const Point_pair& p : r.pairs) {
     CHECK(p.type == point_type(curve.minimum_order.at(p.p), curve.minimum_order.at(p.q)));
