@@ -7,6 +7,7 @@
 #include "../strategy/untangling.hpp"
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
+#include "hexcomb/strategy/cavity_canonical.hpp"
 
 #include <algorithm>
 
@@ -14,6 +15,7 @@
 
 #include <chrono>
 #include <optional>
+#include <unordered_set>
 
 namespace hexcomb {
 
@@ -287,27 +289,45 @@ std::optional<Quad_surface> hexable(const Quad_soup& soup) {
   return std::nullopt;
 }
 
-// The search's mesh of a small hexable surface inside auto (the
-// elimination's direct mesher, arrangement.hpp), within a node budget so that
-// the result is the same on every machine.
-std::optional<Dead_end_mesh> searched(const Quad_surface& s, const Mesh_options& options) {
-  if (s.quad_count() > options.dead_end_search_max_quads || !hexability_problems(s).empty()) return std::nullopt;
-  Search_options so = options.search;
-  so.node_limit = options.dead_end_search_nodes;
-  so.progress = {};
-  so.known_meshes = nullptr;  // a stored part is the grown database's, as the record says
-  Search_result r = search_hexes(s, so);
-  if (r.status != Search_result::Status::solved) return std::nullopt;
-  return Dead_end_mesh{std::move(r.hexes), r.vertex_count, Surface_insertion::Kind::search, r.stored_hexes};
-}
+// The search inside auto's core (the elimination's direct mesher, and the
+// first try at its dead ends) on small hexable surfaces, within a node
+// budget so that the result is the same on every machine.  Collapse orders
+// reach the same surface many times, in both elimination runs; a surface
+// isomorphic to one the search did not mesh (by canonical form) is not
+// searched again.
+class Core_search {
+ public:
+  explicit Core_search(const Mesh_options& options) : options_(options) {}
+
+  std::optional<Dead_end_mesh> operator()(const Quad_surface& s) {
+    if (s.quad_count() > options_.dead_end_search_max_quads || !hexability_problems(s).empty()) return std::nullopt;
+    std::u16string code = canonical_form(s.quads(), false).code;
+    if (unsolved_.contains(code)) return std::nullopt;
+    Search_options so = options_.search;
+    so.node_limit = options_.dead_end_search_nodes;
+    so.progress = {};
+    so.known_meshes = nullptr;  // a stored part is the grown database's, as the record says
+    Search_result r = search_hexes(s, so);
+    if (r.status != Search_result::Status::solved) {
+      unsolved_.insert(std::move(code));
+      return std::nullopt;
+    }
+    return Dead_end_mesh{std::move(r.hexes), r.vertex_count, Surface_insertion::Kind::search, r.stored_hexes};
+  }
+
+ private:
+  const Mesh_options& options_;
+  std::unordered_set<std::u16string> unsolved_;
+};
 
 // A dead end of the elimination inside auto: the search where it meshes
 // it, else the construction, bare where that certifies.  A surface that is
 // not 3-connected (a level in between) has no valid mesh; it gets the
 // construction with the `unchecked` templates, for the levels above to make
 // valid.
-Dead_end_mesh dead_end_mesh(const Quad_surface& s, const Mesh_options& options, construct::Templates unchecked) {
-  if (std::optional<Dead_end_mesh> m = searched(s, options)) return std::move(*m);
+Dead_end_mesh dead_end_mesh(const Quad_surface& s, const Mesh_options& options, Core_search& search,
+                            construct::Templates unchecked) {
+  if (std::optional<Dead_end_mesh> m = search(s)) return std::move(*m);
   if (s.quad_count() <= options.construct_bare_max_quads && hexability_problems(s).empty()) {
     Quad_soup boundary;
     boundary.vertex_count = s.vertex_count();
@@ -338,23 +358,26 @@ Level_hexes level_hexes(const Quad_surface& s, Dead_end_mesh m) {
 // the core's mesh meets the shell.
 std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_options& options) {
   std::vector<Level_hexes> out;
+  Core_search search(options);
   if (core.quad_count() <= options.automatic_arrangement_max_quads) {
     Arrangement_options a = options.arrangement;
     a.peel = false;
     a.compose = false;
     a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
     a.max_hexes = std::max(a.max_hexes, options.dead_end_max_hexes);
-    a.direct = [&](const Quad_surface& s) { return searched(s, options); };
+    a.direct = [&](const Quad_surface& s) { return search(s); };
     // Dead ends that are not 3-connected get the bare templates (64 hexes a
     // quad) in one run and the pillowed ones (80) in another: recovery above
     // them mends either on some cores and not on others.
     for (construct::Templates t : {construct::Templates::bare, construct::Templates::pillowed}) {
-      a.dead_end = [&](const Quad_surface& s) { return std::optional<Dead_end_mesh>(dead_end_mesh(s, options, t)); };
+      a.dead_end = [&](const Quad_surface& s) {
+        return std::optional<Dead_end_mesh>(dead_end_mesh(s, options, search, t));
+      };
       Arrangement_result r = arrange_surfaces(core, a);
       if (r.ok()) out.push_back({std::move(r.hexes), r.vertex_count, std::move(r.insertions)});
     }
   }
-  out.push_back(level_hexes(core, dead_end_mesh(core, options, construct::Templates::pillowed)));
+  out.push_back(level_hexes(core, dead_end_mesh(core, options, search, construct::Templates::pillowed)));
   std::stable_sort(out.begin(), out.end(),
                    [](const Level_hexes& a, const Level_hexes& b) { return a.hexes.size() < b.hexes.size(); });
   return out;

@@ -225,7 +225,12 @@ class Eliminator {
   std::optional<Level_mesh> insert_cut(const Quad_surface& s, const Chords& chords, std::size_t c,
                                        const Chord_collapse& col, const Quad_surface& smaller, const Level_mesh& inner) {
     const Hex_mesh inner_mesh = Hex_mesh::from_hexes(inner.hexes, inner.vertex_count);
-    const std::optional<Inserted_surface> ins = insert_surface(inner_mesh, smaller, col.side, s, options_.insertion);
+    Surface_insertion_options search = options_.insertion;
+    // As for the recoveries (insert_layer): with a dead-end mesher the
+    // elimination's clock bounds the cut search too.
+    if (options_.dead_end)
+      search.time_limit_seconds = std::min(search.time_limit_seconds, std::max(0.0, seconds_left()));
+    const std::optional<Inserted_surface> ins = insert_surface(inner_mesh, smaller, col.side, s, search);
     if (!ins) return std::nullopt;
     if (ins->hexes.size() > options_.max_hexes) throw Out_of_budget{fmt::format("more than {} hexes", options_.max_hexes)};
     Surface_insertion rec;
