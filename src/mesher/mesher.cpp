@@ -328,7 +328,8 @@ class Core_search {
 Dead_end_mesh dead_end_mesh(const Quad_surface& s, const Mesh_options& options, Core_search& search,
                             construct::Templates unchecked) {
   if (std::optional<Dead_end_mesh> m = search(s)) return std::move(*m);
-  if (s.quad_count() <= options.construct_bare_max_quads && hexability_problems(s).empty()) {
+  const bool valid_boundary = hexability_problems(s).empty();
+  if (valid_boundary && s.quad_count() <= options.construct_bare_max_quads) {
     Quad_soup boundary;
     boundary.vertex_count = s.vertex_count();
     boundary.quads = s.quads();
@@ -336,18 +337,9 @@ Dead_end_mesh dead_end_mesh(const Quad_surface& s, const Mesh_options& options, 
     if (certify(Hex_mesh::from_hexes(c.hexes, c.vertex_count), &boundary, 1).valid())
       return Dead_end_mesh{std::move(c.hexes), c.vertex_count, Surface_insertion::Kind::construct, 0};
   }
-  const bool hexable = hexability_problems(s).empty();
-  construct::Construction c = construct::construct_hexes(s, hexable ? construct::Templates::pillowed : unchecked);
+  construct::Construction c =
+      construct::construct_hexes(s, valid_boundary ? construct::Templates::pillowed : unchecked);
   return Dead_end_mesh{std::move(c.hexes), c.vertex_count, Surface_insertion::Kind::construct, 0};
-}
-
-Level_hexes level_hexes(const Quad_surface& s, Dead_end_mesh m) {
-  Surface_insertion rec;
-  rec.kind = m.kind;
-  rec.quads = s.quad_count();
-  rec.layer_hexes = m.hexes.size();
-  rec.stored_hexes = m.stored_hexes;
-  return {std::move(m.hexes), m.vertex_count, {rec}};
 }
 
 // Meshes of auto's core on its vertex ids, fewest hexes first: the
@@ -377,7 +369,9 @@ std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_option
       if (r.ok()) out.push_back({std::move(r.hexes), r.vertex_count, std::move(r.insertions)});
     }
   }
-  out.push_back(level_hexes(core, dead_end_mesh(core, options, search, construct::Templates::pillowed)));
+  Dead_end_mesh own = dead_end_mesh(core, options, search, construct::Templates::pillowed);
+  const Surface_insertion rec = own.record(core.quad_count());
+  out.push_back({std::move(own.hexes), own.vertex_count, {rec}});
   std::stable_sort(out.begin(), out.end(),
                    [](const Level_hexes& a, const Level_hexes& b) { return a.hexes.size() < b.hexes.size(); });
   return out;
@@ -387,7 +381,7 @@ std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_option
 // peeled layers (simple chords' disks under their thin sides) and untangling
 // flips (lenses of self-crossing chords closed by hexes on the boundary),
 // each making room for the other, around a mesh of the core they leave
-// (core_mesh).  Nothing when the core is not a hexable sphere or the whole
+// (core_meshes).  Nothing when the core is not a hexable sphere or the whole
 // does not certify.
 std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_options& options, Clock::time_point start) {
   Shell shell(surface);

@@ -203,17 +203,22 @@ class Eliminator {
     if (!mesher) return std::nullopt;
     std::optional<Dead_end_mesh> m = mesher(s);
     if (!m) return std::nullopt;
-    Surface_insertion rec;
-    rec.kind = m->kind;
-    rec.quads = s.quad_count();
-    rec.layer_hexes = m->hexes.size();
-    rec.stored_hexes = m->stored_hexes;
+    const Surface_insertion rec = m->record(s.quad_count());
     return Level_mesh{std::move(m->hexes), m->vertex_count, {rec}};
   }
 
   double seconds_left() const {
     return options_.time_limit_seconds -
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  // A step's own time limit, within what is left of the clock when there is
+  // a dead-end mesher: the elimination then always ends in a mesh, so its
+  // clock bounds the cut searches and the recoveries too (a recovery
+  // certifies the whole mesh once per shrink set tried, and a dead end's
+  // construction is large).
+  double step_seconds(double limit) const {
+    return options_.dead_end ? std::min(limit, std::max(0.0, seconds_left())) : limit;
   }
 
   void note(std::string r) {
@@ -226,10 +231,7 @@ class Eliminator {
                                        const Chord_collapse& col, const Quad_surface& smaller, const Level_mesh& inner) {
     const Hex_mesh inner_mesh = Hex_mesh::from_hexes(inner.hexes, inner.vertex_count);
     Surface_insertion_options search = options_.insertion;
-    // As for the recoveries (insert_layer): with a dead-end mesher the
-    // elimination's clock bounds the cut search too.
-    if (options_.dead_end)
-      search.time_limit_seconds = std::min(search.time_limit_seconds, std::max(0.0, seconds_left()));
+    search.time_limit_seconds = step_seconds(search.time_limit_seconds);
     const std::optional<Inserted_surface> ins = insert_surface(inner_mesh, smaller, col.side, s, search);
     if (!ins) return std::nullopt;
     if (ins->hexes.size() > options_.max_hexes) throw Out_of_budget{fmt::format("more than {} hexes", options_.max_hexes)};
@@ -310,11 +312,7 @@ class Eliminator {
     Hex_mesh m = Hex_mesh::from_hexes(out.hexes, out.vertex_count);
     if (hexability_problems(s).empty() && !certify(m, &boundary, 1).valid()) {
       Repair_options recovery = options_.recovery;
-      // With a dead-end mesher the elimination always ends in a mesh, so its
-      // clock bounds the recoveries too (each certifies the whole mesh once
-      // per shrink set tried, and a dead end's construction is large).
-      if (options_.dead_end)
-        recovery.time_limit_seconds = std::min(recovery.time_limit_seconds, std::max(0.0, seconds_left()));
+      recovery.time_limit_seconds = step_seconds(recovery.time_limit_seconds);
       const Repair_result r = repair(m, &boundary, recovery);
       if (!r.ok()) {
         note(fmt::format("recovery after inserting the disk of a {}-quad chord into a {}-quad surface failed: {}",

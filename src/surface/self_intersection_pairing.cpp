@@ -1,5 +1,7 @@
 #include "hexcomb/surface/self_intersection_pairing.hpp"
 
+#include "hexcomb/kernel/assert.hpp"
+
 #include <algorithm>
 #include <map>
 #include <unordered_map>
@@ -98,9 +100,9 @@ Self_intersection_pairing pair_self_intersections(const Closed_curve& curve) {
     out.pairs.push_back({Point_pair::Kind::interleaved, p, q, type_of(curve, p, q), 0, 0});
   }
   if (left.size() % 2 == 1) out.unpaired = curve.quads[seq[left.back().first]];
-  // Every other point's two visits lie on two pieces.
-  // Crossings of two pieces, grouped by the pair of pieces, in curve order
-  // along the earlier piece (the lower number's visits come first along it).
+  // Every other point's two visits lie on two pieces: crossings of two
+  // pieces, grouped by the pair of pieces, in curve order along the earlier
+  // piece (the lower number's visits come first along it).
   std::unordered_set<std::size_t> paired;
   for (const Point_pair& pair : out.pairs) paired.insert({pair.p, pair.q});
   if (out.unpaired) paired.insert(*out.unpaired);
@@ -121,9 +123,8 @@ Self_intersection_pairing pair_self_intersections(const Closed_curve& curve) {
       const std::size_t p = crossings[k].second, q = crossings[k + 1].second;
       out.pairs.push_back({Point_pair::Kind::crossing, p, q, type_of(curve, p, q), pieces.first, pieces.second});
     }
-    // An odd group would contradict the Jordan curve theorem; its last
-    // crossing is left unpaired rather than hidden (the tests check it never is).
-    if (crossings.size() % 2 == 1 && !out.unpaired) out.unpaired = crossings.back().second;
+    // Two closed curves on a sphere cross an even number of times (Jordan).
+    HEXCOMB_ASSERT(crossings.size() % 2 == 0);
   }
   return out;
 }

@@ -103,6 +103,16 @@ struct Dead_end_mesh {
   std::size_t vertex_count = 0;
   Surface_insertion::Kind kind = Surface_insertion::Kind::construct;  // search or construct: the mesher
   std::size_t stored_hexes = 0;  // search: hexes of a stored mesh it ended on (search.hpp)
+
+  // Its entry among the insertions, as the local mesh of a surface of `quads` quads.
+  Surface_insertion record(std::size_t quads) const {
+    Surface_insertion rec;
+    rec.kind = kind;
+    rec.quads = quads;
+    rec.layer_hexes = hexes.size();
+    rec.stored_hexes = stored_hexes;
+    return rec;
+  }
 };
 
 struct Arrangement_options {
