@@ -249,13 +249,27 @@ std::size_t certified_construction(const Quad_surface& s, construct::Templates t
   const construct::Construction c = construct::construct_hexes(s, t);
   const Quad_soup boundary = soup_of(s.quads(), s.vertex_count());
   const Certificate cert = certify(Hex_mesh::from_hexes(c.hexes, c.vertex_count), &boundary, 3);
-  // The pillowed templates always fit; the bare ones only on some inputs.
-  if (t == construct::Templates::pillowed) CHECK_MESSAGE(cert.valid(), s.name(), ": ", cert.violation_count, " violations");
+  // The pillowed and the fitted templates always fit; the bare ones only on
+  // some inputs.
+  if (t != construct::Templates::bare) CHECK_MESSAGE(cert.valid(), s.name(), ": ", cert.violation_count, " violations");
   CHECK(c.core_hexes == 8 * s.quad_count());
   CHECK(c.a16_cells + c.b18_cells == s.quad_count());
-  const std::size_t extra = t == construct::Templates::pillowed ? 1 : 0;  // one pillow hex per cell quad
-  CHECK(c.hexes.size() == c.core_hexes + c.a16_cells * (construct::template_a16().hexes.size() + 16 * extra) +
-                              c.b18_cells * (construct::template_b18().hexes.size() + 18 * extra));
+  // Every cell holds its template, bare (56 or 52 hexes) or with one pillow
+  // hex per cell quad (72 or 70), and the pillowed ones are counted.
+  REQUIRE(c.cell_begin.size() == s.quad_count() + 1);
+  CHECK(c.cell_begin.front() == c.core_hexes);
+  CHECK(c.cell_begin.back() == c.hexes.size());
+  const std::size_t a16 = construct::template_a16().hexes.size(), b18 = construct::template_b18().hexes.size();
+  std::size_t pillowed = 0;
+  for (std::size_t q = 0; q < s.quad_count(); ++q) {
+    const std::size_t n = c.cell_begin[q + 1] - c.cell_begin[q];
+    CHECK((n == a16 || n == b18 || n == a16 + 16 || n == b18 + 18));
+    pillowed += n == a16 + 16 || n == b18 + 18;
+  }
+  CHECK(pillowed == c.pillowed_cells);
+  CHECK(c.pillowed_cells == (t == construct::Templates::pillowed ? s.quad_count()
+                             : t == construct::Templates::bare   ? 0
+                                                                 : c.pillowed_cells));
   return cert.valid() ? c.hexes.size() : 0;
 }
 
@@ -270,8 +284,16 @@ TEST_CASE("construction: every even 3-connected corpus surface gets a certified 
                            "gmsh/cylinder_q100.txt", "gmsh/lshape_q100.txt", "gmsh/sphere_q1k.txt", "gmsh/box_q1k.txt"}) {
     for (const Quad_surface& s : hexable(file)) {
       CAPTURE(s.name());
-      meshed += certified_construction(s) > 0;
-      meshed_bare += certified_construction(s, construct::Templates::bare) > 0;
+      const std::size_t pillowed = certified_construction(s);
+      const std::size_t bare = certified_construction(s, construct::Templates::bare);
+      const std::size_t fitted = certified_construction(s, construct::Templates::fitted);
+      meshed += pillowed > 0;
+      meshed_bare += bare > 0;
+      // Fitted is the bare assembly where that certifies, and never more
+      // than the pillowed one.
+      CHECK(fitted > 0);
+      if (bare > 0) CHECK(fitted == bare);
+      CHECK(fitted <= pillowed);
     }
   }
   CHECK(meshed == 74 + 5 + 6);  // all 74 even q3c spheres up to 14 quads, 5 named, 6 gmsh
@@ -280,11 +302,33 @@ TEST_CASE("construction: every even 3-connected corpus surface gets a certified 
 }
 
 TEST_CASE("construction: random even 3-connected spheres") {
-  std::size_t meshed = 0;
+  std::size_t meshed = 0, fitted_hexes = 0, quads = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     const Quad_surface s = Quad_surface::from_soup(random_quad_sphere(6 + 2 * (seed * 37 % 300), seed));
     REQUIRE(hexability_problems(s).empty());
     meshed += certified_construction(s) > 0;
+    const std::size_t fitted = certified_construction(s, construct::Templates::fitted);
+    CHECK(fitted > 0);
+    fitted_hexes += fitted;
+    quads += s.quad_count();
   }
   CHECK(meshed == 40);
+  // Violations of the bare assembly are local: fitting pillows a minority
+  // of the cells, so the whole stays under 70 hexes a quad (64 bare, 80
+  // pillowed).
+  MESSAGE("fitted: ", fitted_hexes, " hexes for ", quads, " quads");
+  CHECK(fitted_hexes < 70 * quads);
+}
+
+TEST_CASE("construction: fitting pillows few cells of the gmsh surfaces, in two rounds") {
+  for (const char* file : {"gmsh/box_q100.txt", "gmsh/lshape_q100.txt", "gmsh/sphere_q1k.txt", "gmsh/box_q1k.txt"}) {
+    for (const Quad_surface& s : hexable(file)) {
+      CAPTURE(s.name());
+      const construct::Construction c = construct::construct_hexes(s, construct::Templates::fitted);
+      CHECK(c.fitting_rounds == 2);  // the bare assembly fails there; one round of pillows mends it
+      CHECK(c.pillowed_cells > 0);
+      CHECK(5 * c.pillowed_cells < s.quad_count());
+      CHECK(certified_construction(s, construct::Templates::fitted) == c.hexes.size());
+    }
+  }
 }

@@ -141,20 +141,11 @@ Hexes run_construct(const Quad_surface& surface, construct::Templates templates)
   return {std::move(c.hexes), c.vertex_count, 0, {}, Mesh_store::none, 0, {}};
 }
 
-// The linear construction, which meshes every even 3-connected sphere with
-// the pillowed templates (valid by the gluing condition).  Small inputs try
-// the bare templates first, whose assembly often certifies there.
+// The linear construction, which meshes every even 3-connected sphere: the
+// bare templates where their assembly certifies, the pillowed ones around
+// its violations (Templates::fitted).
 Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options, Clock::time_point start) {
-  if (surface.quad_count() <= options.construct_bare_max_quads) {
-    try {
-      return certified(surface, run_construct(surface, construct::Templates::bare), "construct", options, start);
-    } catch (const Mesh_failure& f) {
-      if (f.kind() != Mesh_failure::Kind::failed_check) throw;
-      if (options.progress)
-        options.progress(fmt::format("{}: the bare templates do not fit here; pillowed ones", surface.name()));
-    }
-  }
-  return certified(surface, run_construct(surface, construct::Templates::pillowed), "construct", options, start);
+  return certified(surface, run_construct(surface, construct::Templates::fitted), "construct", options, start);
 }
 
 // Hexes laid from the outside in on the input's vertex ids, and the surface
@@ -321,24 +312,14 @@ class Core_search {
 };
 
 // A dead end of the elimination inside auto: the search where it meshes
-// it, else the construction, bare where that certifies.  A surface that is
-// not 3-connected (a level in between) has no valid mesh; it gets the
+// it, else the fitted construction.  A surface that is not 3-connected (a
+// level in between) has no valid mesh to fit against; it gets the
 // construction with the `unchecked` templates, for the levels above to make
 // valid.
-Dead_end_mesh dead_end_mesh(const Quad_surface& s, const Mesh_options& options, Core_search& search,
-                            construct::Templates unchecked) {
+Dead_end_mesh dead_end_mesh(const Quad_surface& s, Core_search& search, construct::Templates unchecked) {
   if (std::optional<Dead_end_mesh> m = search(s)) return std::move(*m);
-  const bool valid_boundary = hexability_problems(s).empty();
-  if (valid_boundary && s.quad_count() <= options.construct_bare_max_quads) {
-    Quad_soup boundary;
-    boundary.vertex_count = s.vertex_count();
-    boundary.quads = s.quads();
-    construct::Construction c = construct::construct_hexes(s, construct::Templates::bare);
-    if (certify(Hex_mesh::from_hexes(c.hexes, c.vertex_count), &boundary, 1).valid())
-      return Dead_end_mesh{std::move(c.hexes), c.vertex_count, Surface_insertion::Kind::construct, 0};
-  }
   construct::Construction c =
-      construct::construct_hexes(s, valid_boundary ? construct::Templates::pillowed : unchecked);
+      construct::construct_hexes(s, hexability_problems(s).empty() ? construct::Templates::fitted : unchecked);
   return Dead_end_mesh{std::move(c.hexes), c.vertex_count, Surface_insertion::Kind::construct, 0};
 }
 
@@ -362,14 +343,12 @@ std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_option
     // quad) in one run and the pillowed ones (80) in another: recovery above
     // them mends either on some cores and not on others.
     for (construct::Templates t : {construct::Templates::bare, construct::Templates::pillowed}) {
-      a.dead_end = [&](const Quad_surface& s) {
-        return std::optional<Dead_end_mesh>(dead_end_mesh(s, options, search, t));
-      };
+      a.dead_end = [&](const Quad_surface& s) { return std::optional<Dead_end_mesh>(dead_end_mesh(s, search, t)); };
       Arrangement_result r = arrange_surfaces(core, a);
       if (r.ok()) out.push_back({std::move(r.hexes), r.vertex_count, std::move(r.insertions)});
     }
   }
-  Dead_end_mesh own = dead_end_mesh(core, options, search, construct::Templates::pillowed);
+  Dead_end_mesh own = dead_end_mesh(core, search, construct::Templates::pillowed);
   const Surface_insertion rec = own.record(core.quad_count());
   out.push_back({std::move(own.hexes), own.vertex_count, {rec}});
   std::stable_sort(out.begin(), out.end(),

@@ -2,7 +2,9 @@
 
 #include "construct_core.hpp"
 #include "hexcomb/strategy/buffer_templates.hpp"
+#include "hexcomb/volume/certificate.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 
@@ -28,17 +30,64 @@ const Buffer_template& pillowed_b18() {
   return t;
 }
 
-Placement placement_for(const Wall_pattern& walls, Templates templates) {
-  const bool bare = templates == Templates::bare;
+Placement placement_for(const Wall_pattern& walls, bool bare) {
   for (const Buffer_template* t : {bare ? &template_a16() : &pillowed_a16(), bare ? &template_b18() : &pillowed_b18()})
     for (const Cell_symmetry& g : cell_symmetries)
       if (permuted_walls(t->walls, g) == walls) return {t, slot_permutation(g), g.reflection};
   throw std::logic_error("construct: a cell with an even number of three-quad walls");
 }
 
+// The cells to pillow against the certificate's violations of c: every cell
+// holding a hex or a vertex named by one.  Whether any was newly flagged.
+bool flag_violating_cells(const Construction& c, const Certificate& cert, std::vector<std::uint8_t>& pillowed) {
+  std::vector<std::uint8_t> named(c.vertex_count, 0);
+  std::vector<std::size_t> hexes;
+  for (const Hex_violation& v : cert.violations) {
+    hexes.insert(hexes.end(), v.hexes.begin(), v.hexes.end());
+    for (Vertex_id x : v.vertices) named[x] = 1;
+  }
+  bool flagged = false;
+  auto flag = [&](std::size_t q) {
+    flagged = flagged || !pillowed[q];
+    pillowed[q] = 1;
+  };
+  for (std::size_t h : hexes)
+    if (h >= c.core_hexes)
+      flag(static_cast<std::size_t>(std::upper_bound(c.cell_begin.begin(), c.cell_begin.end(), h) -
+                                    c.cell_begin.begin()) -
+           1);
+  for (std::size_t q = 0; q + 1 < c.cell_begin.size(); ++q)
+    for (std::size_t h = c.cell_begin[q]; h < c.cell_begin[q + 1] && !pillowed[q]; ++h)
+      if (std::any_of(c.hexes[h].begin(), c.hexes[h].end(), [&](Vertex_id x) { return named[x] != 0; })) flag(q);
+  return flagged;
+}
+
+Construction fitted(const Quad_surface& s) {
+  Quad_soup boundary;
+  boundary.vertex_count = s.vertex_count();
+  boundary.quads = s.quads();
+  std::vector<std::uint8_t> pillowed(s.quad_count(), 0);
+  for (std::size_t round = 1;; ++round) {
+    Construction c = construct_hexes(s, pillowed);
+    c.fitting_rounds = round;
+    // All pillowed is valid by the gluing condition.
+    if (c.pillowed_cells == s.quad_count()) return c;
+    const Certificate cert =
+        certify(Hex_mesh::from_hexes(c.hexes, c.vertex_count), &boundary, std::numeric_limits<std::size_t>::max());
+    if (cert.valid()) return c;
+    if (round + 1 == max_fitting_rounds || !flag_violating_cells(c, cert, pillowed))
+      std::fill(pillowed.begin(), pillowed.end(), 1);
+  }
+}
+
 }  // namespace
 
 Construction construct_hexes(const Quad_surface& s, Templates templates) {
+  if (templates == Templates::fitted) return fitted(s);
+  return construct_hexes(s, std::vector<std::uint8_t>(s.quad_count(), templates == Templates::pillowed));
+}
+
+Construction construct_hexes(const Quad_surface& s, const std::vector<std::uint8_t>& pillowed_cells) {
   Core core = build_core(s);
   const std::vector<std::uint8_t> three = three_quad_walls(s, core.edge_of_dart);
   Construction out;
@@ -53,19 +102,23 @@ Construction construct_hexes(const Quad_surface& s, Templates templates) {
   for (std::size_t e = 0; e < three.size(); ++e)
     if (three[e]) wall[e] = next++;
 
-  // The four wall patterns in use map to at most eight placements; cache them.
-  std::array<std::optional<Placement>, 16> placements;
+  // The wall patterns in use, bare or pillowed, map to at most sixteen
+  // placements; cache them.
+  std::array<std::optional<Placement>, 32> placements;
   std::array<Vertex_id, slot_count> id{};
   std::vector<Vertex_id> local;
   for (std::size_t q = 0; q < s.quad_count(); ++q) {
+    out.cell_begin.push_back(out.hexes.size());
     Wall_pattern walls{};
-    int pattern = 0;
+    const bool bare = pillowed_cells[q] == 0;
+    out.pillowed_cells += !bare;
+    int pattern = bare ? 0 : 16;
     for (int i = 0; i < 4; ++i) {
       walls[static_cast<std::size_t>(i)] = three[core.edge(q, i)] != 0;
       pattern |= walls[static_cast<std::size_t>(i)] << i;
     }
     auto& cached = placements[static_cast<std::size_t>(pattern)];
-    if (!cached) cached = placement_for(walls, templates);
+    if (!cached) cached = placement_for(walls, bare);
     const Placement& p = *cached;
     (p.cell->walls == template_walls_a16 ? out.a16_cells : out.b18_cells)++;
 
@@ -92,6 +145,7 @@ Construction construct_hexes(const Quad_surface& s, Templates templates) {
       out.hexes.push_back(p.reflection ? inverted(g) : g);
     }
   }
+  out.cell_begin.push_back(out.hexes.size());
   out.vertex_count = next;
   return out;
 }

@@ -25,3 +25,8 @@ expect(0 "by construct, certified" mesh ${CORPUS}/quadrangulations/q3c_F14.txt -
 # The benchmark: one JSON object, the whole pipeline, pillowed templates.
 expect_json(0 bench "construct" bench construct ${N}/schneiders_pyramid.txt)
 expect_json(0 runs.0.hexes 1280 bench construct ${N}/schneiders_pyramid.txt)
+# Fitted templates: on the pyramid the bare assembly certifies in the first round.
+expect_json(0 runs.0.hexes 1024 bench construct ${N}/schneiders_pyramid.txt --templates fitted)
+expect_json(0 runs.0.pillowed_cells 0 bench construct ${N}/schneiders_pyramid.txt --templates fitted)
+expect_json(0 runs.0.fitting_rounds 1 bench construct ${N}/schneiders_pyramid.txt --templates fitted)
+expect_json(0 runs.0.pillowed_cells 16 bench construct ${N}/schneiders_pyramid.txt)

@@ -55,10 +55,6 @@ struct Mesh_options {
   std::size_t dead_end_search_max_quads = 30;
   std::uint64_t dead_end_search_nodes = 20'000;
   std::size_t dead_end_max_hexes = 2'000'000;
-  // The construction first tries its bare templates (64 hexes per quad) on
-  // inputs of at most this many quads and keeps that mesh if it certifies;
-  // otherwise, and on larger inputs, it uses the pillowed ones (80 per quad).
-  std::size_t construct_bare_max_quads = 2000;
   // The certified mesh gets coordinates for its interior vertices, and for
   // its boundary on the unit sphere when the surface has none
   // (geometry/embedding.hpp).

@@ -16,6 +16,7 @@
 #include "hexcomb/volume/hex_mesh.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace hexcomb::construct {
@@ -25,19 +26,38 @@ struct Construction {
   std::size_t vertex_count = 0;  // Q's vertices keep their ids 0..V-1
   std::size_t core_hexes = 0;
   std::size_t a16_cells = 0, b18_cells = 0;
+  std::size_t pillowed_cells = 0;
+  // The hexes of quad q's cell are cell_begin[q] .. cell_begin[q + 1] - 1
+  // (the core's come first).
+  std::vector<std::size_t> cell_begin;
+  std::size_t fitting_rounds = 0;  // certificate runs of Templates::fitted
 };
 
 // Which templates fill the cells: the search's meshes as they are (64 hexes
 // per quad, but the assembly is valid only on some inputs: on 44 of the 58
 // even 14-quad spheres, hardly ever on large ones, where some vertical path,
-// wall or bottom path is met badly from two sides), or their pillowed
-// variants (80 per quad; always valid, by the gluing condition).
-enum class Templates { bare, pillowed };
+// wall or bottom path is met badly from two sides), their pillowed variants
+// (80 per quad; always valid, by the gluing condition), or fitted: bare
+// except around the assembly's violations.
+//
+// Fitted assembles the bare templates, certifies the result against Q and
+// pillows every cell holding a hex or a vertex of a violation, and again
+// until it certifies (the last of max_fitting_rounds assemblies all pillowed).
+// A violation is local: it lies where two cells, or a cell and the core, meet
+// badly, and a pillowed cell meets its neighbours in single cells of their
+// common boundary only.  So each round pillows a few cells near the ones
+// before, and the result is a certified mesh with one pillow layer only
+// where the bare assembly needs it.
+enum class Templates { bare, pillowed, fitted };
+inline constexpr std::size_t max_fitting_rounds = 8;
 
 // The surface must be an even 3-connected sphere (hexability_problems()
-// empty), oriented outward.  The result is not certified here; the mesher
-// certifies it like every other strategy's (and on small inputs tries the
-// bare templates first).
+// empty), oriented outward.  The result of bare and pillowed is not
+// certified here; the mesher certifies it like every other strategy's.
 Construction construct_hexes(const Quad_surface& surface, Templates templates = Templates::pillowed);
+
+// The assembly with the pillowed template in the cells of the quads flagged
+// (one flag per quad), the bare one elsewhere; not certified.
+Construction construct_hexes(const Quad_surface& surface, const std::vector<std::uint8_t>& pillowed_cells);
 
 }  // namespace hexcomb::construct
