@@ -313,11 +313,10 @@ TEST_CASE("construction: random even 3-connected spheres") {
     quads += s.quad_count();
   }
   CHECK(meshed == 40);
-  // Violations of the bare assembly are local: fitting pillows a minority
-  // of the cells, so the whole stays under 70 hexes a quad (64 bare, 80
-  // pillowed).
+  // Violations of the bare assembly are local: fitting pillows few cells,
+  // so the whole stays under 65 hexes a quad (64 bare, 80 pillowed).
   MESSAGE("fitted: ", fitted_hexes, " hexes for ", quads, " quads");
-  CHECK(fitted_hexes < 70 * quads);
+  CHECK(fitted_hexes < 65 * quads);
 }
 
 TEST_CASE("construction: fitting pillows few cells of the gmsh surfaces, in two rounds") {
@@ -327,7 +326,7 @@ TEST_CASE("construction: fitting pillows few cells of the gmsh surfaces, in two 
       const construct::Construction c = construct::construct_hexes(s, construct::Templates::fitted);
       CHECK(c.fitting_rounds == 2);  // the bare assembly fails there; one round of pillows mends it
       CHECK(c.pillowed_cells > 0);
-      CHECK(5 * c.pillowed_cells < s.quad_count());
+      CHECK(25 * c.pillowed_cells < s.quad_count());  // under 4% of the cells
       CHECK(certified_construction(s, construct::Templates::fitted) == c.hexes.size());
     }
   }

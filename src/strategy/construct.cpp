@@ -37,28 +37,47 @@ Placement placement_for(const Wall_pattern& walls, bool bare) {
   throw std::logic_error("construct: a cell with an even number of three-quad walls");
 }
 
-// The cells to pillow against the certificate's violations of c: every cell
-// holding a hex or a vertex named by one.  Whether any was newly flagged.
+// The cells to pillow against the certificate's violations of c.  A
+// violation names the hexes that meet badly, usually two of different cells
+// (or of a cell and the core), and a cell pair often breaks several rules.
+// Pillowing one of those cells usually mends them all, as its hexes then
+// meet the other side in single cells of their common boundary: so each
+// violation pillows the cell of its last hex that is not pillowed yet,
+// unless one of its cells was flagged in this round already.  A violation
+// without a cell's hex pillows the cells holding its vertices.  Whether any
+// cell was newly flagged.
 bool flag_violating_cells(const Construction& c, const Certificate& cert, std::vector<std::uint8_t>& pillowed) {
-  std::vector<std::uint8_t> named(c.vertex_count, 0);
-  std::vector<std::size_t> hexes;
-  for (const Hex_violation& v : cert.violations) {
-    hexes.insert(hexes.end(), v.hexes.begin(), v.hexes.end());
-    for (Vertex_id x : v.vertices) named[x] = 1;
-  }
-  bool flagged = false;
-  auto flag = [&](std::size_t q) {
-    flagged = flagged || !pillowed[q];
-    pillowed[q] = 1;
-  };
-  for (std::size_t h : hexes)
-    if (h >= c.core_hexes)
-      flag(static_cast<std::size_t>(std::upper_bound(c.cell_begin.begin(), c.cell_begin.end(), h) -
+  auto cell_of = [&](std::size_t h) {
+    return static_cast<std::size_t>(std::upper_bound(c.cell_begin.begin(), c.cell_begin.end(), h) -
                                     c.cell_begin.begin()) -
-           1);
+           1;
+  };
+  const std::vector<std::uint8_t> before = pillowed;
+  bool flagged = false;
+  std::vector<std::uint8_t> named(c.vertex_count, 0);
+  bool any_named = false;
+  for (const Hex_violation& v : cert.violations) {
+    std::vector<std::size_t> cells;
+    for (std::size_t h : v.hexes)
+      if (h >= c.core_hexes) cells.push_back(cell_of(h));
+    if (cells.empty()) {
+      for (Vertex_id x : v.vertices) named[x] = 1;
+      any_named = any_named || !v.vertices.empty();
+      continue;
+    }
+    if (std::any_of(cells.begin(), cells.end(), [&](std::size_t q) { return pillowed[q] && !before[q]; })) continue;
+    const auto open = std::find_if(cells.rbegin(), cells.rend(), [&](std::size_t q) { return !pillowed[q]; });
+    if (open == cells.rend()) continue;
+    pillowed[*open] = 1;
+    flagged = true;
+  }
+  if (!any_named) return flagged;
   for (std::size_t q = 0; q + 1 < c.cell_begin.size(); ++q)
     for (std::size_t h = c.cell_begin[q]; h < c.cell_begin[q + 1] && !pillowed[q]; ++h)
-      if (std::any_of(c.hexes[h].begin(), c.hexes[h].end(), [&](Vertex_id x) { return named[x] != 0; })) flag(q);
+      if (std::any_of(c.hexes[h].begin(), c.hexes[h].end(), [&](Vertex_id x) { return named[x] != 0; })) {
+        pillowed[q] = 1;
+        flagged = true;
+      }
   return flagged;
 }
 
