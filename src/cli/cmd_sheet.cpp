@@ -95,8 +95,13 @@ nlohmann::json sheet_json(const Sheet& s) {
           {"self_intersection_columns", s.self_intersection_chords.size()}};
 }
 
-int run_collapse(const Sheet_cli_options& o) {
-  check_hex_output(o.output, {o.mesh_path});
+struct Collapse_report {
+  std::size_t hexes_before = 0;
+  nlohmann::json collapsed;  // the sheet taken out, as sheet_json gives it
+  Hex_mesh mesh;             // compacted
+};
+
+Collapse_report collapse(const Sheet_cli_options& o) {
   const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
   const Sheet_analysis a = sheets(file.mesh);
   if (o.sheet >= a.sheets.size())
@@ -108,21 +113,30 @@ int run_collapse(const Sheet_cli_options& o) {
                   fmt::format("{}: collapsing sheet {} would give a hex two equal vertices, nothing written", o.mesh_path, o.sheet)};
   if (c->hexes.empty())
     throw Failure{exit_check_failed, fmt::format("{}: sheet {} crosses every hex, nothing is left", o.mesh_path, o.sheet)};
-  const Hex_mesh m = compacted(c->hexes, c->vertex_count, file.mesh.points());
-  certified_write(m, o.output, o.mesh_path);
-  if (common().json) {
-    print_json(nlohmann::json{{"input", o.mesh_path},
-                              {"sheet", o.sheet},
-                              {"collapsed", sheet_json(a.sheets[o.sheet])},
-                              {"hexes_before", file.mesh.hex_count()},
-                              {"hexes", m.hex_count()},
-                              {"boundary_quads", m.boundary().quads.size()},
-                              {"certified", true},
-                              {"output", o.output.path}});
-  } else {
-    fmt::print("{}: sheet {} collapsed, {} hexes -> {}, certified; written to {}\n", o.mesh_path, o.sheet,
-               file.mesh.hex_count(), m.hex_count(), o.output.path);
-  }
+  return {file.mesh.hex_count(), sheet_json(a.sheets[o.sheet]),
+          compacted(c->hexes, c->vertex_count, file.mesh.points())};
+}
+
+nlohmann::json to_json(const Collapse_report& r, const Sheet_cli_options& o) {
+  return {{"input", o.mesh_path},        {"sheet", o.sheet},
+          {"collapsed", r.collapsed},    {"hexes_before", r.hexes_before},
+          {"hexes", r.mesh.hex_count()}, {"boundary_quads", r.mesh.boundary().quads.size()},
+          {"certified", true},           {"output", o.output.path}};
+}
+
+void print_text(const Collapse_report& r, const Sheet_cli_options& o) {
+  fmt::print("{}: sheet {} collapsed, {} hexes -> {}, certified; written to {}\n", o.mesh_path, o.sheet, r.hexes_before,
+             r.mesh.hex_count(), o.output.path);
+}
+
+int run_collapse(const Sheet_cli_options& o) {
+  check_hex_output(o.output, {o.mesh_path});
+  const Collapse_report r = collapse(o);
+  certified_write(r.mesh, o.output, o.mesh_path);
+  if (common().json)
+    print_json(to_json(r, o));
+  else
+    print_text(r, o);
   return exit_ok;
 }
 
