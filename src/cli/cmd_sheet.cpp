@@ -129,15 +129,21 @@ void print_text(const Collapse_report& r, const Sheet_cli_options& o) {
              r.mesh.hex_count(), o.output.path);
 }
 
-int run_collapse(const Sheet_cli_options& o) {
-  check_hex_output(o.output, {o.mesh_path});
-  const Collapse_report r = collapse(o);
+// A sheet command's end: its mesh certified and written, then its report
+// printed as text or JSON.
+template <class Report>
+int write_and_report(const Report& r, const Sheet_cli_options& o) {
   certified_write(r.mesh, o.output, o.mesh_path);
   if (common().json)
     print_json(to_json(r, o));
   else
     print_text(r, o);
   return exit_ok;
+}
+
+int run_collapse(const Sheet_cli_options& o) {
+  check_hex_output(o.output, {o.mesh_path});
+  return write_and_report(collapse(o), o);
 }
 
 // Hex indices (0-based), separated by blanks or commas, '#' to the end of a line.
@@ -211,13 +217,7 @@ void print_text(const Insert_report& r, const Sheet_cli_options& o) {
 
 int run_insert(const Sheet_cli_options& o) {
   check_hex_output(o.output, {o.mesh_path, o.hexes_path});
-  const Insert_report r = insert_sheet(o);
-  certified_write(r.mesh, o.output, o.mesh_path);
-  if (common().json)
-    print_json(to_json(r, o));
-  else
-    print_text(r, o);
-  return exit_ok;
+  return write_and_report(insert_sheet(o), o);
 }
 
 struct Spanning_cli_options {
