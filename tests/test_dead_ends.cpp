@@ -41,7 +41,8 @@ TEST_CASE("the elimination shrinks box_q100's core before the construction meshe
   CHECK(r.strategy == "construct");
   CHECK(source_of(r) == "shell, arrangement and construct");
   // Innermost first: the dead end's construction, the elimination's layers,
-  // then the pillow on the core the shell left.
+  // then the pillow on the core the shell left: tried without it first,
+  // this mesh of the core fits the shell only inside it.
   REQUIRE(r.insertions.size() >= 3);
   const Surface_insertion& dead_end = r.insertions.front();
   CHECK(dead_end.kind == Surface_insertion::Kind::construct);

@@ -194,21 +194,25 @@ TEST_CASE("auto peels what it can off a gmsh surface and constructs only the cor
   CHECK(r.strategy == "construct");
   CHECK(source_of(r) == "shell and construct");
   // Innermost first: the construction of the core (more than the search's
-  // 30 quads), the pillow on it, the untangling, the two layers.
-  REQUIRE(r.insertions.size() >= 5);
-  CHECK(r.insertions.front().kind == Surface_insertion::Kind::construct);
-  CHECK(r.insertions[1].kind == Surface_insertion::Kind::pillow);
-  CHECK(r.insertions[2].kind == Surface_insertion::Kind::untangle);
+  // 30 quads), the untangling, the two layers.  The core's mesh is tried
+  // without a pillow between it and the flips first, and fits here.
+  REQUIRE(r.insertions.size() >= 4);
+  const Surface_insertion& core = r.insertions.front();
+  CHECK(core.kind == Surface_insertion::Kind::construct);
+  CHECK(r.insertions[1].kind == Surface_insertion::Kind::untangle);
   CHECK(r.insertions.back().kind == Surface_insertion::Kind::peel);
-  CHECK(r.insertions.front().quads == r.insertions[1].quads);
-  CHECK(r.insertions.front().quads > o.dead_end_search_max_quads);
+  CHECK(std::none_of(r.insertions.begin(), r.insertions.end(),
+                     [](const Surface_insertion& i) { return i.kind == Surface_insertion::Kind::pillow; }));
+  CHECK(core.quads > o.dead_end_search_max_quads);
   std::size_t peeled = 0;
   for (const Surface_insertion& i : r.insertions)
     if (i.kind == Surface_insertion::Kind::peel) peeled += i.layer_hexes;
   CHECK(peeled == p.hexes.size());
-  // The core (the pillow's quads) is smaller than the 88 quads peeling
-  // leaves, and so is its construction.
-  CHECK(r.insertions[1].quads < 88);
-  CHECK(r.mesh.hex_count() < 80 * 88 + peeled);
+  // The core is smaller than the 88 quads peeling leaves; its fitted
+  // construction has at most 65 hexes a quad, and the whole is the shell
+  // and that.
+  CHECK(core.quads < 88);
+  CHECK(r.mesh.hex_count() == peeled + r.insertions[1].layer_hexes + core.layer_hexes);
+  CHECK(core.layer_hexes <= 65 * core.quads);
   CHECK(r.mesh.hex_count() < 80 * s.quad_count());
 }

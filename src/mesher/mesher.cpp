@@ -410,19 +410,41 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     return result({shell.hexes, shell.vertex_count, 0, shell.insertions, Mesh_store::none, 0, {}}, "arrangement");
   const std::optional<Quad_surface> core = hexable(shell.left);
   if (!core) return std::nullopt;
-  if (std::any_of(shell.insertions.begin(), shell.insertions.end(),
-                  [](const Surface_insertion& i) { return i.kind == Surface_insertion::Kind::untangle; })) {
-    shell.add(Pillow(shell.left));
+  // After untangling flips, the core's mesh is tried on the shell as it is
+  // and inside a pillow (one hex per core quad, on a copy of the core), which
+  // keeps it away from vertices the flips' hexes hold that the core's
+  // surface does not join; every variant fewest hexes first, and the first
+  // whole that certifies is kept.
+  const bool flipped = std::any_of(shell.insertions.begin(), shell.insertions.end(), [](const Surface_insertion& i) {
+    return i.kind == Surface_insertion::Kind::untangle;
+  });
+  Shell pillowed = shell;
+  if (flipped) {
+    pillowed.add(Pillow(shell.left));
     Surface_insertion rec;
     rec.kind = Surface_insertion::Kind::pillow;
     rec.quads = core->quad_count();
     rec.layer_hexes = core->quad_count();
-    shell.insertions.insert(shell.insertions.begin(), rec);
+    pillowed.insertions.insert(pillowed.insertions.begin(), rec);
   }
   if (options.progress)
     options.progress(fmt::format("{}: the {}-quad core inside a shell of {} hexes", surface.name(), core->quad_count(),
                                  shell.hexes.size()));
-  for (Level_hexes& inner : core_meshes(*core, options)) {
+  std::vector<Level_hexes> inners = core_meshes(*core, options);
+  struct Variant {
+    Level_hexes* inner;
+    const Shell* shell;
+    std::size_t hexes;
+  };
+  std::vector<Variant> variants;
+  for (Level_hexes& inner : inners) {
+    variants.push_back({&inner, &shell, shell.hexes.size() + inner.hexes.size()});
+    if (flipped) variants.push_back({&inner, &pillowed, pillowed.hexes.size() + inner.hexes.size()});
+  }
+  std::stable_sort(variants.begin(), variants.end(),
+                   [](const Variant& a, const Variant& b) { return a.hexes < b.hexes; });
+  for (const Variant& v : variants) {
+    const Level_hexes& inner = *v.inner;
     // With no shell, the core's construction is the whole surface's, which
     // the caller runs and reports as that.
     if (shell.insertions.empty() && inner.insertions.size() == 1 &&
@@ -430,10 +452,10 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
       continue;
     // The core's own vertices are the shell's innermost ones; its interior
     // vertices come after every vertex of the shell.
-    Shell whole = shell;
+    Shell whole = *v.shell;
     whole.add_hexes(inner.hexes, inner.vertex_count);
-    std::vector<Surface_insertion> insertions = std::move(inner.insertions);
-    insertions.insert(insertions.end(), shell.insertions.begin(), shell.insertions.end());
+    std::vector<Surface_insertion> insertions = inner.insertions;
+    insertions.insert(insertions.end(), v.shell->insertions.begin(), v.shell->insertions.end());
     const bool constructed_part = std::any_of(insertions.begin(), insertions.end(), [](const Surface_insertion& i) {
       return i.kind == Surface_insertion::Kind::construct;
     });
