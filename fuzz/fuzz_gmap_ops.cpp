@@ -47,7 +47,7 @@ void check_invariants(const Gmap<D>& g) {
   for (int i = 0; i <= D; ++i) {
     const auto [labels, count] = g.orbit_labels(cell_alphas<D>(i));
     fuzz::require(count == g.number_of_cells(i), "orbit_labels count differs from number_of_cells");
-    for (Dart d = 0; d < g.number_of_darts(); ++d) {
+    for (Dart d : g.darts()) {
       fuzz::require(labels[d] < count, "orbit label out of range");
       for (Dart e : g.cell(d, i)) fuzz::require(labels[e] == labels[d], "a cell holds darts of two labels");
     }
@@ -58,7 +58,7 @@ void check_invariants(const Gmap<D>& g) {
   for (int i = 0; i <= D; ++i)
     fuzz::require(dual.number_of_cells(i) == g.number_of_cells(D - i), "the dual does not swap cell counts");
   const Gmap<D> back = dual.dual();
-  for (Dart d = 0; d < g.number_of_darts(); ++d)
+  for (Dart d : g.darts())
     for (int i = 0; i <= D; ++i) fuzz::require(back.alpha(d, i) == g.alpha(d, i), "dual(dual(g)) != g");
   fuzz::require(dual.is_orientable() == g.is_orientable(), "orientability differs in the dual");
 }
@@ -66,7 +66,9 @@ void check_invariants(const Gmap<D>& g) {
 template <int D>
 void run_gmap(FuzzedDataProvider& in) {
   Gmap<D> g;
-  const auto pick = [&]() { return in.ConsumeIntegralInRange<Dart>(0, static_cast<Dart>(g.number_of_darts() - 1)); };
+  const auto pick = [&]() {
+    return Dart(in.ConsumeIntegralInRange<std::uint32_t>(0, static_cast<std::uint32_t>(g.number_of_darts() - 1)));
+  };
   for (int step = 0; step < 48 && in.remaining_bytes() > 0; ++step) {
     switch (in.ConsumeIntegralInRange<int>(0, 4)) {
       case 0: {  // free darts
@@ -75,11 +77,12 @@ void run_gmap(FuzzedDataProvider& in) {
         break;
       }
       case 1: {  // a polygon: 2n darts closed by alpha_0 and alpha_1, built with sew
-        const Dart n = in.ConsumeIntegralInRange<Dart>(1, 6);
+        const std::uint32_t n = in.ConsumeIntegralInRange<std::uint32_t>(1, 6);
         if (g.number_of_darts() + 2 * n > max_darts) break;
         const Dart first = g.create_darts(2 * n);
-        for (Dart k = 0; k < n; ++k) g.sew(first + 2 * k, first + 2 * k + 1, 0);
-        for (Dart k = 0; k < n; ++k) g.sew(first + 2 * k + 1, first + (2 * k + 2) % (2 * n), 1);
+        const auto at = [&](std::uint32_t k) { return Dart(first + k); };
+        for (std::uint32_t k = 0; k < n; ++k) g.sew(at(2 * k), at(2 * k + 1), 0);
+        for (std::uint32_t k = 0; k < n; ++k) g.sew(at(2 * k + 1), at((2 * k + 2) % (2 * n)), 1);
         break;
       }
       case 2: {  // sew, when allowed
@@ -283,7 +286,7 @@ void run_complex_columns(FuzzedDataProvider& in) {
     if (p.complex) k = std::move(*p.complex);
   }
   std::vector<Dart> free_darts;
-  for (Dart d = 0; d < k.map().number_of_darts(); ++d)
+  for (Dart d : k.map().darts())
     if (k.map().is_free(d, 3)) free_darts.push_back(d);
   const Dart start = free_darts[in.ConsumeIntegralInRange<std::size_t>(0, free_darts.size() - 1)];
   const auto collapsed = collapse_column(k, start);

@@ -71,7 +71,7 @@ inline Face_surface_rules eight_chord_disk_rules(const Hex_complex& k, const Wit
   const Hex_complex::Cells edges = k.edges();
   Face_surface_rules rules;
   rules.boundary_faces = true;
-  for (Dart d = 0; d < b.map.number_of_darts(); ++d) {
+  for (Dart d : b.map.darts()) {
     const Dart m = (*iso)[d];
     const Vertex_id u = w.surface.vertex(m), v = w.surface.vertex(w.surface.map().alpha(m, 0));
     if (std::binary_search(w.loop.begin(), w.loop.end(), std::make_pair(std::min(u, v), std::max(u, v))))

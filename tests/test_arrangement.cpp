@@ -145,7 +145,7 @@ TEST_CASE("arrangement complex round trip on a certified mesh: the 8-cube grid")
   CHECK(back.hexes() == m.hexes());
   // The complex of the dual is the complex again, dart for dart.
   const Arrangement_complex again = Arrangement_complex::from_hex_mesh(back);
-  for (Dart d = 0; d < a.map().number_of_darts(); ++d)
+  for (Dart d : a.map().darts())
     for (int i = 0; i <= 3; ++i) CHECK(again.map().alpha(d, i) == a.map().alpha(d, i));
 }
 

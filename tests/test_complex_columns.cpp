@@ -179,7 +179,7 @@ TEST_CASE("a column opened along a straight ladder in a grid is a certified mesh
   const Hex_complex::Cells edges = k.edges();
   Ladder_ends ends;
   std::vector<std::uint32_t> end_rungs;
-  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+  for (Dart d : g.darts()) {
     if (!g.is_free(d, 3)) continue;
     const Vertex_id u = grid.vertex(d), v = grid.vertex(g.alpha(d, 0));
     const Quad f = grid.face(Hex_mesh::hex_of(d), Hex_mesh::face_of(d));

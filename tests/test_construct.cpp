@@ -170,7 +170,7 @@ TEST_CASE("parity T-join: every quad has an odd number of three-quad walls, so e
                            "gmsh/sphere_q1k.txt", "gmsh/cylinder_q1k.txt"}) {
     for (const Quad_surface& s : hexable(file)) {
       CAPTURE(s.name());
-      const std::vector<std::uint32_t> edge_of_dart = s.edge_labels();
+      const Dart_map<std::uint32_t> edge_of_dart = s.edge_labels();
       const std::vector<std::uint8_t> walls = construct::three_quad_walls(s, edge_of_dart);
       REQUIRE(walls.size() == s.edge_count());
       for (std::size_t q = 0; q < s.quad_count(); ++q) {

@@ -17,9 +17,10 @@ namespace {
 // A combinatorial square as a 2-G-map: 8 darts, alpha_0 along sides, alpha_1 at corners.
 Dart make_square(Gmap<2>& g) {
   const Dart first = g.create_darts(8);
-  for (Dart i = 0; i < 4; ++i) {
-    g.link_alpha(first + 2 * i, first + 2 * i + 1, 0);
-    g.link_alpha(first + 2 * i + 1, first + (2 * i + 2) % 8, 1);
+  const auto at = [&](std::uint32_t k) { return Dart(first + k); };
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    g.link_alpha(at(2 * i), at(2 * i + 1), 0);
+    g.link_alpha(at(2 * i + 1), at((2 * i + 2) % 8), 1);
   }
   return first;
 }
@@ -30,16 +31,17 @@ Gmap<3> make_cube() {
   const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   Gmap<3> g;
   g.create_darts(48);
-  for (Dart f = 0; f < 6; ++f)
-    for (Dart i = 0; i < 4; ++i) {
-      g.link_alpha(8 * f + 2 * i, 8 * f + 2 * i + 1, 0);
-      g.link_alpha(8 * f + 2 * i + 1, 8 * f + (2 * i + 2) % 8, 1);
+  for (std::uint32_t f = 0; f < 6; ++f)
+    for (std::uint32_t i = 0; i < 4; ++i) {
+      g.link_alpha(Dart(8 * f + 2 * i), Dart(8 * f + 2 * i + 1), 0);
+      g.link_alpha(Dart(8 * f + 2 * i + 1), Dart(8 * f + (2 * i + 2) % 8), 1);
     }
   auto corner = [&](Dart d) { return faces[d / 8][((d % 8) + 1) / 2 % 4]; };
   auto other = [&](Dart d) { return corner(g.alpha(d, 0)); };
-  for (Dart d = 0; d < 48; ++d)
-    for (Dart e = d + 1; e < 48; ++e)
-      if (d / 8 != e / 8 && corner(d) == corner(e) && other(d) == other(e) && g.is_free(d, 2)) g.link_alpha(d, e, 2);
+  for (Dart d : g.darts())
+    for (Dart e : g.darts())
+      if (d < e && d / 8 != e / 8 && corner(d) == corner(e) && other(d) == other(e) && g.is_free(d, 2))
+        g.link_alpha(d, e, 2);
   return g;
 }
 
@@ -77,7 +79,7 @@ TEST_CASE("a combinatorial cube: V=8 E=12 F=6 C=1, 48 darts, closed and orientab
   CHECK(g.number_of_cells(2) == 6);
   CHECK(g.number_of_cells(3) == 1);
   CHECK(g.is_orientable());
-  for (Dart d = 0; d < 48; ++d) CHECK(!g.is_free(d, 2));
+  for (Dart d : g.darts()) CHECK(!g.is_free(d, 2));
 }
 
 TEST_CASE("dual swaps i-cells and (D-i)-cells dart for dart") {
@@ -85,7 +87,7 @@ TEST_CASE("dual swaps i-cells and (D-i)-cells dart for dart") {
   const Gmap<3> h = g.dual();
   CHECK(h.is_valid());
   for (int i = 0; i <= 3; ++i) CHECK(h.number_of_cells(i) == g.number_of_cells(3 - i));
-  for (Dart d = 0; d < 48; ++d)
+  for (Dart d : g.darts())
     for (int i = 0; i <= 3; ++i) CHECK(h.alpha(d, i) == g.alpha(d, 3 - i));
 }
 
@@ -94,26 +96,27 @@ TEST_CASE("sew<3> glues two cubes along a whole face orbit and unsew undoes it")
   // Second cube: copy the first one's involutions shifted by 48.
   const Gmap<3> c = make_cube();
   g.create_darts(48);
-  for (Dart d = 0; d < 48; ++d)
+  const auto in_b = [](Dart d) { return Dart(48 + d); };
+  for (Dart d : c.darts())
     for (int i = 0; i <= 2; ++i)
-      if (!c.is_free(d, i) && d < c.alpha(d, i)) g.link_alpha(48 + d, 48 + c.alpha(d, i), i);
+      if (!c.is_free(d, i) && d < c.alpha(d, i)) g.link_alpha(in_b(d), in_b(c.alpha(d, i)), i);
   REQUIRE(g.is_valid());
   // Face 1 (top, darts 8..15) of cube A onto face 0 (bottom, darts 48..55) of
   // cube B: corners 4,5,6,7 of A meet 0,3,2,1 of B, so dart 8 (corner 4, side
   // 4-5) matches dart 48+1... choose the dart of B at corner 0 on side 0-1:
   // that is dart 48+7 (corner 0 on side 3 = 1-0 reversed).  Match by the
   // same alpha_0/alpha_1 words: dart 8 <-> dart 48+7 reverses orientation.
-  CHECK(g.is_sewable(8, 48 + 7, 3));
-  CHECK_FALSE(g.is_sewable(8, 8, 3));
-  g.sew(8, 48 + 7, 3);
+  CHECK(g.is_sewable(Dart(8), Dart(48 + 7), 3));
+  CHECK_FALSE(g.is_sewable(Dart(8), Dart(8), 3));
+  g.sew(Dart(8), Dart(48 + 7), 3);
   CHECK(g.is_valid());
   CHECK(g.number_of_cells(3) == 2);
   CHECK(g.number_of_cells(2) == 11);
   CHECK(g.number_of_cells(0) == 12);
   CHECK(g.number_of_cells(1) == 20);
   CHECK(g.number_of_connected_components() == 1);
-  CHECK_FALSE(g.is_sewable(9, 48 + 6, 3));  // already 3-sewn
-  g.unsew(8, 3);
+  CHECK_FALSE(g.is_sewable(Dart(9), Dart(48 + 6), 3));  // already 3-sewn
+  g.unsew(Dart(8), 3);
   CHECK(g.is_valid());
   CHECK(g.number_of_connected_components() == 2);
   CHECK(g.number_of_cells(2) == 12);
@@ -126,12 +129,12 @@ TEST_CASE("validity names the broken rule and the dart") {
     make_square(g);
     // One-sided link: alpha_2(0) = 8 but alpha_2(8) stays 8.
     Gmap<2> h = g;
-    h.link_alpha(0, 8, 2);
-    h.link_alpha(8, 9, 2);  // now alpha_2(0) = 8, alpha_2(8) = 9
+    h.link_alpha(Dart(0), Dart(8), 2);
+    h.link_alpha(Dart(8), Dart(9), 2);  // now alpha_2(0) = 8, alpha_2(8) = 9
     const Gmap_validity v = h.validity();
     CHECK(v.rule == Gmap_rule::involution);
     CHECK(v.i == 2);
-    CHECK(v.dart == 0);
+    CHECK(v.dart == Dart(0));
     CHECK(v.message().find("alpha_2 is not an involution at dart 0") != std::string::npos);
   }
   SUBCASE("alpha_0 alpha_2 not an involution") {
@@ -139,30 +142,30 @@ TEST_CASE("validity names the broken rule and the dart") {
     make_square(g);
     make_square(g);
     // Glue dart 0 to dart 9 but not their alpha_0 partners.
-    g.link_alpha(0, 9, 2);
+    g.link_alpha(Dart(0), Dart(9), 2);
     const Gmap_validity v = g.validity();
     CHECK(v.rule == Gmap_rule::commutation);
     CHECK(v.i == 0);
     CHECK(v.j == 2);
-    CHECK(v.dart == 0);
+    CHECK(v.dart == Dart(0));
   }
   SUBCASE("a correct sew is valid") {
     Gmap<2> g;
     make_square(g);
     make_square(g);
-    CHECK(g.is_sewable(0, 9, 2));
-    g.sew(0, 9, 2);
+    CHECK(g.is_sewable(Dart(0), Dart(9), 2));
+    g.sew(Dart(0), Dart(9), 2);
     CHECK(g.is_valid());
-    CHECK(g.alpha(1, 2) == 8);
+    CHECK(g.alpha(Dart(1), 2) == Dart(8));
   }
 }
 
 TEST_CASE("orbits and cells") {
   const Gmap<3> g = make_cube();
-  CHECK(g.cell(0, 3).size() == 48);          // the volume
-  CHECK(g.cell(0, 2).size() == 8);           // a face of a closed cube, alpha_3 free
-  CHECK(g.cell(0, 1).size() == 4);           // an edge: 2 faces x 2 ends
-  CHECK(g.cell(0, 0).size() == 6);           // a corner: 3 faces x 2 edges
+  CHECK(g.cell(Dart(0), 3).size() == 48);  // the volume
+  CHECK(g.cell(Dart(0), 2).size() == 8);   // a face of a closed cube, alpha_3 free
+  CHECK(g.cell(Dart(0), 1).size() == 4);   // an edge: 2 faces x 2 ends
+  CHECK(g.cell(Dart(0), 0).size() == 6);   // a corner: 3 faces x 2 edges
   const auto [labels, n] = g.orbit_labels(cell_alphas<3>(0));
   CHECK(n == 8);
   CHECK(labels.size() == 48);
@@ -172,13 +175,13 @@ TEST_CASE("darts_of_orbit is lazy and breadth-first; one_dart_per_cell gives eac
   const Gmap<3> g = make_cube();
   // The same darts in the same order as orbit(), which collects the range.
   std::vector<Dart> lazy;
-  for (Dart d : g.darts_of_orbit(5, cell_alphas<3>(2))) lazy.push_back(d);
-  CHECK(lazy == g.orbit(5, cell_alphas<3>(2)));
-  CHECK(lazy.front() == 5);
+  for (Dart d : g.darts_of_orbit(Dart(5), cell_alphas<3>(2))) lazy.push_back(d);
+  CHECK(lazy == g.orbit(Dart(5), cell_alphas<3>(2)));
+  CHECK(lazy.front() == Dart(5));
   CHECK(lazy.size() == 8);
   {
     // Stopping early, while an orbit walk of the caller holds its own mark.
-    auto outer = g.darts_of_orbit(0, all_alphas<3>());
+    auto outer = g.darts_of_orbit(Dart(0), all_alphas<3>());
     std::size_t seen = 0;
     for (Dart d : outer) {
       CHECK(g.orbit(d, cell_alphas<3>(0)).size() == 6);
@@ -212,13 +215,13 @@ TEST_CASE("marks are reserved, used and freed") {
   CHECK(m == Mark(0));  // the caller's marks count up from 0; scratch marks come from the top
   CHECK(g.get_new_mark() == Mark(1));
   g.free_mark(Mark(1));
-  g.mark(3, m);
-  CHECK(g.is_marked(3, m));
-  CHECK_FALSE(g.is_marked(2, m));
+  g.mark(Dart(3), m);
+  CHECK(g.is_marked(Dart(3), m));
+  CHECK_FALSE(g.is_marked(Dart(2), m));
   // Orbit traversal uses scratch marks of its own and leaves ours alone.
-  CHECK(g.orbit(0, all_alphas<2>()).size() == 8);
-  CHECK(g.is_marked(3, m));
-  g.unmark(3, m);
+  CHECK(g.orbit(Dart(0), all_alphas<2>()).size() == 8);
+  CHECK(g.is_marked(Dart(3), m));
+  g.unmark(Dart(3), m);
   g.free_mark(m);
 }
 
@@ -226,8 +229,8 @@ TEST_CASE("a Moebius strip of one square is non-orientable") {
   Gmap<2> g;
   make_square(g);
   // Glue side 0 (darts 0,1) to side 2 (darts 4,5) with a twist: 0<->4, 1<->5.
-  g.link_alpha(0, 4, 2);
-  g.link_alpha(1, 5, 2);
+  g.link_alpha(Dart(0), Dart(4), 2);
+  g.link_alpha(Dart(1), Dart(5), 2);
   CHECK(g.is_valid());
   CHECK_FALSE(g.is_orientable());
 }
@@ -267,36 +270,36 @@ TEST_CASE("the kernel's assertions catch a dart, an involution or a mark out of 
   } else {
     Gmap<2> g;
     make_square(g);
-    CHECK_THROWS_AS(g.alpha(8, 0), std::logic_error);  // 8 darts: 0..7
-    CHECK_THROWS_AS(g.alpha(0, 3), std::logic_error);  // a 2-G-map has alpha_0..alpha_2
-    CHECK_THROWS_AS(g.alpha(0, -1), std::logic_error);
-    CHECK_THROWS_AS(g.link_alpha(0, 8, 2), std::logic_error);
-    CHECK_THROWS_AS(g.darts_of_orbit(8, all_alphas<2>()), std::logic_error);
-    CHECK_THROWS_AS(g.mark(0, Mark(3)), std::logic_error);  // mark 3 was never reserved
+    CHECK_THROWS_AS(g.alpha(Dart(8), 0), std::logic_error);  // 8 darts: 0..7
+    CHECK_THROWS_AS(g.alpha(Dart(0), 3), std::logic_error);  // a 2-G-map has alpha_0..alpha_2
+    CHECK_THROWS_AS(g.alpha(Dart(0), -1), std::logic_error);
+    CHECK_THROWS_AS(g.link_alpha(Dart(0), Dart(8), 2), std::logic_error);
+    CHECK_THROWS_AS(g.darts_of_orbit(Dart(8), all_alphas<2>()), std::logic_error);
+    CHECK_THROWS_AS(g.mark(Dart(0), Mark(3)), std::logic_error);  // mark 3 was never reserved
     const Mark m = g.get_new_mark();
-    g.mark(0, m);
-    CHECK_THROWS_AS(g.is_marked(9, m), std::logic_error);
-    g.unmark(0, m);
+    g.mark(Dart(0), m);
+    CHECK_THROWS_AS(g.is_marked(Dart(9), m), std::logic_error);
+    g.unmark(Dart(0), m);
     g.free_mark(m);
-    CHECK_THROWS_AS(g.is_marked(0, m), std::logic_error);  // used after it was freed
+    CHECK_THROWS_AS(g.is_marked(Dart(0), m), std::logic_error);  // used after it was freed
     CHECK(g.is_valid());                                   // the failed calls changed nothing
   }
 }
 
 TEST_CASE("orbit_labels and two_colouring take any step, such as a word in the alphas") {
   // Six darts and the step d -> d + 2 (mod 6): two orbits, the even and the odd darts.
-  const auto plus_two = [](Dart d, auto&& emit) { emit((d + 2) % 6); };
+  const auto plus_two = [](Dart d, auto&& emit) { emit(Dart((d + 2) % 6)); };
   const auto [label, count] = orbit_labels(6, plus_two);
   CHECK(count == 2);
-  CHECK(label == std::vector<std::uint32_t>{0, 1, 0, 1, 0, 1});
+  CHECK(std::vector<std::uint32_t>(label.begin(), label.end()) == std::vector<std::uint32_t>{0, 1, 0, 1, 0, 1});
   // A cycle whose every step flips the colour: even length colours, odd length conflicts.
-  for (Dart n : {4u, 5u}) {
+  for (std::uint32_t n : {4u, 5u}) {
     std::size_t conflicts = 0;
     const auto colour = two_colouring(
-        n, [&](Dart d, auto&& emit) { emit((d + 1) % n, true); }, [&](Dart) { ++conflicts; });
+        n, [&](Dart d, auto&& emit) { emit(Dart((d + 1) % n), true); }, [&](Dart) { ++conflicts; });
     CHECK((conflicts == 0) == (n % 2 == 0));
-    CHECK(colour[0] == 0);
-    CHECK(colour[1] == 1);
+    CHECK(colour[Dart(0)] == 0);
+    CHECK(colour[Dart(1)] == 1);
   }
   // The cube's sheets: edges glued by alpha_0, alpha_2, alpha_3 and the opposite-edge step alpha_1 alpha_0 alpha_1.
   const Gmap<3> g = make_cube();

@@ -46,7 +46,7 @@ TEST_CASE("a mesh read as a complex: a ball, manifold, its boundary and the mesh
   const auto back = k.to_hex_mesh();
   REQUIRE(back);
   CHECK(back->map().number_of_darts() == grid.map().number_of_darts());
-  for (Dart d = 0; d < grid.map().number_of_darts(); ++d) CHECK(back->map().alpha(d, 3) == grid.map().alpha(d, 3));
+  for (Dart d : grid.map().darts()) CHECK(back->map().alpha(d, 3) == grid.map().alpha(d, 3));
   CHECK(isomorphic(k, Hex_complex(hex_grid(3, 2, 2))));  // the same grid turned
   CHECK_FALSE(isomorphic(k, Hex_complex(hex_grid(1, 1, 12))));
 }

@@ -82,7 +82,7 @@ TEST_CASE("the cube as a 2-G-map: 48 darts, V=8 E=12 F=6, chi=2") {
   CHECK(g.number_of_cells(2) == 6);
   CHECK(s.euler_characteristic() == 2);
   CHECK(g.is_orientable());
-  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+  for (Dart d : g.darts()) {
     CHECK_FALSE(g.is_free(d, 2));
     CHECK(s.vertex(g.alpha(d, 1)) == s.vertex(d));   // alpha_1 keeps the vertex
     CHECK(s.vertex(g.alpha(d, 2)) == s.vertex(d));   // alpha_2 keeps the vertex

@@ -92,7 +92,7 @@ TEST_CASE("a single hex is a valid 3-G-map with 48 darts and 6 boundary quads") 
   CHECK(m.map().number_of_cells(2) == 6);
   CHECK(m.map().number_of_cells(3) == 1);
   CHECK(m.map().is_orientable());
-  for (Dart d = 0; d < 48; ++d) CHECK(m.map().is_free(d, 3));
+  for (Dart d : m.map().darts()) CHECK(m.map().is_free(d, 3));
   const Quad_soup b = m.boundary();
   CHECK(b.quads.size() == 6);
   CHECK(certify(m).valid());
@@ -111,7 +111,7 @@ TEST_CASE("a 2x2x2 grid: 3-G-map cells, boundary of 24 quads, certified against 
   CHECK(g.number_of_cells(3) == 8);
   CHECK(g.number_of_connected_components() == 1);
   // Every dart's vertex is constant on its vertex orbit <a1, a2, a3>.
-  for (Dart d = 0; d < g.number_of_darts(); ++d)
+  for (Dart d : g.darts())
     for (int i = 1; i <= 3; ++i) CHECK(m.vertex(g.alpha(d, i)) == m.vertex(d));
   const Quad_soup b = m.boundary();
   CHECK(b.quads.size() == 24);

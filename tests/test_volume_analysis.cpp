@@ -184,7 +184,7 @@ TEST_CASE("one chord numbering: a surface in any quad order and the boundary cho
   const Sheet_analysis sa = sheets(r.mesh);
   CHECK(sa.boundary_chord_count == 9);
   std::size_t boundary_darts = 0, agreeing = 0;
-  for (Dart d = 0; d < r.mesh.map().number_of_darts(); ++d) {
+  for (Dart d : r.mesh.map().darts()) {
     if (!r.mesh.map().is_free(d, 3)) continue;
     ++boundary_darts;
     const Vertex_id u = r.mesh.vertex(d), v = r.mesh.vertex(r.mesh.map().alpha(d, 0));

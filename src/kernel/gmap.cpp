@@ -19,10 +19,8 @@ const char* to_string(Gmap_rule rule) {
 std::string Gmap_validity::message() const {
   switch (rule) {
     case Gmap_rule::none: return "valid G-map";
-    case Gmap_rule::dart_range:
-      return fmt::format("alpha_{} of dart {} is not a dart of the map", i, dart);
-    case Gmap_rule::involution:
-      return fmt::format("alpha_{} is not an involution at dart {}", i, dart);
+    case Gmap_rule::dart_range: return fmt::format("alpha_{} of dart {} is not a dart of the map", i, dart);
+    case Gmap_rule::involution: return fmt::format("alpha_{} is not an involution at dart {}", i, dart);
     case Gmap_rule::commutation:
       return fmt::format("alpha_{} alpha_{} is not an involution at dart {}", i, j, dart);
   }
@@ -33,7 +31,7 @@ template <int D>
 bool Gmap<D>::match_orbits(Dart d1, Dart d2, Alpha_set s, int i,
                            std::vector<std::pair<Dart, Dart>>& pairs) const {
   pairs.clear();
-  if (d1 >= number_of_darts() || d2 >= number_of_darts()) return false;
+  if (!is_dart(d1) || !is_dart(d2)) return false;
   // Walk both orbits in lockstep: the partner of alpha_j(a) must be alpha_j(b).
   std::unordered_map<Dart, Dart> partner;
   std::unordered_map<Dart, Dart> partner_of_image;
@@ -60,15 +58,15 @@ bool Gmap<D>::match_orbits(Dart d1, Dart d2, Alpha_set s, int i,
 }
 
 template <int D>
-std::pair<std::vector<std::uint32_t>, std::size_t> Gmap<D>::orbit_labels(Alpha_set s) const {
+std::pair<Dart_map<std::uint32_t>, std::size_t> Gmap<D>::orbit_labels(Alpha_set s) const {
   return hexcomb::orbit_labels(number_of_darts(), Alpha_step{this, s});
 }
 
 template <int D>
-std::optional<std::vector<std::int8_t>> Gmap<D>::orientation() const {
+std::optional<Dart_map<std::int8_t>> Gmap<D>::orientation() const {
   // Two-colour darts so that every non-free alpha changes the colour.
   bool orientable = true;
-  std::vector<std::int8_t> colour = two_colouring(
+  Dart_map<std::int8_t> colour = two_colouring(
       number_of_darts(),
       [&](Dart d, auto&& emit) {
         for (int i = 0; i <= D; ++i)
@@ -81,14 +79,13 @@ std::optional<std::vector<std::int8_t>> Gmap<D>::orientation() const {
 
 template <int D>
 Gmap_validity Gmap<D>::validity() const {
-  const std::size_t n = number_of_darts();
-  for (Dart d = 0; d < n; ++d)
+  for (Dart d : darts())
     for (int i = 0; i <= D; ++i) {
       const Dart e = alpha(d, i);
-      if (e >= n) return {Gmap_rule::dart_range, d, i, -1};
+      if (!is_dart(e)) return {Gmap_rule::dart_range, d, i, -1};
       if (alpha(e, i) != d) return {Gmap_rule::involution, d, i, -1};
     }
-  for (Dart d = 0; d < n; ++d)
+  for (Dart d : darts())
     for (int i = 0; i <= D; ++i)
       for (int j = i + 2; j <= D; ++j)
         if (alpha(d, i, j, i, j) != d) return {Gmap_rule::commutation, d, i, j};

@@ -31,7 +31,7 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis&
   // The surface chord of each sheet's boundary, read off one boundary dart
   // on an edge of the sheet (the chord crosses the sheet's edges).
   std::vector<std::size_t> chord_of_sheet(sa.sheets.size(), none);
-  for (Dart d = 0; d < mesh.map().number_of_darts(); ++d) {
+  for (Dart d : mesh.map().darts()) {
     if (!mesh.map().is_free(d, 3)) continue;
     const std::size_t s = sa.sheet_of_dart[d];
     if (chord_of_sheet[s] != none) continue;

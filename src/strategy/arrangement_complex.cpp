@@ -15,7 +15,7 @@ Arrangement_complex Arrangement_complex::from_hex_mesh(const Hex_mesh& mesh) {
   a.map_ = mesh.map().dual();
   a.vertex_count_ = mesh.vertex_count();
   a.chamber_vertex_.resize(mesh.map().number_of_darts());
-  for (Dart d = 0; d < a.chamber_vertex_.size(); ++d) a.chamber_vertex_[d] = mesh.vertex(d);
+  for (Dart d : mesh.map().darts()) a.chamber_vertex_[d] = mesh.vertex(d);
   return a;
 }
 
@@ -35,7 +35,7 @@ Hex_mesh Arrangement_complex::to_hex_mesh() const {
   // reference mesh, whose darts are the local darts of reference_hex.hpp.
   static const Hex_mesh reference = Hex_mesh::from_hexes({Hex{0, 1, 2, 3, 4, 5, 6, 7}}, 8);
   constexpr int unmatched = -1;
-  std::vector<int> local(map_.number_of_darts(), unmatched);
+  Dart_map<int> local(map_.number_of_darts(), unmatched);
   std::vector<Dart> triple_points;
   for (Dart d : map_.one_dart_per_cell(0)) triple_points.push_back(d);
   std::vector<Hex> hexes;
@@ -50,7 +50,7 @@ Hex_mesh Arrangement_complex::to_hex_mesh() const {
       const int k = local[d];
       for (int j = 0; j < 3; ++j) {
         const Dart e = map_.alpha(d, 3 - j);
-        const int l = static_cast<int>(reference.map().alpha(static_cast<Dart>(k), j));
+        const int l = Hex_mesh::local_dart(reference.map().alpha(Hex_mesh::dart(0, k), j));
         if (local[e] == unmatched && dart_of[static_cast<std::size_t>(l)] == null_dart) {
           local[e] = l;
           dart_of[static_cast<std::size_t>(l)] = e;
@@ -82,7 +82,7 @@ Convexity_report convexity(const Arrangement_complex& complex) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ends(segments, {0, 0});
   std::vector<bool> open_end(segments, false);
   std::vector<std::vector<std::uint32_t>> segments_of_patch(patches);
-  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+  for (Dart d : g.darts()) {
     const std::uint32_t s = segment[d];
     if (g.is_free(d, 0)) open_end[s] = true;
     else ends[s] = std::minmax(point[d], point[g.alpha(d, 0)]);

@@ -44,7 +44,7 @@ class Arrangement_complex {
  private:
   Arrangement_complex() = default;
   Gmap<3> map_;
-  std::vector<Vertex_id> chamber_vertex_;
+  Dart_map<Vertex_id> chamber_vertex_;
   std::size_t vertex_count_ = 0;
 };
 

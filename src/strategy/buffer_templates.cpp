@@ -136,7 +136,7 @@ std::vector<Interface_piece> buffer_cell_pieces(const Wall_pattern& walls) {
   return pieces;
 }
 
-std::vector<std::uint8_t> three_quad_walls(const Quad_surface& s, const std::vector<std::uint32_t>& edge_of_dart) {
+std::vector<std::uint8_t> three_quad_walls(const Quad_surface& s, const Dart_map<std::uint32_t>& edge_of_dart) {
   const std::size_t n = s.quad_count();
   std::vector<std::uint32_t> order, parent(n, 0), parent_edge(n, 0), subtree(n, 1);
   std::vector<std::uint8_t> seen(n, 0), in_join(s.edge_count(), 0);

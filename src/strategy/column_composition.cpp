@@ -102,7 +102,7 @@ std::optional<Ladder_ends> column_ends(const Hex_mesh& mesh, const Hex_complex::
   bool start[2] = {false, false};
   std::vector<std::uint32_t> end_rungs;
   const Gmap<3>& g = mesh.map();
-  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+  for (Dart d : g.darts()) {
     if (!g.is_free(d, 3)) continue;
     const Vertex_id u = mesh.vertex(d), v = mesh.vertex(g.alpha(d, 0));
     if (u == qv && (v == qb || v == qd) &&
@@ -131,7 +131,7 @@ std::optional<Hex_complex::Anchor> anchor_of(const Hex_mesh& mesh, const Quad_su
   for (Vertex_id v = 0; v < s.vertex_count(); ++v)
     if (sm.id[v] != glued_p && sm.id[v] != glued_q) input[sm.id[v]] = v;
   const Gmap<3>& g = mesh.map();
-  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+  for (Dart d : g.darts()) {
     if (!g.is_free(d, 3)) continue;
     const Vertex_id v = mesh.vertex(d), u = mesh.vertex(g.alpha(d, 0));
     if (v == glued_p || v == glued_q || u == glued_p || u == glued_q) continue;

@@ -43,7 +43,7 @@ struct Core {
   std::vector<Hex> hexes;
   std::vector<std::uint8_t> colour;      // per input vertex: 0 black, 1 white
   std::vector<std::uint8_t> black_corner;  // per quad: 0 or 1, the index of a black corner
-  std::vector<std::uint32_t> edge_of_dart;  // Quad_surface::edge_labels()
+  Dart_map<std::uint32_t> edge_of_dart;    // Quad_surface::edge_labels()
   Vertex_id copy0 = 0, mid0 = 0, quad0 = 0;
   std::size_t vertex_count = 0;           // ids used so far
 

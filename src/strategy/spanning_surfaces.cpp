@@ -31,24 +31,23 @@ std::vector<int> degrees(const Gmap<2>& m) {
 // neighbour across them is not such a face.
 struct Inner_surface {
   Gmap<2> map;
-  std::vector<Dart> of_dart;
+  Dart_map<Dart> of_dart;
   std::vector<int> degrees;
 };
 std::optional<Inner_surface> inner_surface(const Hex_complex& c, std::size_t collar) {
   const Hex_complex::Boundary b = c.boundary();
-  std::vector<Dart> index(b.of_dart.size(), null_dart);
+  Dart_map<Dart> index(b.of_dart.size(), null_dart);
   Inner_surface out;
-  std::vector<Dart> keep;
-  for (Dart k = 0; k < b.of_dart.size(); ++k) {
+  Dart_map<Dart> keep;  // the boundary dart of each dart of out.map
+  for (Dart k : b.map.darts()) {
     const Dart d = b.of_dart[k];
     if (Hex_mesh::hex_of(d) < collar && Hex_mesh::face_of(d) == inner_face) {
-      index[k] = static_cast<Dart>(keep.size());
+      index[k] = out.map.create_dart();
       keep.push_back(k);
       out.of_dart.push_back(d);
     }
   }
-  out.map.create_darts(keep.size());
-  for (Dart k = 0; k < keep.size(); ++k)
+  for (Dart k : out.map.darts())
     for (int i = 0; i < 3; ++i) {
       const Dart n = index[b.map.alpha(keep[k], i)];
       if (n == null_dart) return std::nullopt;
@@ -69,8 +68,10 @@ Hex_complex collar(const Quad_surface& surface) {
   for (std::size_t q = 0; q < surface.quad_count(); ++q) c.add_hex();
   // Surface dart 8q + j is dart j of the outer face of hex q (the same quad
   // numbering); across an edge the side faces above it are glued.
-  auto above = [&](Dart d) { return c.map().alpha(Hex_complex::dart(d / 8, 8 * outer_face + static_cast<int>(d % 8)), 2); };
-  for (Dart d = 0; d < m.number_of_darts(); ++d) {
+  auto above = [&](Dart d) {
+    return c.map().alpha(Hex_complex::dart(Quad_surface::quad_of(d), 8 * outer_face + Quad_surface::local_dart(d)), 2);
+  };
+  for (Dart d : m.darts()) {
     const Dart e = m.alpha(d, 2);
     if (e != d && c.map().is_free(above(d), 3)) c.glue(above(d), above(e));
   }
@@ -147,16 +148,19 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
     const std::vector<int> deg = degrees(b.map);
     for (const Target& target : targets) {
       if (target.inner.degrees != deg) continue;
-      for (const std::vector<Dart>& iso : all_isomorphisms(b.map, target.inner.map)) {
+      for (const Dart_map<Dart>& iso : all_isomorphisms(b.map, target.inner.map)) {
         Hex_complex c = target.complex;
-        const Dart first = Hex_mesh::dart(c.hex_count(), 0);  // the first dart of the added hexes
+        // The dart of c that a dart of inner is, once inner's hexes are added to c.
+        const std::size_t first_hex = c.hex_count();
+        auto added = [&](Dart d) { return Hex_mesh::dart(first_hex + Hex_mesh::hex_of(d), Hex_mesh::local_dart(d)); };
         for (std::size_t h = 0; h < t; ++h) c.add_hex();
         bool ok = true;
         for (std::size_t a = 0; a < slots && ok; ++a)
           if (partner[a] > static_cast<int>(a))
-            ok = c.glue(slot_dart(a, 0) + first, slot_dart(static_cast<std::size_t>(partner[a]), orient[a]) + first);
-        for (Dart d = 0; d < b.of_dart.size() && ok; ++d) {
-          const Dart x = b.of_dart[d] + first, y = target.inner.of_dart[iso[d]];
+            ok = c.glue(added(slot_dart(a, 0)), added(slot_dart(static_cast<std::size_t>(partner[a]), orient[a])));
+        for (Dart d : b.map.darts()) {
+          if (!ok) break;
+          const Dart x = added(b.of_dart[d]), y = target.inner.of_dart[iso[d]];
           if (c.map().is_free(x, 3)) ok = c.glue(x, y);
         }
         if (!ok || c.euler_characteristic() != 1 || c.manifold_problem()) continue;

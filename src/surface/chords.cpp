@@ -14,7 +14,7 @@ constexpr std::uint32_t unassigned = std::numeric_limits<std::uint32_t>::max();
 Chords::Chords(const Quad_surface& surface) {
   const std::size_t quads = surface.quad_count();
   const Gmap<2>& map = surface.map();
-  const std::vector<std::uint32_t> edge = surface.edge_labels();
+  const Dart_map<std::uint32_t> edge = surface.edge_labels();
   // Every edge (u, v), u < v, runs from u to v along exactly one quad side
   // (the surface is consistently oriented); a chord starts at its smallest
   // such edge, entering that quad there.  Only vertex ids decide, not the

@@ -264,9 +264,7 @@ std::vector<std::size_t> Quad_surface::quads_around(Vertex_id v) const {
   return out;
 }
 
-std::vector<std::uint32_t> Quad_surface::edge_labels() const {
-  return map_.orbit_labels(cell_alphas<2>(1)).first;
-}
+Dart_map<std::uint32_t> Quad_surface::edge_labels() const { return map_.orbit_labels(cell_alphas<2>(1)).first; }
 
 namespace {
 

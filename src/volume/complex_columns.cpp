@@ -49,7 +49,7 @@ std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart 
     return std::nullopt;
   };
   const Gmap<3>& g = complex.map();
-  if (start >= g.number_of_darts() || !g.is_free(start, 3)) return refuse("the start dart is not on the boundary");
+  if (!g.is_dart(start) || !g.is_free(start, 3)) return refuse("the start dart is not on the boundary");
   const std::size_t n = complex.hex_count();
   std::vector<bool> in_column(n, false);
   std::vector<Column_sides> column;
@@ -108,7 +108,7 @@ std::optional<Hex_complex> insert_column(const Hex_complex& complex, const Ladde
   std::vector<Split> splits;
   for (std::size_t i = 0; i < m; ++i) {
     const Dart x = ladder.fin0[i], w = ladder.fin1[i];
-    if (x >= g.number_of_darts() || w >= g.number_of_darts() || g.is_free(x, 3) || g.is_free(w, 3)) return std::nullopt;
+    if (!g.is_dart(x) || !g.is_dart(w) || g.is_free(x, 3) || g.is_free(w, 3)) return std::nullopt;
     const Dart y = g.alpha(x, 3), z = g.alpha(w, 3);
     if (same_face(x, w) || same_face(x, z)) return std::nullopt;
     splits.push_back({x, y, w, z});
@@ -152,15 +152,15 @@ Column_decomposition decompose_columns(const Hex_complex& complex) {
 
 std::optional<Hex_complex> recompose_columns(const Column_decomposition& d) {
   Hex_complex k = d.stages.back();
-  std::vector<Dart> to_k(k.map().number_of_darts());
-  for (Dart x = 0; x < to_k.size(); ++x) to_k[x] = x;
+  Dart_map<Dart> to_k(k.map().number_of_darts());
+  for (Dart x : k.map().darts()) to_k[x] = x;
   for (std::size_t i = d.ladders.size(); i-- > 0;) {
     Ladder l = d.ladders[i];
     for (Dart& x : l.fin0) x = to_k[x];
     for (Dart& x : l.fin1) x = to_k[x];
     std::optional<Hex_complex> back = insert_column(k, l);
     if (!back) return std::nullopt;
-    std::optional<std::vector<Dart>> iso = isomorphism(d.stages[i].map(), back->map());
+    std::optional<Dart_map<Dart>> iso = isomorphism(d.stages[i].map(), back->map());
     if (!iso) return std::nullopt;
     to_k = std::move(*iso);
     k = std::move(*back);
@@ -179,7 +179,7 @@ class Ladder_search {
 
   std::vector<Ladder> run() {
     for (Dart d : ends_.start)
-      if (d >= g_.number_of_darts() || !g_.is_free(d, 3)) return {};
+      if (!g_.is_dart(d) || !g_.is_free(d, 3)) return {};
     for (std::size_t length = 1; length <= options_.max_length && out_.size() < options_.max_ladders; ++length) {
       extend(ends_.start[0], ends_.start[1], length);
     }

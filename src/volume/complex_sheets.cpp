@@ -84,7 +84,7 @@ Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> f
   // A face listed twice is refused by insert_folded.
   std::vector<bool> chosen(all.size(), false);
   for (const Dart x : faces) {
-    if (x >= darts) {
+    if (!g.is_dart(x)) {
       out.reason = fmt::format("dart {} is not in the complex ({} darts)", x, darts);
       return out;
     }
@@ -101,7 +101,7 @@ Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> f
   {
     const Hex_complex::Cells edges = complex.edges();
     std::vector<std::vector<std::uint32_t>> around(edges.size());
-    for (Dart d = 0; d < darts; ++d)
+    for (Dart d : g.darts())
       if (in_surface(d)) around[edges.of_dart[d]].push_back(all.of_dart[d]);
     for (std::size_t e = 0; e < edges.size(); ++e) {
       const bool boundary = edges.on_boundary[e];
@@ -146,7 +146,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
   std::vector<int> slot(all.size(), -1);
   for (std::size_t i = 0; i < layer.faces.size(); ++i) {
     const Dart x = layer.faces[i];
-    if (x >= darts || layer.copies[i] == 0) {
+    if (!g.is_dart(x) || layer.copies[i] == 0) {
       out.reason =
           fmt::format("face {} of the layer: dart {} or its copy count {} is out of range", i, x, layer.copies[i]);
       return out;

@@ -44,15 +44,13 @@ bool Hex_complex::glue(Dart a, Dart b) {
 
 Hex_complex::Boundary Hex_complex::boundary() const {
   Boundary out;
-  const std::size_t n = map_.number_of_darts();
-  std::vector<Dart> index(n, null_dart);
-  for (Dart d = 0; d < n; ++d)
+  Dart_map<Dart> index(map_.number_of_darts(), null_dart);
+  for (Dart d : map_.darts())
     if (map_.is_free(d, 3)) {
-      index[d] = static_cast<Dart>(out.of_dart.size());
+      index[d] = out.map.create_dart();
       out.of_dart.push_back(d);
     }
-  out.map.create_darts(out.of_dart.size());
-  for (Dart k = 0; k < out.of_dart.size(); ++k) {
+  for (Dart k : out.map.darts()) {
     const Dart d = out.of_dart[k];
     Dart e = map_.alpha(d, 2);
     while (!map_.is_free(e, 3)) e = map_.alpha(e, 3, 2);
@@ -71,7 +69,7 @@ Hex_complex::Cells cells(const Gmap<3>& g, Alpha_set s) {
   std::tie(out.of_dart, count) = g.orbit_labels(s);
   out.dart.assign(count, null_dart);
   out.on_boundary.assign(count, false);
-  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+  for (Dart d : g.darts()) {
     auto& first = out.dart[out.of_dart[d]];
     if (first == null_dart) first = d;
     if (g.is_free(d, 3)) out.on_boundary[out.of_dart[d]] = true;
@@ -95,15 +93,15 @@ std::optional<std::string> Hex_complex::manifold_problem() const {
   // incident edge end (<a2, a3>).
   const auto [vertex, vertices] = map_.orbit_labels(cell_alphas<3>(0));
   auto per_vertex = [&, &vertex = vertex, vertices = vertices](Alpha_set s) {
-    const std::vector<std::uint32_t> inner = map_.orbit_labels(s).first;
+    const Dart_map<std::uint32_t> inner = map_.orbit_labels(s).first;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
     pairs.reserve(inner.size());
-    for (std::size_t d = 0; d < inner.size(); ++d) pairs.emplace_back(vertex[d], inner[d]);
+    for (Dart d : map_.darts()) pairs.emplace_back(vertex[d], inner[d]);
     return detail::count_distinct(std::move(pairs), vertices);
   };
   const auto vl = per_vertex(alphas({2, 3})), el = per_vertex(alphas({1, 3})), fl = per_vertex(alphas({1, 2}));
   std::vector<bool> on_boundary(vertices, false);
-  for (Dart d = 0; d < map_.number_of_darts(); ++d)
+  for (Dart d : map_.darts())
     if (map_.is_free(d, 3)) on_boundary[vertex[d]] = true;
   for (std::size_t v = 0; v < vertices; ++v) {
     const long chi = static_cast<long>(vl[v]) - static_cast<long>(el[v]) + static_cast<long>(fl[v]);
@@ -126,7 +124,7 @@ std::optional<Hex_mesh> Hex_complex::to_hex_mesh(Mesh_problem* problem) const {
   std::vector<Hex> hexes(hex_count());
   std::vector<bool> flip(hex_count(), false);
   for (std::size_t h = 0; h < hexes.size(); ++h) {
-    flip[h] = (*colour)[dart(h, 0)] != (*colour)[0];
+    flip[h] = (*colour)[dart(h, 0)] != (*colour)[dart(0, 0)];
     for (int k = 0; k < ref::darts; ++k)
       hexes[h][static_cast<std::size_t>(ref::corner_of(k))] = vertex[dart(h, k)];
     if (flip[h]) hexes[h] = inverted(hexes[h]);
@@ -141,15 +139,18 @@ std::optional<Hex_mesh> Hex_complex::to_hex_mesh(Mesh_problem* problem) const {
     return dart(h, flip[h] ? ref::mirrored(k) : k);
   };
   Hex_mesh mesh = Hex_mesh::from_hexes(std::move(hexes), vertices);
-  for (Dart d = 0; d < map_.number_of_darts(); ++d)
+  for (Dart d : map_.darts())
     if (mesh.map().alpha(in_mesh(d), 3) != in_mesh(map_.alpha(d, 3)))
       return fail(Hex_mesh::hex_of(d), Hex_mesh::hex_of(map_.alpha(d, 3)), "a face is glued otherwise than its vertices say");
   return mesh;
 }
 
 std::optional<Dart> Hex_complex::face_glued_to_own_hex() const {
-  for (Dart d = 0; d < map_.number_of_darts(); d += 8)  // one dart per hex face
-    if (map_.alpha(d, 3) != d && Hex_mesh::hex_of(map_.alpha(d, 3)) == Hex_mesh::hex_of(d)) return d;
+  for (std::size_t h = 0; h < hex_count(); ++h)
+    for (int f = 0; f < 6; ++f) {  // one dart per hex face
+      const Dart d = dart(h, 8 * f);
+      if (map_.alpha(d, 3) != d && Hex_mesh::hex_of(map_.alpha(d, 3)) == h) return d;
+    }
   return std::nullopt;
 }
 
@@ -164,21 +165,25 @@ std::optional<Hex_mesh> Hex_complex::to_hex_mesh_bounded_by(const Quad_surface& 
   // one works (and, with an anchor, lands the anchor where asked).
   std::optional<Dart> anchored;
   if (anchor) {
-    const auto it = std::find(b.of_dart.begin(), b.of_dart.end(), anchor->complex_dart);
-    if (it == b.of_dart.end()) return std::nullopt;
-    anchored = static_cast<Dart>(it - b.of_dart.begin());
+    for (Dart k : b.map.darts())
+      if (b.of_dart[k] == anchor->complex_dart) {
+        anchored = k;
+        break;
+      }
+    if (!anchored) return std::nullopt;
   }
-  std::optional<std::vector<Dart>> iso;
-  for (Dart s = 0; s < n && !iso; ++s) {
+  std::optional<Dart_map<Dart>> iso;
+  for (Dart s : b.map.darts()) {
     iso = detail::isomorphism_from(b.map, surface.map(), s);
     if (iso && anchored && (*iso)[*anchored] != anchor->surface_dart) iso.reset();
+    if (iso) break;
   }
   if (!iso) return std::nullopt;
   // Mesh vertex ids are the complex's vertex orbits (to_hex_mesh()).
   constexpr Vertex_id none = static_cast<Vertex_id>(-1);
-  const std::vector<std::uint32_t> vertex = map_.orbit_labels(cell_alphas<3>(0)).first;
+  const Dart_map<std::uint32_t> vertex = map_.orbit_labels(cell_alphas<3>(0)).first;
   std::vector<Vertex_id> id(mesh->vertex_count(), none);
-  for (Dart k = 0; k < n; ++k) {
+  for (Dart k : b.map.darts()) {
     Vertex_id& v = id[vertex[b.of_dart[k]]];
     const Vertex_id want = surface.vertex((*iso)[k]);
     if (v != none && v != want) return std::nullopt;

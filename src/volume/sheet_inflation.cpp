@@ -484,7 +484,7 @@ std::optional<Collapsed_sheet> collapse_sheet(const Hex_mesh& mesh, std::size_t 
   if (sheet >= analysis.sheets.size()) return std::nullopt;
   Union_find classes(mesh.vertex_count());
   const Gmap<3>& g = mesh.map();
-  for (Dart d = 0; d < g.number_of_darts(); ++d)
+  for (Dart d : g.darts())
     if (analysis.sheet_of_dart[d] == sheet) classes.unite(mesh.vertex(d), mesh.vertex(g.alpha(d, 0)));
   Collapsed_sheet out;
   out.vertex_count = mesh.vertex_count();

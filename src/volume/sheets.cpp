@@ -55,7 +55,7 @@ Sheet_analysis sheets(const Gmap<3>& g) {
           out.boundary_chord_of_dart[e] = next;
           return true;
         });
-    for (Dart d = 0; d < darts; ++d)
+    for (Dart d : g.darts())
       if (g.is_free(d, 3) && out.boundary_chord_of_dart[d] == interior) {
         chord.restart(d);
         chord.run();
@@ -75,11 +75,13 @@ Sheet_analysis sheets(const Gmap<3>& g) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> vertices, sides, chords;
   vertices.reserve(darts / 4);
   sides.reserve(darts / 4);
-  for (Dart d = 0; d < darts; d += 2) {  // every orbit here holds an even dart (a0 pairs 2i with 2i+1)
-    vertices.emplace_back(sheet_of[d], edge_of[d]);
-    sides.emplace_back(sheet_of[d], side_of[d]);
-    if (out.boundary_chord_of_dart[d] != interior) chords.emplace_back(sheet_of[d], out.boundary_chord_of_dart[d]);
-  }
+  for (std::size_t h = 0; h < darts / reference_hex::darts; ++h)
+    for (int k = 0; k < reference_hex::darts; k += 2) {  // every orbit here holds an even dart (a0 pairs 2i with 2i+1)
+      const Dart d = Hex_mesh::dart(h, k);
+      vertices.emplace_back(sheet_of[d], edge_of[d]);
+      sides.emplace_back(sheet_of[d], side_of[d]);
+      if (out.boundary_chord_of_dart[d] != interior) chords.emplace_back(sheet_of[d], out.boundary_chord_of_dart[d]);
+    }
   const auto v_count = detail::count_distinct(std::move(vertices), count);
   const auto e_count = detail::count_distinct(std::move(sides), count);
   std::sort(chords.begin(), chords.end());
@@ -153,7 +155,7 @@ Sheet_analysis sheets(const Hex_mesh& mesh) {
   std::vector<Edge_key> smallest(out.boundary_chord_count,
                                  {std::numeric_limits<Vertex_id>::max(), std::numeric_limits<Vertex_id>::max()});
   const Gmap<3>& g = mesh.map();
-  for (Dart d = 0; d < g.number_of_darts(); ++d) {
+  for (Dart d : g.darts()) {
     const std::uint32_t c = out.boundary_chord_of_dart[d];
     if (c == interior) continue;
     const Vertex_id u = mesh.vertex(d), v = mesh.vertex(g.alpha(d, 0));

@@ -4,7 +4,7 @@
 // is i-free when alpha_i(d) == d (free darts are fixed points, as in CGAL).
 // The i-cell of a dart is its orbit under every alpha_j with j != i.
 //
-// Storage is one std::array<std::uint32_t, D+1> per dart plus one mark word,
+// Storage is one std::array<Dart, D+1> per dart plus one mark word,
 // i.e. 4 (D+1) + 4 bytes per dart: 16 bytes for a 2-G-map, 20 for a 3-G-map.
 // Nothing above this header touches the alpha arrays directly.
 #pragma once
@@ -68,6 +68,9 @@ class Gmap {
   Gmap() = default;
 
   std::size_t number_of_darts() const { return alpha_.size(); }
+  // Every dart, in increasing order.
+  Dart_range darts() const { return hexcomb::darts(alpha_.size()); }
+  bool is_dart(Dart d) const { return d < alpha_.size(); }
   static constexpr std::size_t bytes_per_dart() {
     return sizeof(std::array<Dart, D + 1>) + sizeof(std::uint32_t);
   }
@@ -76,7 +79,7 @@ class Gmap {
   Dart create_dart() {
     if (alpha_.size() >= static_cast<std::size_t>(null_dart))
       throw std::length_error("Gmap: too many darts for 32-bit indices");
-    const Dart d = static_cast<Dart>(alpha_.size());
+    const Dart d(static_cast<std::uint32_t>(alpha_.size()));
     std::array<Dart, D + 1> a;
     a.fill(d);
     alpha_.push_back(a);
@@ -85,7 +88,7 @@ class Gmap {
   }
   // n new free darts with consecutive indices; returns the first.
   Dart create_darts(std::size_t n) {
-    const Dart first = static_cast<Dart>(alpha_.size());
+    const Dart first(static_cast<std::uint32_t>(alpha_.size()));
     reserve(alpha_.size() + n);
     for (std::size_t k = 0; k < n; ++k) create_dart();
     return first;
@@ -199,7 +202,7 @@ class Gmap {
 
   // The cell index of every dart for the orbits of s (0..count-1, numbered in
   // order of their smallest dart), and the number of orbits.
-  std::pair<std::vector<std::uint32_t>, std::size_t> orbit_labels(Alpha_set s) const;
+  std::pair<Dart_map<std::uint32_t>, std::size_t> orbit_labels(Alpha_set s) const;
 
   std::size_t number_of_orbits(Alpha_set s) const {
     std::size_t n = 0;
@@ -213,7 +216,7 @@ class Gmap {
   // non-free alpha (checked per connected component).
   // A two-colouring of the darts that every non-free alpha changes, or
   // nothing when the map is not orientable.
-  std::optional<std::vector<std::int8_t>> orientation() const;
+  std::optional<Dart_map<std::int8_t>> orientation() const;
   bool is_orientable() const { return orientation().has_value(); }
 
   // The dual map: alpha_i of the dual is alpha_{D-i} of this map.  The i-cells
@@ -222,7 +225,7 @@ class Gmap {
     Gmap g;
     g.alpha_.resize(alpha_.size());
     g.marks_.assign(alpha_.size(), 0);
-    for (std::size_t d = 0; d < alpha_.size(); ++d)
+    for (Dart d : darts())
       for (int i = 0; i <= D; ++i)
         g.alpha_[d][static_cast<std::size_t>(i)] = alpha_[d][static_cast<std::size_t>(D - i)];
     return g;
@@ -234,7 +237,6 @@ class Gmap {
   bool is_valid() const { return validity().ok(); }
 
  private:
-  bool is_dart(Dart d) const { return d < alpha_.size(); }
   static constexpr bool is_alpha_index(int i) { return i >= 0 && i <= D; }
   static constexpr bool is_mark_index(Mark m) { return m.index() >= 0 && m.index() < max_marks; }
   static constexpr std::uint32_t bit(Mark m) { return std::uint32_t{1} << m.index(); }
@@ -294,8 +296,8 @@ class Gmap {
   void mark_mutable(Dart d, Mark m) const { marks_[d] |= bit(m); }
   void unmark_mutable(Dart d, Mark m) const { marks_[d] &= ~bit(m); }
 
-  std::vector<std::array<Dart, D + 1>> alpha_;
-  mutable std::vector<std::uint32_t> marks_;
+  Dart_map<std::array<Dart, D + 1>> alpha_;
+  mutable Dart_map<std::uint32_t> marks_;
   mutable std::uint32_t used_marks_ = 0;
 };
 
@@ -321,7 +323,7 @@ template <int D>
 class Gmap<D>::Orbit_representatives {
  public:
   ~Orbit_representatives() {
-    for (Dart d = 0; d < map_.number_of_darts(); ++d) map_.unmark_mutable(d, scratch_.mark());
+    for (Dart d : map_.darts()) map_.unmark_mutable(d, scratch_.mark());
   }
 
   class iterator {
@@ -332,7 +334,7 @@ class Gmap<D>::Orbit_representatives {
     Dart operator*() const { return d_; }
     // To the next dart not in an orbit met so far, whose orbit it then claims.
     iterator& operator++() {
-      ++d_;
+      d_ = Dart(d_ + 1);
       range_->claim_from(d_);
       return *this;
     }
@@ -343,10 +345,10 @@ class Gmap<D>::Orbit_representatives {
     friend class Orbit_representatives;
     iterator(Orbit_representatives* range, Dart d) : range_(range), d_(d) {}
     Orbit_representatives* range_ = nullptr;
-    Dart d_ = 0;
+    Dart d_{};
   };
   iterator begin() {
-    Dart d = 0;
+    Dart d(0);
     claim_from(d);
     return {this, d};
   }
@@ -358,7 +360,7 @@ class Gmap<D>::Orbit_representatives {
       : map_(map), scratch_(map), walk_(Alpha_step{&map, s}, Mark_claim{&map, scratch_.mark()}) {}
   // Moves d to the first dart >= d of an orbit not met yet and marks that orbit.
   void claim_from(Dart& d) {
-    while (d < map_.number_of_darts() && map_.is_marked(d, scratch_.mark())) ++d;
+    while (d < map_.number_of_darts() && map_.is_marked(d, scratch_.mark())) d = Dart(d + 1);
     if (d == map_.number_of_darts()) return;
     walk_.restart(d);
     walk_.run();

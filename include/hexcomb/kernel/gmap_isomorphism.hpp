@@ -16,11 +16,11 @@ namespace detail {
 
 // The map a -> b sending dart 0 of a to start, or nothing.
 template <int D>
-std::optional<std::vector<Dart>> isomorphism_from(const Gmap<D>& a, const Gmap<D>& b, Dart start) {
-  std::vector<Dart> image(a.number_of_darts(), null_dart), preimage(b.number_of_darts(), null_dart);
-  std::vector<Dart> queue{0};
-  image[0] = start;
-  preimage[start] = 0;
+std::optional<Dart_map<Dart>> isomorphism_from(const Gmap<D>& a, const Gmap<D>& b, Dart start) {
+  Dart_map<Dart> image(a.number_of_darts(), null_dart), preimage(b.number_of_darts(), null_dart);
+  std::vector<Dart> queue{Dart(0)};
+  image[Dart(0)] = start;
+  preimage[start] = Dart(0);
   for (std::size_t k = 0; k < queue.size(); ++k) {
     const Dart d = queue[k];
     for (int i = 0; i <= D; ++i) {
@@ -43,19 +43,19 @@ std::optional<std::vector<Dart>> isomorphism_from(const Gmap<D>& a, const Gmap<D
 // The darts of b, indexed by a's darts; nothing when a and b are not
 // isomorphic.  Both must be connected (the search starts from one dart).
 template <int D>
-std::optional<std::vector<Dart>> isomorphism(const Gmap<D>& a, const Gmap<D>& b) {
+std::optional<Dart_map<Dart>> isomorphism(const Gmap<D>& a, const Gmap<D>& b) {
   if (a.number_of_darts() != b.number_of_darts() || a.number_of_darts() == 0) return std::nullopt;
-  for (Dart s = 0; s < b.number_of_darts(); ++s)
+  for (Dart s : b.darts())
     if (auto m = detail::isomorphism_from(a, b, s)) return m;
   return std::nullopt;
 }
 
 // Every isomorphism a -> b (a's automorphisms when a == b).
 template <int D>
-std::vector<std::vector<Dart>> all_isomorphisms(const Gmap<D>& a, const Gmap<D>& b) {
-  std::vector<std::vector<Dart>> out;
+std::vector<Dart_map<Dart>> all_isomorphisms(const Gmap<D>& a, const Gmap<D>& b) {
+  std::vector<Dart_map<Dart>> out;
   if (a.number_of_darts() != b.number_of_darts() || a.number_of_darts() == 0) return out;
-  for (Dart s = 0; s < b.number_of_darts(); ++s)
+  for (Dart s : b.darts())
     if (auto m = detail::isomorphism_from(a, b, s)) out.push_back(std::move(*m));
   return out;
 }

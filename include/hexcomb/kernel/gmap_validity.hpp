@@ -1,7 +1,8 @@
 // The report of Gmap::validity(): which axiom of a G-map failed and where.
 #pragma once
 
-#include <cstdint>
+#include "hexcomb/kernel/dart.hpp"
+
 #include <string>
 
 namespace hexcomb {
@@ -15,7 +16,7 @@ enum class Gmap_rule {
 
 struct Gmap_validity {
   Gmap_rule rule = Gmap_rule::none;
-  std::uint32_t dart = 0;  // the first dart found breaking the rule
+  Dart dart{};             // the first dart found breaking the rule
   int i = -1;              // the involution(s) involved
   int j = -1;
 

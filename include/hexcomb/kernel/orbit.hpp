@@ -6,6 +6,8 @@
 // two-colouring darts are written once here on top of it.
 #pragma once
 
+#include "hexcomb/kernel/dart.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
@@ -14,9 +16,6 @@
 #include <vector>
 
 namespace hexcomb {
-
-using Dart = std::uint32_t;
-inline constexpr Dart null_dart = std::numeric_limits<Dart>::max();
 
 // The darts reached from a start, in breadth-first order starting with it.
 // step(d, emit) calls emit(e) for every neighbour e of d; claim(e) records
@@ -86,12 +85,12 @@ class Orbit_walk {
   std::size_t expanded_ = 0;  // queue_[0, expanded_) have had their steps taken
 };
 
-// label[d] for every dart d < darts: the orbits under step numbered 0..count-1
+// label[d] for every dart d < dart_count: the orbits under step numbered 0..count-1
 // in order of their smallest dart; and the count.
 template <typename Step>
-std::pair<std::vector<std::uint32_t>, std::size_t> orbit_labels(std::size_t darts, Step&& step) {
+std::pair<Dart_map<std::uint32_t>, std::size_t> orbit_labels(std::size_t dart_count, Step&& step) {
   constexpr std::uint32_t unset = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> label(darts, unset);
+  Dart_map<std::uint32_t> label(dart_count, unset);
   std::uint32_t next = 0;
   const auto claim = [&](Dart e) {
     if (label[e] != unset) return false;
@@ -99,7 +98,7 @@ std::pair<std::vector<std::uint32_t>, std::size_t> orbit_labels(std::size_t dart
     return true;
   };
   Orbit_walk<Step&, decltype(claim)> walk(step, claim);
-  for (Dart d = 0; d < darts; ++d)
+  for (Dart d : darts(dart_count))
     if (label[d] == unset) {
       walk.restart(d);
       walk.run();
@@ -113,8 +112,8 @@ std::pair<std::vector<std::uint32_t>, std::size_t> orbit_labels(std::size_t dart
 // smallest dart (colour 0); conflict(d) is called for every step from d that
 // contradicts the colours (an orientation-reversing loop through d).
 template <typename Step, typename Conflict>
-std::vector<std::int8_t> two_colouring(std::size_t darts, Step&& step, Conflict&& conflict) {
-  std::vector<std::int8_t> colour(darts, -1);
+Dart_map<std::int8_t> two_colouring(std::size_t dart_count, Step&& step, Conflict&& conflict) {
+  Dart_map<std::int8_t> colour(dart_count, -1);
   // The walk's step colours the neighbours it emits, so colour doubles as
   // the claim.
   const auto coloured_step = [&](Dart d, auto&& emit) {
@@ -129,7 +128,7 @@ std::vector<std::int8_t> two_colouring(std::size_t darts, Step&& step, Conflict&
     });
   };
   Orbit_walk walk(coloured_step, [](Dart) { return true; });
-  for (Dart d = 0; d < darts; ++d)
+  for (Dart d : darts(dart_count))
     if (colour[d] < 0) {
       colour[d] = 0;
       walk.restart(d);

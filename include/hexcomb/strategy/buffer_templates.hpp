@@ -60,7 +60,7 @@ std::vector<Interface_piece> buffer_cell_pieces(const Wall_pattern& walls);
 // the edge to a quad's parent is in the T-join iff the quad's subtree holds
 // an odd number of quads; the root is odd because the quad count is even.
 // O(n); the surface must be connected with an even number of quads.
-std::vector<std::uint8_t> three_quad_walls(const Quad_surface& surface, const std::vector<std::uint32_t>& edge_of_dart);
+std::vector<std::uint8_t> three_quad_walls(const Quad_surface& surface, const Dart_map<std::uint32_t>& edge_of_dart);
 
 // A template: a hex mesh of the cell with the given walls, on the cell's
 // slots (interior vertices slot_count, slot_count + 1, ...), positively

@@ -45,10 +45,14 @@ class Quad_surface {
   long genus() const { return (2 - euler_characteristic()) / 2; }
 
   // Dart navigation in the canonical numbering.
-  static Dart dart(std::size_t q, int k) { return static_cast<Dart>(8 * q + static_cast<std::size_t>(k)); }
+  static Dart dart(std::size_t q, int k) {
+    return Dart(static_cast<std::uint32_t>(8 * q + static_cast<std::size_t>(k)));
+  }
   static std::size_t quad_of(Dart d) { return d / 8; }
-  static int corner_of(Dart d) { return static_cast<int>(((d % 8) + 1) / 2 % 4); }
-  static int side_of(Dart d) { return static_cast<int>((d % 8) / 2); }
+  // k of dart(q, k).
+  static int local_dart(Dart d) { return static_cast<int>(d % 8); }
+  static int corner_of(Dart d) { return (local_dart(d) + 1) / 2 % 4; }
+  static int side_of(Dart d) { return local_dart(d) / 2; }
   Vertex_id vertex(Dart d) const { return quads_[quad_of(d)][static_cast<std::size_t>(corner_of(d))]; }
   // The dart on the opposite side of the same quad, at the corresponding end:
   // alpha_1 alpha_0 alpha_1, the step a chord takes across a quad.
@@ -63,7 +67,7 @@ class Quad_surface {
   Dart dart_at(Vertex_id v) const { return vertex_dart_[v]; }
 
   // The edge index (0..E-1) of every dart.
-  std::vector<std::uint32_t> edge_labels() const;
+  Dart_map<std::uint32_t> edge_labels() const;
 
  private:
   Quad_surface() = default;

@@ -22,7 +22,7 @@ struct Hex_chord {
 
 struct Hex_chord_analysis {
   std::vector<Hex_chord> chords;
-  std::vector<std::uint32_t> chord_of_dart;
+  Dart_map<std::uint32_t> chord_of_dart;
 };
 
 // Any map of 48-dart hexes: a Hex_mesh's, or a Hex_complex's.

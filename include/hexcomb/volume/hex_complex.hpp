@@ -45,7 +45,7 @@ class Hex_complex {
   // complex dart of boundary dart k.
   struct Boundary {
     Gmap<2> map;
-    std::vector<Dart> of_dart;
+    Dart_map<Dart> of_dart;
   };
   Boundary boundary() const;
 
@@ -53,7 +53,7 @@ class Hex_complex {
   // or two hex faces) or edge (<a0, a2, a3>), with one dart of each (the
   // smallest) and whether the cell is on the boundary.
   struct Cells {
-    std::vector<std::uint32_t> of_dart;
+    Dart_map<std::uint32_t> of_dart;
     std::vector<Dart> dart;
     std::vector<bool> on_boundary;
     std::size_t size() const { return dart.size(); }

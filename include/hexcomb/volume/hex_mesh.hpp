@@ -69,7 +69,7 @@ class Hex_mesh {
   // Dart navigation: hex h owns darts 48h..48h+47 (reference_hex::darts a
   // hex), numbered as in reference_hex.hpp.
   static Dart dart(std::size_t h, int k) {
-    return static_cast<Dart>(reference_hex::darts * h + static_cast<std::size_t>(k));
+    return Dart(static_cast<std::uint32_t>(reference_hex::darts * h + static_cast<std::size_t>(k)));
   }
   static std::size_t hex_of(Dart d) { return d / reference_hex::darts; }
   static int local_dart(Dart d) { return static_cast<int>(d % reference_hex::darts); }

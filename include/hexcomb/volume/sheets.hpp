@@ -33,13 +33,13 @@ struct Sheet {
 
 struct Sheet_analysis {
   std::vector<Sheet> sheets;
-  std::vector<std::uint32_t> sheet_of_dart;    // per dart of the mesh
+  Dart_map<std::uint32_t> sheet_of_dart;  // per dart of the mesh
   // Boundary chords: orbits of the alpha_3-free darts under a0, a1 a0 a1 and
   // the boundary alpha_2; -1 (max) for interior darts.  On a Hex_mesh they
   // are numbered as chords.hpp numbers the chords of the boundary surface
   // (by their smallest edge in vertex ids); on a bare map, by first dart.
   std::size_t boundary_chord_count = 0;
-  std::vector<std::uint32_t> boundary_chord_of_dart;
+  Dart_map<std::uint32_t> boundary_chord_of_dart;
 };
 
 // Any map of 48-dart hexes: a Hex_mesh's, or a Hex_complex's.

@@ -1,0 +1,87 @@
+// Darts, the data per dart and the range of darts.  A dart is its index in
+// its G-map.  Dart_map<T> holds one T per dart, indexed by darts; darts(n) is
+// the range of darts 0..n-1 in increasing order.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <limits>
+#include <vector>
+
+namespace hexcomb {
+
+using Dart = std::uint32_t;
+
+// No dart: the largest index, which Gmap never hands out.
+inline constexpr Dart null_dart = std::numeric_limits<Dart>::max();
+
+// The darts first, first+1, ..., end-1 (Gmap::darts(), a hex's 48 darts).
+class Dart_range {
+ public:
+  class iterator {
+   public:
+    using iterator_category = std::input_iterator_tag;
+    using value_type = Dart;
+    using difference_type = std::ptrdiff_t;
+    using reference = Dart;
+    using pointer = void;
+    iterator() = default;
+    constexpr explicit iterator(std::uint32_t i) : i_(i) {}
+    constexpr Dart operator*() const { return Dart(i_); }
+    constexpr iterator& operator++() {
+      ++i_;
+      return *this;
+    }
+    constexpr iterator operator++(int) { return iterator(i_++); }
+    friend constexpr bool operator==(iterator, iterator) = default;
+
+   private:
+    std::uint32_t i_ = 0;
+  };
+  constexpr Dart_range(Dart first, Dart end) : first_(first), end_(end) {}
+  constexpr iterator begin() const { return iterator(first_); }
+  constexpr iterator end() const { return iterator(end_); }
+  constexpr std::size_t size() const { return end_ - first_; }
+
+ private:
+  std::uint32_t first_, end_;
+};
+
+// Darts 0..n-1.
+constexpr Dart_range darts(std::size_t n) { return {Dart(0), Dart(static_cast<std::uint32_t>(n))}; }
+
+// One T per dart of a map, indexed by Dart.
+template <typename T>
+class Dart_map {
+  using Storage = std::vector<T>;
+
+ public:
+  Dart_map() = default;
+  explicit Dart_map(std::size_t darts, const T& value = T()) : values_(darts, value) {}
+
+  typename Storage::reference operator[](Dart d) { return values_[d]; }
+  typename Storage::const_reference operator[](Dart d) const { return values_[d]; }
+
+  std::size_t size() const { return values_.size(); }
+  bool empty() const { return values_.empty(); }
+  void resize(std::size_t darts, const T& value = T()) { values_.resize(darts, value); }
+  void assign(std::size_t darts, const T& value) { values_.assign(darts, value); }
+  void reserve(std::size_t darts) { values_.reserve(darts); }
+  void clear() { values_.clear(); }
+  // For the next dart a map creates.
+  void push_back(const T& value) { values_.push_back(value); }
+
+  // The values in dart order.
+  auto begin() { return values_.begin(); }
+  auto end() { return values_.end(); }
+  auto begin() const { return values_.begin(); }
+  auto end() const { return values_.end(); }
+
+  friend bool operator==(const Dart_map&, const Dart_map&) = default;
+
+ private:
+  Storage values_;
+};
+
+}  // namespace hexcomb
