@@ -80,7 +80,7 @@ void run_gmap(FuzzedDataProvider& in) {
         const std::uint32_t n = in.ConsumeIntegralInRange<std::uint32_t>(1, 6);
         if (g.number_of_darts() + 2 * n > max_darts) break;
         const Dart first = g.create_darts(2 * n);
-        const auto at = [&](std::uint32_t k) { return Dart(first + k); };
+        const auto at = [&](std::uint32_t k) { return Dart(first.index() + k); };
         for (std::uint32_t k = 0; k < n; ++k) g.sew(at(2 * k), at(2 * k + 1), 0);
         for (std::uint32_t k = 0; k < n; ++k) g.sew(at(2 * k + 1), at((2 * k + 2) % (2 * n)), 1);
         break;

@@ -17,7 +17,7 @@ namespace {
 // A combinatorial square as a 2-G-map: 8 darts, alpha_0 along sides, alpha_1 at corners.
 Dart make_square(Gmap<2>& g) {
   const Dart first = g.create_darts(8);
-  const auto at = [&](std::uint32_t k) { return Dart(first + k); };
+  const auto at = [&](std::uint32_t k) { return Dart(first.index() + k); };
   for (std::uint32_t i = 0; i < 4; ++i) {
     g.link_alpha(at(2 * i), at(2 * i + 1), 0);
     g.link_alpha(at(2 * i + 1), at((2 * i + 2) % 8), 1);
@@ -36,11 +36,11 @@ Gmap<3> make_cube() {
       g.link_alpha(Dart(8 * f + 2 * i), Dart(8 * f + 2 * i + 1), 0);
       g.link_alpha(Dart(8 * f + 2 * i + 1), Dart(8 * f + (2 * i + 2) % 8), 1);
     }
-  auto corner = [&](Dart d) { return faces[d / 8][((d % 8) + 1) / 2 % 4]; };
+  auto corner = [&](Dart d) { return faces[d.index() / 8][((d.index() % 8) + 1) / 2 % 4]; };
   auto other = [&](Dart d) { return corner(g.alpha(d, 0)); };
   for (Dart d : g.darts())
     for (Dart e : g.darts())
-      if (d < e && d / 8 != e / 8 && corner(d) == corner(e) && other(d) == other(e) && g.is_free(d, 2))
+      if (d < e && d.index() / 8 != e.index() / 8 && corner(d) == corner(e) && other(d) == other(e) && g.is_free(d, 2))
         g.link_alpha(d, e, 2);
   return g;
 }
@@ -96,7 +96,7 @@ TEST_CASE("sew<3> glues two cubes along a whole face orbit and unsew undoes it")
   // Second cube: copy the first one's involutions shifted by 48.
   const Gmap<3> c = make_cube();
   g.create_darts(48);
-  const auto in_b = [](Dart d) { return Dart(48 + d); };
+  const auto in_b = [](Dart d) { return Dart(48 + d.index()); };
   for (Dart d : c.darts())
     for (int i = 0; i <= 2; ++i)
       if (!c.is_free(d, i) && d < c.alpha(d, i)) g.link_alpha(in_b(d), in_b(c.alpha(d, i)), i);
@@ -225,6 +225,47 @@ TEST_CASE("marks are reserved, used and freed") {
   g.free_mark(m);
 }
 
+namespace {
+template <typename Map, typename Index>
+concept indexable_by = requires(Map m, Index i) {
+  m[i];
+};
+}  // namespace
+
+TEST_CASE("a dart is a handle of its own: made from its index, read back by index(), 4 bytes") {
+  // No integer converts to a dart silently, nor a dart to an integer.
+  static_assert(!std::is_convertible_v<std::uint32_t, Dart> && !std::is_convertible_v<int, Dart> &&
+                !std::is_convertible_v<std::size_t, Dart>);
+  static_assert(!std::is_convertible_v<Dart, std::uint32_t> && !std::is_convertible_v<Dart, std::size_t> &&
+                !std::is_convertible_v<Dart, int> && !std::is_convertible_v<Dart, bool>);
+  static_assert(std::is_constructible_v<Dart, std::uint32_t>);  // explicitly
+  static_assert(!std::is_convertible_v<Mark, Dart> && !std::is_convertible_v<Dart, Mark>);
+  // Per-dart data takes darts, not integers.
+  static_assert(indexable_by<Dart_map<int>, Dart> && !indexable_by<Dart_map<int>, std::uint32_t> &&
+                !indexable_by<Dart_map<int>, int>);
+  // As cheap as the index it replaced.
+  static_assert(sizeof(Dart) == 4 && std::is_trivially_copyable_v<Dart>);
+
+  CHECK(Dart(7).index() == 7);
+  CHECK(Dart() == Dart(0));
+  CHECK(Dart(3) < Dart(5));
+  CHECK(null_dart != Dart(0));
+  CHECK(std::hash<Dart>{}(Dart(9)) == std::hash<std::uint32_t>{}(9));
+  Gmap<2> g;
+  make_square(g);
+  std::vector<Dart> all;
+  for (Dart d : g.darts()) all.push_back(d);
+  CHECK(all.size() == 8);
+  CHECK(all.front() == Dart(0));
+  CHECK(all.back() == Dart(7));
+  CHECK(g.is_dart(Dart(7)));
+  CHECK_FALSE(g.is_dart(Dart(8)));
+  Dart_map<int> value(g.number_of_darts(), -1);
+  value[Dart(2)] = 2;
+  CHECK(value[Dart(2)] == 2);
+  CHECK(value[Dart(3)] == -1);
+}
+
 TEST_CASE("a Moebius strip of one square is non-orientable") {
   Gmap<2> g;
   make_square(g);
@@ -288,7 +329,7 @@ TEST_CASE("the kernel's assertions catch a dart, an involution or a mark out of 
 
 TEST_CASE("orbit_labels and two_colouring take any step, such as a word in the alphas") {
   // Six darts and the step d -> d + 2 (mod 6): two orbits, the even and the odd darts.
-  const auto plus_two = [](Dart d, auto&& emit) { emit(Dart((d + 2) % 6)); };
+  const auto plus_two = [](Dart d, auto&& emit) { emit(Dart((d.index() + 2) % 6)); };
   const auto [label, count] = orbit_labels(6, plus_two);
   CHECK(count == 2);
   CHECK(std::vector<std::uint32_t>(label.begin(), label.end()) == std::vector<std::uint32_t>{0, 1, 0, 1, 0, 1});
@@ -296,7 +337,7 @@ TEST_CASE("orbit_labels and two_colouring take any step, such as a word in the a
   for (std::uint32_t n : {4u, 5u}) {
     std::size_t conflicts = 0;
     const auto colour = two_colouring(
-        n, [&](Dart d, auto&& emit) { emit(Dart((d + 1) % n), true); }, [&](Dart) { ++conflicts; });
+        n, [&](Dart d, auto&& emit) { emit(Dart((d.index() + 1) % n), true); }, [&](Dart) { ++conflicts; });
     CHECK((conflicts == 0) == (n % 2 == 0));
     CHECK(colour[Dart(0)] == 0);
     CHECK(colour[Dart(1)] == 1);

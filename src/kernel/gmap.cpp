@@ -19,10 +19,10 @@ const char* to_string(Gmap_rule rule) {
 std::string Gmap_validity::message() const {
   switch (rule) {
     case Gmap_rule::none: return "valid G-map";
-    case Gmap_rule::dart_range: return fmt::format("alpha_{} of dart {} is not a dart of the map", i, dart);
-    case Gmap_rule::involution: return fmt::format("alpha_{} is not an involution at dart {}", i, dart);
+    case Gmap_rule::dart_range: return fmt::format("alpha_{} of dart {} is not a dart of the map", i, dart.index());
+    case Gmap_rule::involution: return fmt::format("alpha_{} is not an involution at dart {}", i, dart.index());
     case Gmap_rule::commutation:
-      return fmt::format("alpha_{} alpha_{} is not an involution at dart {}", i, j, dart);
+      return fmt::format("alpha_{} alpha_{} is not an involution at dart {}", i, j, dart.index());
   }
   return "unknown rule";
 }

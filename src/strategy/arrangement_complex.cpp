@@ -57,13 +57,13 @@ Hex_mesh Arrangement_complex::to_hex_mesh() const {
           queue.push_back(e);
         } else if (local[e] != l || dart_of[static_cast<std::size_t>(l)] != e) {
           throw std::invalid_argument(
-              fmt::format("Arrangement_complex: the triple point of dart {} is not dual to a hex", d0));
+              fmt::format("Arrangement_complex: the triple point of dart {} is not dual to a hex", d0.index()));
         }
       }
     }
     if (queue.size() != reference_hex::darts)
       throw std::invalid_argument(fmt::format("Arrangement_complex: the triple point of dart {} has {} flags, not {}",
-                                              d0, queue.size(), reference_hex::darts));
+                                              d0.index(), queue.size(), reference_hex::darts));
     Hex h{};
     for (int k = 0; k < reference_hex::darts; ++k)
       h[static_cast<std::size_t>(reference_hex::corner_of(k))] = chamber_vertex_[dart_of[static_cast<std::size_t>(k)]];

@@ -85,11 +85,11 @@ Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> f
   std::vector<bool> chosen(all.size(), false);
   for (const Dart x : faces) {
     if (!g.is_dart(x)) {
-      out.reason = fmt::format("dart {} is not in the complex ({} darts)", x, darts);
+      out.reason = fmt::format("dart {} is not in the complex ({} darts)", x.index(), darts);
       return out;
     }
     if (kind == Layer::pillow && g.is_free(x, 3)) {
-      out.reason = fmt::format("face of dart {} is on the boundary, which a pillow may not touch", x);
+      out.reason = fmt::format("face of dart {} is on the boundary, which a pillow may not touch", x.index());
       return out;
     }
     chosen[all.of_dart[x]] = true;
@@ -147,12 +147,12 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
   for (std::size_t i = 0; i < layer.faces.size(); ++i) {
     const Dart x = layer.faces[i];
     if (!g.is_dart(x) || layer.copies[i] == 0) {
-      out.reason =
-          fmt::format("face {} of the layer: dart {} or its copy count {} is out of range", i, x, layer.copies[i]);
+      out.reason = fmt::format("face {} of the layer: dart {} or its copy count {} is out of range", i, x.index(),
+                               layer.copies[i]);
       return out;
     }
     if (slot[all.of_dart[x]] >= 0) {
-      out.reason = fmt::format("face of dart {} is listed twice", x);
+      out.reason = fmt::format("face of dart {} is listed twice", x.index());
       return out;
     }
     slot[all.of_dart[x]] = static_cast<int>(i);
@@ -256,13 +256,13 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
       const std::size_t h = result.add_hex();
       out.new_hexes.push_back(h);
       if (!result.glue(below, Hex_complex::dart(h, bottom))) {
-        out.reason = fmt::format("face of dart {} cannot take a hex", x);
+        out.reason = fmt::format("face of dart {} cannot take a hex", x.index());
         return out;
       }
       below = Hex_complex::dart(h, top);
     }
     if (above != x && !result.glue(above, below)) {
-      out.reason = fmt::format("face of dart {} cannot take a hex", x);
+      out.reason = fmt::format("face of dart {} cannot take a hex", x.index());
       return out;
     }
   }
@@ -283,7 +283,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
     }
     if (r.alpha(a, 3) == b) continue;
     if (!result.glue(a, b)) {
-      out.reason = fmt::format("copies at the faces of darts {} and {} do not fit", p.from, p.to);
+      out.reason = fmt::format("copies at the faces of darts {} and {} do not fit", p.from.index(), p.to.index());
       return out;
     }
   }

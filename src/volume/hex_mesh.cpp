@@ -83,7 +83,7 @@ std::size_t Hex_mesh::memory_bytes() const {
 }
 
 Hex_mesh Hex_mesh::from_hexes(std::vector<Hex> hexes, std::size_t vertex_count, std::vector<Point> points) {
-  if (hexes.size() > (null_dart - 1) / ref::darts)
+  if (hexes.size() > (null_dart.index() - 1) / ref::darts)
     throw std::invalid_argument("Hex_mesh: too many hexes for 32-bit darts");
   for (std::size_t h = 0; h < hexes.size(); ++h)
     for (Vertex_id v : hexes[h])

@@ -1,20 +1,43 @@
-// Darts, the data per dart and the range of darts.  A dart is its index in
-// its G-map.  Dart_map<T> holds one T per dart, indexed by darts; darts(n) is
+// Darts by type: a Dart is an index into a G-map's darts that does not mix
+// with the other indices (vertex ids, quads, hexes, counts, alpha indices,
+// marks), like CGAL's Dart_handle or OpenVolumeMesh's typed handles.  It is
+// made from an index and gives it back only by name (Dart(i), d.index()), so
+// the arithmetic of a dart numbering (8q + k on a quad surface, 48h + k in a
+// hex mesh) is written once, in the numbering's own helpers.
+//
+// Dart_map<T> holds one T per dart and is indexed by darts only; darts(n) is
 // the range of darts 0..n-1 in increasing order.
 #pragma once
 
+#include <compare>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <iterator>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace hexcomb {
 
-using Dart = std::uint32_t;
+class Dart {
+ public:
+  // Dart 0, as the value-initialized integer was (std::array<Dart, 2>{}).
+  constexpr Dart() = default;
+  constexpr explicit Dart(std::uint32_t index) : index_(index) {}
+  constexpr std::uint32_t index() const { return index_; }
+  friend constexpr bool operator==(Dart, Dart) = default;
+  friend constexpr auto operator<=>(Dart, Dart) = default;
+
+ private:
+  std::uint32_t index_ = 0;
+};
+// Four bytes copied by value, as the index it replaces: a 3-G-map stores
+// four of them per dart.
+static_assert(sizeof(Dart) == sizeof(std::uint32_t) && std::is_trivially_copyable_v<Dart>);
 
 // No dart: the largest index, which Gmap never hands out.
-inline constexpr Dart null_dart = std::numeric_limits<Dart>::max();
+inline constexpr Dart null_dart{std::numeric_limits<std::uint32_t>::max()};
 
 // The darts first, first+1, ..., end-1 (Gmap::darts(), a hex's 48 darts).
 class Dart_range {
@@ -39,7 +62,7 @@ class Dart_range {
    private:
     std::uint32_t i_ = 0;
   };
-  constexpr Dart_range(Dart first, Dart end) : first_(first), end_(end) {}
+  constexpr Dart_range(Dart first, Dart end) : first_(first.index()), end_(end.index()) {}
   constexpr iterator begin() const { return iterator(first_); }
   constexpr iterator end() const { return iterator(end_); }
   constexpr std::size_t size() const { return end_ - first_; }
@@ -60,8 +83,8 @@ class Dart_map {
   Dart_map() = default;
   explicit Dart_map(std::size_t darts, const T& value = T()) : values_(darts, value) {}
 
-  typename Storage::reference operator[](Dart d) { return values_[d]; }
-  typename Storage::const_reference operator[](Dart d) const { return values_[d]; }
+  typename Storage::reference operator[](Dart d) { return values_[d.index()]; }
+  typename Storage::const_reference operator[](Dart d) const { return values_[d.index()]; }
 
   std::size_t size() const { return values_.size(); }
   bool empty() const { return values_.empty(); }
@@ -85,3 +108,8 @@ class Dart_map {
 };
 
 }  // namespace hexcomb
+
+template <>
+struct std::hash<hexcomb::Dart> {
+  std::size_t operator()(hexcomb::Dart d) const noexcept { return std::hash<std::uint32_t>{}(d.index()); }
+};

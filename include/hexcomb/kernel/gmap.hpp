@@ -70,14 +70,14 @@ class Gmap {
   std::size_t number_of_darts() const { return alpha_.size(); }
   // Every dart, in increasing order.
   Dart_range darts() const { return hexcomb::darts(alpha_.size()); }
-  bool is_dart(Dart d) const { return d < alpha_.size(); }
+  bool is_dart(Dart d) const { return d.index() < alpha_.size(); }
   static constexpr std::size_t bytes_per_dart() {
     return sizeof(std::array<Dart, D + 1>) + sizeof(std::uint32_t);
   }
 
   // A new dart, free in every dimension.
   Dart create_dart() {
-    if (alpha_.size() >= static_cast<std::size_t>(null_dart))
+    if (alpha_.size() >= static_cast<std::size_t>(null_dart.index()))
       throw std::length_error("Gmap: too many darts for 32-bit indices");
     const Dart d(static_cast<std::uint32_t>(alpha_.size()));
     std::array<Dart, D + 1> a;
@@ -334,12 +334,12 @@ class Gmap<D>::Orbit_representatives {
     Dart operator*() const { return d_; }
     // To the next dart not in an orbit met so far, whose orbit it then claims.
     iterator& operator++() {
-      d_ = Dart(d_ + 1);
+      d_ = Dart(d_.index() + 1);
       range_->claim_from(d_);
       return *this;
     }
     void operator++(int) { ++*this; }
-    bool operator==(std::default_sentinel_t) const { return d_ >= range_->map_.number_of_darts(); }
+    bool operator==(std::default_sentinel_t) const { return d_.index() >= range_->map_.number_of_darts(); }
 
    private:
     friend class Orbit_representatives;
@@ -360,8 +360,8 @@ class Gmap<D>::Orbit_representatives {
       : map_(map), scratch_(map), walk_(Alpha_step{&map, s}, Mark_claim{&map, scratch_.mark()}) {}
   // Moves d to the first dart >= d of an orbit not met yet and marks that orbit.
   void claim_from(Dart& d) {
-    while (d < map_.number_of_darts() && map_.is_marked(d, scratch_.mark())) d = Dart(d + 1);
-    if (d == map_.number_of_darts()) return;
+    while (d.index() < map_.number_of_darts() && map_.is_marked(d, scratch_.mark())) d = Dart(d.index() + 1);
+    if (d.index() == map_.number_of_darts()) return;
     walk_.restart(d);
     walk_.run();
   }

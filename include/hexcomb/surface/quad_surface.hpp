@@ -48,9 +48,9 @@ class Quad_surface {
   static Dart dart(std::size_t q, int k) {
     return Dart(static_cast<std::uint32_t>(8 * q + static_cast<std::size_t>(k)));
   }
-  static std::size_t quad_of(Dart d) { return d / 8; }
+  static std::size_t quad_of(Dart d) { return d.index() / 8; }
   // k of dart(q, k).
-  static int local_dart(Dart d) { return static_cast<int>(d % 8); }
+  static int local_dart(Dart d) { return static_cast<int>(d.index() % 8); }
   static int corner_of(Dart d) { return (local_dart(d) + 1) / 2 % 4; }
   static int side_of(Dart d) { return local_dart(d) / 2; }
   Vertex_id vertex(Dart d) const { return quads_[quad_of(d)][static_cast<std::size_t>(corner_of(d))]; }

@@ -71,8 +71,8 @@ class Hex_mesh {
   static Dart dart(std::size_t h, int k) {
     return Dart(static_cast<std::uint32_t>(reference_hex::darts * h + static_cast<std::size_t>(k)));
   }
-  static std::size_t hex_of(Dart d) { return d / reference_hex::darts; }
-  static int local_dart(Dart d) { return static_cast<int>(d % reference_hex::darts); }
+  static std::size_t hex_of(Dart d) { return d.index() / reference_hex::darts; }
+  static int local_dart(Dart d) { return static_cast<int>(d.index() % reference_hex::darts); }
   Vertex_id vertex(Dart d) const;
   // The hex face (0..5 in reference_hex::faces) of a dart, and its vertices
   // in the outward cyclic order of that face.
