@@ -244,10 +244,10 @@ TEST_CASE("a dart is a handle of its own: made from its index, read back by inde
   static_assert(indexable_by<Dart_map<int>, Dart> && !indexable_by<Dart_map<int>, std::uint32_t> &&
                 !indexable_by<Dart_map<int>, int>);
   // As cheap as the index it replaced.
-  static_assert(sizeof(Dart) == 4 && std::is_trivially_copyable_v<Dart>);
+  static_assert(sizeof(Dart) == 4 && std::is_trivial_v<Dart>);
 
   CHECK(Dart(7).index() == 7);
-  CHECK(Dart() == Dart(0));
+  CHECK(Dart{} == Dart(0));
   CHECK(Dart(3) < Dart(5));
   CHECK(null_dart != Dart(0));
   CHECK(std::hash<Dart>{}(Dart(9)) == std::hash<std::uint32_t>{}(9));

@@ -42,11 +42,12 @@ std::optional<Inner_surface> inner_surface(const Hex_complex& c, std::size_t col
   for (Dart k : b.map.darts()) {
     const Dart d = b.of_dart[k];
     if (Hex_mesh::hex_of(d) < collar && Hex_mesh::face_of(d) == inner_face) {
-      index[k] = out.map.create_dart();
       keep.push_back(k);
       out.of_dart.push_back(d);
     }
   }
+  out.map.create_darts(keep.size());
+  for (Dart k : out.map.darts()) index[keep[k]] = k;
   for (Dart k : out.map.darts())
     for (int i = 0; i < 3; ++i) {
       const Dart n = index[b.map.alpha(keep[k], i)];

@@ -44,12 +44,11 @@ bool Hex_complex::glue(Dart a, Dart b) {
 
 Hex_complex::Boundary Hex_complex::boundary() const {
   Boundary out;
-  Dart_map<Dart> index(map_.number_of_darts(), null_dart);
   for (Dart d : map_.darts())
-    if (map_.is_free(d, 3)) {
-      index[d] = out.map.create_dart();
-      out.of_dart.push_back(d);
-    }
+    if (map_.is_free(d, 3)) out.of_dart.push_back(d);
+  out.map.create_darts(out.of_dart.size());
+  Dart_map<Dart> index(map_.number_of_darts(), null_dart);
+  for (Dart k : out.map.darts()) index[out.of_dart[k]] = k;
   for (Dart k : out.map.darts()) {
     const Dart d = out.of_dart[k];
     Dart e = map_.alpha(d, 2);

@@ -22,19 +22,20 @@ namespace hexcomb {
 
 class Dart {
  public:
-  // Dart 0, as the value-initialized integer was (std::array<Dart, 2>{}).
-  constexpr Dart() = default;
+  // Trivial, as the integer was: Dart{} is dart 0, `Dart d;` is unset.
+  Dart() = default;
   constexpr explicit Dart(std::uint32_t index) : index_(index) {}
   constexpr std::uint32_t index() const { return index_; }
   friend constexpr bool operator==(Dart, Dart) = default;
   friend constexpr auto operator<=>(Dart, Dart) = default;
 
  private:
-  std::uint32_t index_ = 0;
+  std::uint32_t index_;
 };
 // Four bytes copied by value, as the index it replaces: a 3-G-map stores
-// four of them per dart.
-static_assert(sizeof(Dart) == sizeof(std::uint32_t) && std::is_trivially_copyable_v<Dart>);
+// four of them per dart.  Trivial, so that std::vector<Dart> grows by memmove
+// (libstdc++ relocates element by element otherwise).
+static_assert(sizeof(Dart) == sizeof(std::uint32_t) && std::is_trivial_v<Dart>);
 
 // No dart: the largest index, which Gmap never hands out.
 inline constexpr Dart null_dart{std::numeric_limits<std::uint32_t>::max()};
@@ -81,15 +82,20 @@ class Dart_map {
 
  public:
   Dart_map() = default;
-  explicit Dart_map(std::size_t darts, const T& value = T()) : values_(darts, value) {}
+  // The value is taken by value so that std::vector fills from a local the
+  // compiler can see: filled from a reference to null_dart, libstdc++ 12 at
+  // -O3 stores the darts one at a time, from a copy it writes a memset (four
+  // 0xff bytes).  isomorphism_from fills two maps per start dart, which made
+  // `sheet spanning` 1.7 times slower.
+  explicit Dart_map(std::size_t darts, T value = T()) : values_(darts, value) {}
 
   typename Storage::reference operator[](Dart d) { return values_[d.index()]; }
   typename Storage::const_reference operator[](Dart d) const { return values_[d.index()]; }
 
   std::size_t size() const { return values_.size(); }
   bool empty() const { return values_.empty(); }
-  void resize(std::size_t darts, const T& value = T()) { values_.resize(darts, value); }
-  void assign(std::size_t darts, const T& value) { values_.assign(darts, value); }
+  void resize(std::size_t darts, T value = T()) { values_.resize(darts, value); }
+  void assign(std::size_t darts, T value) { values_.assign(darts, value); }
   void reserve(std::size_t darts) { values_.reserve(darts); }
   void clear() { values_.clear(); }
   // For the next dart a map creates.
