@@ -30,7 +30,7 @@ struct Construction {
   // The hexes of quad q's cell are cell_begin[q] .. cell_begin[q + 1] - 1
   // (the core's come first).
   std::vector<std::size_t> cell_begin;
-  std::size_t fitting_rounds = 0;  // certificate runs of Templates::fitted
+  std::size_t fitting_rounds = 0;  // assemblies Templates::fitted built, the kept one included
 };
 
 // Which templates fill the cells: the search's meshes as they are (64 hexes
