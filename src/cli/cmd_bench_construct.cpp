@@ -154,7 +154,7 @@ const bool registered = register_command([](CLI::App& app, Action& action) {
   sub->add_option("--templates", o->templates,
                   "Cell templates: pillowed (always valid), bare, or fitted (bare except around the bare assembly's "
                   "violations, as mesh uses)")
-      ->check(CLI::IsMember({"pillowed", "bare", "fitted"}))
+      ->check(CLI::IsMember(template_names))
       ->capture_default_str();
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 });

@@ -136,16 +136,13 @@ Hexes run_arrangement(const Quad_surface& surface, const Arrangement_options& op
                      fmt::format("{}: the arrangement strategy did not mesh it: {}", surface.name(), a.reason));
 }
 
-Hexes run_construct(const Quad_surface& surface, construct::Templates templates) {
-  construct::Construction c = construct::construct_hexes(surface, templates);
-  return {std::move(c.hexes), c.vertex_count, 0, {}, Mesh_store::none, 0, {}};
-}
-
 // The linear construction, which meshes every even 3-connected sphere: the
 // bare templates where their assembly certifies, the pillowed ones around
 // its violations (Templates::fitted).
 Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options, Clock::time_point start) {
-  return certified(surface, run_construct(surface, construct::Templates::fitted), "construct", options, start);
+  construct::Construction c = construct::construct_hexes(surface, construct::Templates::fitted);
+  return certified(surface, {std::move(c.hexes), c.vertex_count, 0, {}, Mesh_store::none, 0, {}}, "construct", options,
+                   start);
 }
 
 // Hexes laid from the outside in on the input's vertex ids, and the surface
@@ -418,14 +415,15 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   const bool flipped = std::any_of(shell.insertions.begin(), shell.insertions.end(), [](const Surface_insertion& i) {
     return i.kind == Surface_insertion::Kind::untangle;
   });
-  Shell pillowed = shell;
+  std::optional<Shell> pillowed;
   if (flipped) {
-    pillowed.add(Pillow(shell.left));
+    pillowed = shell;
+    pillowed->add(Pillow(shell.left));
     Surface_insertion rec;
     rec.kind = Surface_insertion::Kind::pillow;
     rec.quads = core->quad_count();
     rec.layer_hexes = core->quad_count();
-    pillowed.insertions.insert(pillowed.insertions.begin(), rec);
+    pillowed->insertions.insert(pillowed->insertions.begin(), rec);
   }
   if (options.progress)
     options.progress(fmt::format("{}: the {}-quad core inside a shell of {} hexes", surface.name(), core->quad_count(),
@@ -439,7 +437,7 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   std::vector<Variant> variants;
   for (Level_hexes& inner : inners) {
     variants.push_back({&inner, &shell, shell.hexes.size() + inner.hexes.size()});
-    if (flipped) variants.push_back({&inner, &pillowed, pillowed.hexes.size() + inner.hexes.size()});
+    if (pillowed) variants.push_back({&inner, &*pillowed, pillowed->hexes.size() + inner.hexes.size()});
   }
   std::stable_sort(variants.begin(), variants.end(),
                    [](const Variant& a, const Variant& b) { return a.hexes < b.hexes; });

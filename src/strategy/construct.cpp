@@ -5,6 +5,8 @@
 #include "hexcomb/volume/certificate.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
