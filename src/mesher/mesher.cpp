@@ -376,7 +376,9 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
       changed = true;
       if (reached_cube) break;
     }
-    Untangling u = untangle_chords(shell.left, shell.inner_hexes());
+    Untangling_options uo;
+    uo.stall_rounds = options.untangle_stall_rounds;
+    Untangling u = untangle_chords(shell.left, shell.inner_hexes(), uo);
     if (u.self_crossings_after < u.self_crossings_before) {
       Surface_insertion rec;
       rec.kind = Surface_insertion::Kind::untangle;

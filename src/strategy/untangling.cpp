@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <tuple>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace hexcomb {
@@ -143,6 +144,60 @@ std::vector<Lens_arcs> lens_candidates(const Walks& w, std::size_t max_arc) {
   return out;
 }
 
+// Lens candidates that were tried and did not flip, remembered until a flip
+// changes the surface near them.  On a large surface most candidates are
+// stuck lenses or curves whose small side is the outside, and the walk after
+// every flip would try each of them again: what a try reads (the fill over
+// its region, the moves around it and their checks) lies within a few rings
+// of the vertices it filled and its arcs' corners, so a flip farther away
+// leaves its outcome as it was.
+class Failed_tries {
+ public:
+  struct Key {
+    std::uint32_t p, q, alpha_first, beta_first, alpha_steps, beta_steps;
+    bool neutral;
+    bool operator==(const Key&) const = default;
+  };
+
+  bool has(const Key& k, std::size_t cap) const {
+    const auto it = index_.find(k);
+    return it != index_.end() && valid_[it->second] && cap_[it->second] == cap;
+  }
+  // A failed try and the vertices it read.
+  void add(const Key& k, std::size_t cap, const std::vector<Vertex_id>& read) {
+    const auto e = static_cast<std::uint32_t>(valid_.size());
+    index_[k] = e;
+    valid_.push_back(1);
+    cap_.push_back(cap);
+    for (Vertex_id v : read) {
+      if (v >= at_.size()) at_.resize(v + 1);
+      at_[v].push_back(e);
+    }
+  }
+  // Forgets every try that read a vertex of `changed`.
+  void forget_at(const std::vector<Vertex_id>& changed) {
+    for (Vertex_id v : changed) {
+      if (v >= at_.size()) continue;
+      for (std::uint32_t e : at_[v]) valid_[e] = 0;
+      at_[v].clear();
+    }
+  }
+
+ private:
+  struct Key_hash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = k.neutral;
+      for (std::uint32_t x : {k.p, k.q, k.alpha_first, k.beta_first, k.alpha_steps, k.beta_steps})
+        h = (h ^ x) * 0x100000001b3ull;
+      return static_cast<std::size_t>(h);
+    }
+  };
+  std::unordered_map<Key, std::uint32_t, Key_hash> index_;
+  std::vector<std::uint8_t> valid_;
+  std::vector<std::size_t> cap_;
+  std::vector<std::vector<std::uint32_t>> at_;  // per vertex, the tries that read it
+};
+
 std::uint64_t edge_key(Vertex_id a, Vertex_id b) {
   if (a > b) std::swap(a, b);
   return (static_cast<std::uint64_t>(a) << 32) | b;
@@ -172,6 +227,15 @@ class Untangler {
   // Fills lens from the arcs, marking its region and arcs in the scratch
   // marks; true when the arcs bound a lens.  clear() undoes the marks.
   bool lens_region(const Walks& w, const Lens_arcs& a, Lens& lens);
+  // How many vertices the fill of a's region may reach before it is taken
+  // for the outside.
+  std::size_t fill_cap(const Lens_arcs& a) const;
+  // What identifies a's try across walks, and the vertices a try read.
+  static Failed_tries::Key try_key(const Walks& w, const Lens_arcs& a, bool neutral);
+  std::vector<Vertex_id> read_by(const Lens& lens) const;
+  // The vertices within four rings of faces around h: where a flip of h can
+  // change what a try reads.
+  std::vector<Vertex_id> near(const Hex& h);
   void clear(const Lens& lens);
   // One flip that shrinks the lens; with neutral, one that only changes
   // it when none shrinks it.
@@ -187,6 +251,9 @@ class Untangler {
   std::size_t placed_;
   std::vector<char> in_region_;        // per vertex
   std::vector<std::uint8_t> on_arc_;  // per face slot: 1 alpha, 2 beta
+  std::vector<std::uint32_t> near_mark_;  // per vertex, for near()
+  std::uint32_t near_round_ = 0;
+  Failed_tries failed_;
   // The flips applied, in order (the cavity's history after the placed hexes).
   std::vector<Move_type> flips_;
   // Applies m when it meets every quad left on the surface in a cell of
@@ -195,12 +262,15 @@ class Untangler {
     if (!meets_surface_in_cells(m)) return false;
     cavity_.apply(m);
     flips_.push_back(m.type);
+    failed_.forget_at(near(cavity_.hexes().back()));
     return true;
   }
   bool meets_surface_in_cells(const Move& m) const;
   void undo() {
+    const Hex h = cavity_.hexes().back();
     cavity_.undo();
     flips_.pop_back();
+    failed_.forget_at(near(h));
   }
 };
 
@@ -296,10 +366,7 @@ bool Untangler::lens_region(const Walks& w, const Lens_arcs& a, Lens& lens) {
   // The side of the arcs' closed curve that holds p's corner.
   lens.region.assign(1, lens.corner_p);
   in_region_[lens.corner_p] = 1;
-  // A disk of perimeter P holds about P^2 / 16 vertices when it is a grid;
-  // a fill past four times that has found the outside.
-  const std::size_t perimeter = lens.alpha.size() + lens.beta.size() + 2;
-  const std::size_t cap = std::min(cavity_.face_count() / 2 + 2, perimeter * perimeter / 4 + 16);
+  const std::size_t cap = fill_cap(a);
   for (std::size_t i = 0; i < lens.region.size(); ++i) {
     const Vertex_id v = lens.region[i];
     for (const Cavity::Edge_out& e : cavity_.edges_out(v)) {
@@ -310,6 +377,62 @@ bool Untangler::lens_region(const Walks& w, const Lens_arcs& a, Lens& lens) {
     if (lens.region.size() > cap) return false;  // the big side: not taken as a lens
   }
   return in_region_[lens.corner_q] != 0;
+}
+
+std::size_t Untangler::fill_cap(const Lens_arcs& a) const {
+  // A disk of perimeter P holds about P^2 / 16 vertices when it is a grid;
+  // a fill past four times that has found the outside.  The perimeter is
+  // the quads inside the arcs, p and q.
+  const std::size_t perimeter = a.length + 2;
+  return std::min(cavity_.face_count() / 2 + 2, perimeter * perimeter / 4 + 16);
+}
+
+Failed_tries::Key Untangler::try_key(const Walks& w, const Lens_arcs& a, bool neutral) {
+  const auto& walk = w.chords[a.chord];
+  const std::size_t n = walk.size();
+  const std::size_t beta_next = a.beta_forward ? (a.beta_from + 1) % n : (a.beta_from + n - 1) % n;
+  const std::size_t beta_steps =
+      a.beta_forward ? forward_distance(a.beta_from, a.beta_to, n) : forward_distance(a.beta_to, a.beta_from, n);
+  return {walk[a.alpha_from].face,
+          walk[a.alpha_to].face,
+          walk[(a.alpha_from + 1) % n].face,
+          walk[beta_next].face,
+          static_cast<std::uint32_t>(forward_distance(a.alpha_from, a.alpha_to, n)),
+          static_cast<std::uint32_t>(beta_steps),
+          neutral};
+}
+
+std::vector<Vertex_id> Untangler::read_by(const Lens& lens) const {
+  std::vector<Vertex_id> out = lens.region;
+  for (const auto* arc : {&lens.alpha, &lens.beta})
+    for (std::uint32_t f : *arc) out.insert(out.end(), cavity_.face(f).begin(), cavity_.face(f).end());
+  for (std::uint32_t f : {lens.p, lens.q}) out.insert(out.end(), cavity_.face(f).begin(), cavity_.face(f).end());
+  return out;
+}
+
+std::vector<Vertex_id> Untangler::near(const Hex& h) {
+  near_mark_.resize(cavity_.vertex_count(), 0);
+  ++near_round_;
+  std::vector<Vertex_id> out;
+  for (Vertex_id v : h)
+    if (v < near_mark_.size() && near_mark_[v] != near_round_) {
+      near_mark_[v] = near_round_;
+      out.push_back(v);
+    }
+  // A try reads the faces within three rings of what it filled (the moves it
+  // tries and their checks); a flip changes the faces at its hex's vertices.
+  for (std::size_t ring = 0, begin = 0; ring < 4; ++ring) {
+    const std::size_t end = out.size();
+    for (std::size_t i = begin; i < end; ++i)
+      for (const Cavity::Edge_out& e : cavity_.edges_out(out[i]))
+        for (Vertex_id x : cavity_.face(e.face))
+          if (near_mark_[x] != near_round_) {
+            near_mark_[x] = near_round_;
+            out.push_back(x);
+          }
+    begin = end;
+  }
+  return out;
 }
 
 bool Untangler::apply_if(Move_type t, std::uint32_t seed, Vertex_id corner, const std::vector<std::uint32_t>& wanted) {
@@ -525,9 +648,13 @@ Untangling Untangler::run() {
       for (const Lens_arcs& a : candidates) {
         if (cavity_.hexes().size() - placed_ >= options_.max_hexes) break;
         if (!arcs_alive(w, a)) continue;
+        const Failed_tries::Key key = try_key(w, a, neutral == 1);
+        const std::size_t cap = fill_cap(a);
+        if (failed_.has(key, cap)) continue;
         Lens lens;
         const bool is_lens = lens_region(w, a, lens) && !lens.alpha.empty() && !lens.beta.empty();
         const bool done = is_lens && flip_in(lens, neutral == 1);
+        if (!done) failed_.add(key, cap, read_by(lens));
         clear(lens);
         if (done) {
           flipped = true;

@@ -41,9 +41,10 @@ namespace hexcomb {
 
 struct Untangling_options {
   std::size_t max_hexes = 2'000'000;
-  // Above one_flip_per_walk_max_quads: rounds after the last closed lens
-  // before giving up (below: flips, twice the quads).
-  std::size_t stall_rounds = 32;
+  // Above one_flip_per_walk_max_quads: rounds after the fewest
+  // self-crossings so far before giving up (below: flips, twice the quads).
+  // A lens is emptied one flip a round, so a large one takes hundreds.
+  std::size_t stall_rounds = 300;
   // Arcs of lenses looked for: up to first_arc quads, doubled up to max_arc
   // while no lens flips.
   std::size_t first_arc = 32;

@@ -55,6 +55,13 @@ struct Mesh_options {
   std::size_t dead_end_search_max_quads = 30;
   std::uint64_t dead_end_search_nodes = 20'000;
   std::size_t dead_end_max_hexes = 2'000'000;
+  // automatic: on surfaces of more than 1,500 quads, untangling flips in
+  // rounds (one flip in every lens, then the chords walked again) and stops
+  // after this many rounds that leave as many self-crossings as the best
+  // round so far.  A lens is emptied one flip a round, so a large one takes
+  // hundreds of rounds; each is a walk of the whole surface, which is what
+  // this bounds (figures in notes/issue-16.md).
+  std::size_t untangle_stall_rounds = 300;
   // The certified mesh gets coordinates for its interior vertices, and for
   // its boundary on the unit sphere when the surface has none
   // (geometry/embedding.hpp).
