@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <tuple>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace hexcomb {
 
@@ -46,11 +45,17 @@ struct Walks {
   bool is_self_crossing(std::uint32_t f) const { return chord_of[f][0] == chord_of[f][1]; }
 };
 
-Walks walk_chords(const Cavity& c) {
-  Walks w;
-  w.chord_of.assign(c.face_slots(), {none, none});
-  w.step_of.assign(c.face_slots(), {none, none});
-  for (std::uint32_t f : c.alive_face_ids())
+// Into w, whose storage is reused: flips leave ever more dead face slots
+// behind, and a walk clears only the entries its last walk set.
+void walk_chords(const Cavity& c, Walks& w) {
+  for (const auto& walk : w.chords)
+    for (const Passage& p : walk) w.chord_of[p.face] = w.step_of[p.face] = {none, none};
+  w.chord_of.resize(c.face_slots(), {none, none});
+  w.step_of.resize(c.face_slots(), {none, none});
+  w.chords.clear();
+  w.self_crossings = 0;
+  const std::vector<std::uint32_t> alive = c.alive_face_ids();
+  for (std::uint32_t f : alive)
     for (std::uint8_t parity = 0; parity < 2; ++parity) {
       if (w.chord_of[f][parity] != none) continue;
       const auto id = static_cast<std::uint32_t>(w.chords.size());
@@ -64,9 +69,8 @@ Walks walk_chords(const Cavity& c) {
       } while (p.face != f || p.entry % 2 != parity);
       w.chords.push_back(std::move(walk));
     }
-  for (std::uint32_t f : c.alive_face_ids())
+  for (std::uint32_t f : alive)
     if (w.is_self_crossing(f)) ++w.self_crossings;
-  return w;
 }
 
 // Two arcs of one chord between self-crossings p and q: alpha is steps
@@ -198,11 +202,6 @@ class Failed_tries {
   std::vector<std::vector<std::uint32_t>> at_;  // per vertex, the tries that read it
 };
 
-std::uint64_t edge_key(Vertex_id a, Vertex_id b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-
 // The corner shared by sides s and t (adjacent) of q.
 Vertex_id shared_corner(const Quad& q, int s, int t) {
   if ((s + 1) % 4 == t) return q[static_cast<std::size_t>(t)];
@@ -223,6 +222,7 @@ class Untangler {
     Vertex_id corner_p = 0, corner_q = 0;
     std::vector<std::uint32_t> alpha, beta;  // quads strictly inside the arcs, from p to q
     std::vector<Vertex_id> region;           // the vertices inside
+    std::vector<std::uint32_t> crossed;      // faces with a side marked in crossed_side_
   };
   // Fills lens from the arcs, marking its region and arcs in the scratch
   // marks; true when the arcs bound a lens.  clear() undoes the marks.
@@ -251,9 +251,11 @@ class Untangler {
   std::size_t placed_;
   std::vector<char> in_region_;        // per vertex
   std::vector<std::uint8_t> on_arc_;  // per face slot: 1 alpha, 2 beta
+  std::vector<std::uint8_t> crossed_side_;  // per face slot: the sides the lens's arcs cross
   std::vector<std::uint32_t> near_mark_;  // per vertex, for near()
   std::uint32_t near_round_ = 0;
   Failed_tries failed_;
+  Walks search_walk_;  // search_from's, apart from the round's
   // The flips applied, in order (the cavity's history after the placed hexes).
   std::vector<Move_type> flips_;
   // Applies m when it meets every quad left on the surface in a cell of
@@ -325,6 +327,7 @@ void Untangler::clear(const Lens& lens) {
   for (Vertex_id v : lens.region) in_region_[v] = 0;
   for (std::uint32_t f : lens.alpha) on_arc_[f] = 0;
   for (std::uint32_t f : lens.beta) on_arc_[f] = 0;
+  for (std::uint32_t f : lens.crossed) crossed_side_[f] = 0;
 }
 
 bool Untangler::lens_region(const Walks& w, const Lens_arcs& a, Lens& lens) {
@@ -343,14 +346,18 @@ bool Untangler::lens_region(const Walks& w, const Lens_arcs& a, Lens& lens) {
   lens.corner_p = shared_corner(qp, (at_p.entry + 2) % 4, beta_out);
   lens.corner_q = shared_corner(qq, at_q.entry, beta_in);
 
-  std::unordered_set<std::uint64_t> crossed;
+  crossed_side_.resize(cavity_.face_slots(), 0);
+  auto cross = [&](std::uint32_t f, int side) {
+    if (crossed_side_[f] == 0) lens.crossed.push_back(f);
+    crossed_side_[f] = static_cast<std::uint8_t>(crossed_side_[f] | (1u << side));
+  };
   auto add_arc = [&](std::size_t from, std::size_t to, std::vector<std::uint32_t>& inner, bool forward) {
-    // Steps from .. to - 1 going forward: their exit sides are crossed.
+    // Steps from .. to - 1 going forward: their exit sides are crossed, in
+    // the face left and in the face entered.
     for (std::size_t k = from; k != to; k = (k + 1) % n) {
-      const Passage s = walk[k];
-      const Quad& q = cavity_.face(s.face);
-      const int side = (s.entry + 2) % 4;
-      crossed.insert(edge_key(q[static_cast<std::size_t>(side)], q[static_cast<std::size_t>((side + 1) % 4)]));
+      const Passage s = walk[k], next = walk[(k + 1) % n];
+      cross(s.face, (s.entry + 2) % 4);
+      cross(next.face, next.entry);
       if (k != from) inner.push_back(s.face);
     }
     if (!forward) std::reverse(inner.begin(), inner.end());
@@ -370,7 +377,8 @@ bool Untangler::lens_region(const Walks& w, const Lens_arcs& a, Lens& lens) {
   for (std::size_t i = 0; i < lens.region.size(); ++i) {
     const Vertex_id v = lens.region[i];
     for (const Cavity::Edge_out& e : cavity_.edges_out(v)) {
-      if (in_region_[e.to] || crossed.count(edge_key(v, e.to))) continue;
+      // The edge v -> e.to is side corner_of(v) of its face.
+      if (in_region_[e.to] || (crossed_side_[e.face] >> corner_of(cavity_.face(e.face), v)) & 1u) continue;
       in_region_[e.to] = 1;
       lens.region.push_back(e.to);
     }
@@ -609,7 +617,8 @@ bool Untangler::search_from(std::vector<Vertex_id> near, int depth, std::size_t 
   for (const Move& m : moves) {
     if (nodes++ >= options_.search_nodes) return false;
     if (!apply(m)) continue;
-    if (walk_chords(cavity_).self_crossings < target) return true;
+    walk_chords(cavity_, search_walk_);
+    if (search_walk_.self_crossings < target) return true;
     if (depth > 1) {
       std::vector<Vertex_id> next = near;
       next.insert(next.end(), cavity_.hexes().back().begin(), cavity_.hexes().back().end());
@@ -622,7 +631,8 @@ bool Untangler::search_from(std::vector<Vertex_id> near, int depth, std::size_t 
 
 Untangling Untangler::run() {
   Untangling r;
-  Walks w = walk_chords(cavity_);
+  Walks w;
+  walk_chords(cavity_, w);
   r.self_crossings_before = w.self_crossings;
   std::size_t best = w.self_crossings, best_flips = 0, stalled = 0;
   // Rounds: one flip in each lens whose arcs are still there, then the
@@ -668,7 +678,7 @@ Untangling Untangler::run() {
       continue;
     }
     ++stalled;
-    w = walk_chords(cavity_);
+    walk_chords(cavity_, w);
     if (w.self_crossings < best) {
       best = w.self_crossings;
       best_flips = flips_.size();
