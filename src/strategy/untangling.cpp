@@ -27,12 +27,40 @@ int corner_of(const Quad& q, Vertex_id v) {
   return k;
 }
 
-Passage next_passage(const Cavity& c, Passage p) {
-  const Quad& q = c.face(p.face);
-  const int out = (p.entry + 2) % 4;
-  const Vertex_id a = q[static_cast<std::size_t>(out)], b = q[static_cast<std::size_t>((out + 1) % 4)];
-  const std::uint32_t g = c.face_of_edge(b, a);
-  return {g, static_cast<std::uint8_t>(corner_of(c.face(g), b))};
+// The side of the neighbouring face across each side of a cavity face, as
+// one number 4g + j (side j of g runs the other way), kept up to date as
+// flips are applied and undone.  A chord's walk crosses one side a step, and
+// looking each next face up by its edge took most of the walks on surfaces
+// of thousands of quads.
+class Face_sides {
+ public:
+  explicit Face_sides(const Cavity& c) {
+    for (std::uint32_t f : c.alive_face_ids()) link(c, f);
+  }
+  std::uint32_t across(std::uint32_t face, int side) const {
+    return across_[4 * face + static_cast<std::uint32_t>(side)];
+  }
+  // Face f's sides and those facing them, once f is on the cavity (added, or
+  // revived by an undo).
+  void link(const Cavity& c, std::uint32_t f) {
+    across_.resize(4 * c.face_slots(), none);
+    const Quad& q = c.face(f);
+    for (int k = 0; k < 4; ++k) {
+      const Vertex_id a = q[static_cast<std::size_t>(k)], b = q[static_cast<std::size_t>((k + 1) % 4)];
+      const std::uint32_t g = c.face_of_edge(b, a);
+      const auto j = static_cast<std::uint32_t>(corner_of(c.face(g), b));
+      across_[4 * f + static_cast<std::uint32_t>(k)] = 4 * g + j;
+      across_[4 * g + j] = 4 * f + static_cast<std::uint32_t>(k);
+    }
+  }
+
+ private:
+  std::vector<std::uint32_t> across_;
+};
+
+Passage next_passage(const Face_sides& sides, Passage p) {
+  const std::uint32_t s = sides.across(p.face, (p.entry + 2) % 4);
+  return {s / 4, static_cast<std::uint8_t>(s % 4)};
 }
 
 // The chords of the cavity's faces as they are now.
@@ -47,28 +75,30 @@ struct Walks {
 
 // Into w, whose storage is reused: flips leave ever more dead face slots
 // behind, and a walk clears only the entries its last walk set.
-void walk_chords(const Cavity& c, Walks& w) {
+void walk_chords(const Cavity& c, const Face_sides& sides, Walks& w) {
   for (const auto& walk : w.chords)
     for (const Passage& p : walk) w.chord_of[p.face] = w.step_of[p.face] = {none, none};
   w.chord_of.resize(c.face_slots(), {none, none});
   w.step_of.resize(c.face_slots(), {none, none});
-  w.chords.clear();
   w.self_crossings = 0;
+  std::uint32_t count = 0;
   const std::vector<std::uint32_t> alive = c.alive_face_ids();
   for (std::uint32_t f : alive)
     for (std::uint8_t parity = 0; parity < 2; ++parity) {
       if (w.chord_of[f][parity] != none) continue;
-      const auto id = static_cast<std::uint32_t>(w.chords.size());
-      std::vector<Passage> walk;
+      const std::uint32_t id = count++;
+      if (id == w.chords.size()) w.chords.emplace_back();
+      std::vector<Passage>& walk = w.chords[id];
+      walk.clear();
       Passage p{f, parity};
       do {
         w.chord_of[p.face][p.entry % 2] = id;
         w.step_of[p.face][p.entry % 2] = static_cast<std::uint32_t>(walk.size());
         walk.push_back(p);
-        p = next_passage(c, p);
+        p = next_passage(sides, p);
       } while (p.face != f || p.entry % 2 != parity);
-      w.chords.push_back(std::move(walk));
     }
+  w.chords.resize(count);
   for (std::uint32_t f : alive)
     if (w.is_self_crossing(f)) ++w.self_crossings;
 }
@@ -91,10 +121,22 @@ std::size_t forward_distance(std::size_t from, std::size_t to, std::size_t n) { 
 // max_arc quads.  Other parts of the chord may cross the arcs: inside the
 // lens they are strands like any other.  Whether the arcs bound a lens (a
 // disk with its corners at p and q on one side) is decided by lens_region.
-std::vector<Lens_arcs> lens_candidates(const Walks& w, std::size_t max_arc) {
+// The stamps that lens_candidates() marks the arcs' faces with, per face
+// slot, kept from one call to the next: a fresh pair each call would cost
+// every slot, dead ones included.
+struct Arc_stamps {
+  std::vector<std::uint32_t> alpha, beta;
+  std::uint32_t alpha_round = 0, beta_round = 0;
+};
+
+std::vector<Lens_arcs> lens_candidates(const Walks& w, std::size_t max_arc, Arc_stamps& stamps) {
   std::vector<Lens_arcs> out;
-  std::vector<std::uint32_t> alpha_stamp(w.chord_of.size(), none), beta_stamp(w.chord_of.size(), none);
-  std::uint32_t stamp = 0, beta_round = 0;
+  std::vector<std::uint32_t>& alpha_stamp = stamps.alpha;
+  std::vector<std::uint32_t>& beta_stamp = stamps.beta;
+  alpha_stamp.resize(w.chord_of.size(), 0);
+  beta_stamp.resize(w.chord_of.size(), 0);
+  std::uint32_t& stamp = stamps.alpha_round;
+  std::uint32_t& beta_round = stamps.beta_round;
   for (std::uint32_t c = 0; c < w.chords.size(); ++c) {
     const auto& walk = w.chords[c];
     const std::size_t n = walk.size();
@@ -212,7 +254,7 @@ class Untangler {
  public:
   Untangler(const Quad_soup& surface, const std::vector<Hex>& placed, std::size_t vertex_count,
             const Untangling_options& options)
-      : options_(options), cavity_(surface.quads, vertex_count, placed), placed_(placed.size()) {}
+      : options_(options), cavity_(surface.quads, vertex_count, placed), sides_(cavity_), placed_(placed.size()) {}
 
   Untangling run();
 
@@ -248,6 +290,7 @@ class Untangler {
 
   Untangling_options options_;
   Cavity cavity_;
+  Face_sides sides_;
   std::size_t placed_;
   std::vector<char> in_region_;        // per vertex
   std::vector<std::uint8_t> on_arc_;  // per face slot: 1 alpha, 2 beta
@@ -256,22 +299,27 @@ class Untangler {
   std::uint32_t near_round_ = 0;
   Failed_tries failed_;
   Walks search_walk_;  // search_from's, apart from the round's
+  Arc_stamps arc_stamps_;
   // The flips applied, in order (the cavity's history after the placed hexes).
-  std::vector<Move_type> flips_;
+  std::vector<Move> flips_;
   // Applies m when it meets every quad left on the surface in a cell of
   // both, beyond the cavity's own checks; see meets_surface_in_cells.
   bool apply(const Move& m) {
     if (!meets_surface_in_cells(m)) return false;
+    const auto slots = static_cast<std::uint32_t>(cavity_.face_slots());
     cavity_.apply(m);
-    flips_.push_back(m.type);
+    for (auto f = slots; f < cavity_.face_slots(); ++f) sides_.link(cavity_, f);
+    flips_.push_back(m);
     failed_.forget_at(near(cavity_.hexes().back()));
     return true;
   }
   bool meets_surface_in_cells(const Move& m) const;
   void undo() {
     const Hex h = cavity_.hexes().back();
+    const Move m = flips_.back();
     cavity_.undo();
     flips_.pop_back();
+    for (int i = 0; i < m.face_count; ++i) sides_.link(cavity_, m.faces[static_cast<std::size_t>(i)]);
     failed_.forget_at(near(h));
   }
 };
@@ -617,7 +665,7 @@ bool Untangler::search_from(std::vector<Vertex_id> near, int depth, std::size_t 
   for (const Move& m : moves) {
     if (nodes++ >= options_.search_nodes) return false;
     if (!apply(m)) continue;
-    walk_chords(cavity_, search_walk_);
+    walk_chords(cavity_, sides_, search_walk_);
     if (search_walk_.self_crossings < target) return true;
     if (depth > 1) {
       std::vector<Vertex_id> next = near;
@@ -632,7 +680,7 @@ bool Untangler::search_from(std::vector<Vertex_id> near, int depth, std::size_t 
 Untangling Untangler::run() {
   Untangling r;
   Walks w;
-  walk_chords(cavity_, w);
+  walk_chords(cavity_, sides_, w);
   r.self_crossings_before = w.self_crossings;
   std::size_t best = w.self_crossings, best_flips = 0, stalled = 0;
   // Rounds: one flip in each lens whose arcs are still there, then the
@@ -652,7 +700,7 @@ Untangling Untangler::run() {
   std::size_t arc = std::min(options_.first_arc, options_.max_arc);
   while (w.self_crossings > 0 && stalled <= stall_limit) {
     bool flipped = false;
-    const std::vector<Lens_arcs> candidates = lens_candidates(w, arc);
+    const std::vector<Lens_arcs> candidates = lens_candidates(w, arc, arc_stamps_);
     // A neutral flip only when no lens shrinks, and one at a time.
     for (int neutral = 0; neutral < 2 && !flipped; ++neutral)
       for (const Lens_arcs& a : candidates) {
@@ -678,7 +726,7 @@ Untangling Untangler::run() {
       continue;
     }
     ++stalled;
-    walk_chords(cavity_, w);
+    walk_chords(cavity_, sides_, w);
     if (w.self_crossings < best) {
       best = w.self_crossings;
       best_flips = flips_.size();
@@ -689,7 +737,8 @@ Untangling Untangler::run() {
   // whose lenses then did not close) are taken back.
   while (flips_.size() > best_flips) undo();
   r.self_crossings_after = best;
-  for (Move_type t : flips_) {
+  for (const Move& f : flips_) {
+    const Move_type t = f.type;
     std::size_t& n = t == Move_type::corner ? r.corner_flips : t == Move_type::wedge ? r.wedge_flips : r.strip_flips;
     ++n;
   }

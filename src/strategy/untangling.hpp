@@ -44,7 +44,7 @@ struct Untangling_options {
   // Above one_flip_per_walk_max_quads: rounds after the fewest
   // self-crossings so far before giving up (below: flips, twice the quads).
   // A lens is emptied one flip a round, so a large one takes hundreds.
-  std::size_t stall_rounds = 300;
+  std::size_t stall_rounds = 1000;
   // Arcs of lenses looked for: up to first_arc quads, doubled up to max_arc
   // while no lens flips.
   std::size_t first_arc = 32;

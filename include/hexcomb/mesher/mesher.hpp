@@ -61,7 +61,7 @@ struct Mesh_options {
   // round so far.  A lens is emptied one flip a round, so a large one takes
   // hundreds of rounds; each is a walk of the whole surface, which is what
   // this bounds (figures in notes/issue-16.md).
-  std::size_t untangle_stall_rounds = 300;
+  std::size_t untangle_stall_rounds = 1000;
   // The certified mesh gets coordinates for its interior vertices, and for
   // its boundary on the unit sphere when the surface has none
   // (geometry/embedding.hpp).
