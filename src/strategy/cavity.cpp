@@ -280,40 +280,37 @@ bool Cavity::check_new_faces(const Move& m, const std::array<Quad, 5>& nf, int c
       const std::uint32_t g = face_of_edge(u, v);
       if (g != npos && !is_glued(g)) return false;
     }
-    // Faces sharing two or more vertices with q: at most two, along an edge of both.
-    struct Share {
-      std::uint32_t face;
-      std::uint8_t mask;  // corners of q
-    };
-    std::array<Share, 256> shares;
-    std::size_t n = 0;
+    // Faces sharing two or more vertices with q: at most two, along an edge of
+    // both.  Each face's corners of q are gathered in a byte per face slot
+    // (zero again before returning), not by a search among the faces seen.
+    corner_mask_.resize(faces_.size(), 0);
+    touched_.clear();
     for (int k = 0; k < 4; ++k) {
       const Vertex_id u = q[static_cast<std::size_t>(k)];
       if (is_placeholder(u)) continue;
       for (const Edge_out& e : out_[u]) {
         if (is_glued(e.face)) continue;
-        std::size_t s = 0;
-        while (s < n && shares[s].face != e.face) ++s;
-        if (s == n) {
-          if (n == shares.size()) return false;  // vertex degrees beyond 64: far past any cavity searched
-          shares[n++] = {e.face, 0};
-        }
-        shares[s].mask = static_cast<std::uint8_t>(shares[s].mask | (1u << k));
+        if (corner_mask_[e.face] == 0) touched_.push_back(e.face);
+        corner_mask_[e.face] = static_cast<std::uint8_t>(corner_mask_[e.face] | (1u << k));
       }
     }
-    for (std::size_t s = 0; s < n; ++s) {
-      const int c = bit_count(shares[s].mask);
-      if (c >= 3) return false;
-      if (c == 2) {
-        const std::uint8_t mk = shares[s].mask;
-        if (mk == 0b0101 || mk == 0b1010) return false;  // opposite corners of q
+    bool ok = true;
+    for (std::uint32_t f : touched_) {
+      const std::uint8_t mk = corner_mask_[f];
+      corner_mask_[f] = 0;
+      if (!ok) continue;
+      const int c = bit_count(mk);
+      if (c >= 3 || mk == 0b0101 || mk == 0b1010) {  // three corners, or opposite ones
+        ok = false;
+      } else if (c == 2) {
         int k = 0;
         while (!((mk >> k) & 1u) || !((mk >> ((k + 1) % 4)) & 1u)) ++k;
         const Vertex_id u = q[static_cast<std::size_t>(k)], v = q[static_cast<std::size_t>((k + 1) % 4)];
         // Consecutive in q; the other face must hold the reverse edge v -> u.
-        if (face_of_edge(v, u) != shares[s].face) return false;
+        ok = face_of_edge(v, u) == f;
       }
     }
+    if (!ok) return false;
   }
   return true;
 }

@@ -138,6 +138,10 @@ class Cavity {
   std::vector<std::vector<std::uint32_t>> hexes_at_;
   std::vector<Hex> hexes_;
   std::vector<Step> history_;
+  // check_new_faces' scratch: per face slot, the corners of a new face it
+  // holds (zero between calls), and the slots set.
+  mutable std::vector<std::uint8_t> corner_mask_;
+  mutable std::vector<std::uint32_t> touched_;
   std::size_t next_vertex_ = 0;
 };
 
