@@ -8,11 +8,6 @@
 
 namespace hexcomb {
 
-std::uint16_t Canonical_form::label_of(std::size_t labelling, Vertex_id v) const {
-  const auto it = std::lower_bound(vertices.begin(), vertices.end(), v);
-  return labellings[labelling].label[static_cast<std::size_t>(it - vertices.begin())];
-}
-
 std::vector<Vertex_id> labelled_isomorphism(const Canonical_form& a, std::size_t la, const Canonical_form& b,
                                             std::size_t lb) {
   std::vector<Vertex_id> by_label(b.vertices.size());
@@ -156,24 +151,39 @@ std::u16string cavity_state_key(const Cavity& cavity, const Canonical_form& form
   }
   static constexpr std::array<std::array<int, 2>, 12> edges{{
       {0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+  // Where each trace's cavity corners are among the form's vertices, looked
+  // up once for every labelling.
+  std::vector<std::array<std::uint16_t, 8>> position(traces.size());
+  for (std::size_t i = 0; i < traces.size(); ++i) {
+    const auto [g, mask] = traces[i];
+    const Hex& h = cavity.hexes()[g];
+    for (int c = 0; c < 8; ++c)
+      if (mask >> c & 1u) {
+        const auto it = std::lower_bound(form.vertices.begin(), form.vertices.end(), h[static_cast<std::size_t>(c)]);
+        position[i][static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(it - form.vertices.begin());
+      }
+  }
   std::u16string best;
   std::vector<std::u16string> parts;
   for (std::size_t l = 0; l < form.labellings.size(); ++l) {
     parts.clear();
-    for (auto [g, mask] : traces) {
-      const Hex& h = cavity.hexes()[g];
+    for (std::size_t i = 0; i < traces.size(); ++i) {
+      const std::uint8_t mask = traces[i].second;
+      const auto label = [&](int c) {
+        return static_cast<char16_t>(form.labellings[l].label[position[i][static_cast<std::size_t>(c)]]);
+      };
       std::u16string t;
       std::vector<char16_t> corners;
       for (int c = 0; c < 8; ++c)
-        if (mask >> c & 1u) corners.push_back(static_cast<char16_t>(form.label_of(l, h[static_cast<std::size_t>(c)])));
+        if (mask >> c & 1u) corners.push_back(label(c));
       std::sort(corners.begin(), corners.end());
       t.push_back(static_cast<char16_t>(corners.size()));
       t.append(corners.begin(), corners.end());
       std::vector<std::u16string> cells;
       for (auto e : edges)
         if ((mask >> e[0] & 1u) && (mask >> e[1] & 1u)) {
-          char16_t a = static_cast<char16_t>(form.label_of(l, h[static_cast<std::size_t>(e[0])]));
-          char16_t b = static_cast<char16_t>(form.label_of(l, h[static_cast<std::size_t>(e[1])]));
+          char16_t a = label(e[0]);
+          char16_t b = label(e[1]);
           if (b < a) std::swap(a, b);
           cells.push_back(std::u16string{a, b});
         }
@@ -182,7 +192,7 @@ std::u16string cavity_state_key(const Cavity& cavity, const Canonical_form& form
         for (int c : f) all_in = all_in && (mask >> c & 1u);
         if (!all_in) continue;
         std::u16string q;
-        for (int c : f) q.push_back(static_cast<char16_t>(form.label_of(l, h[static_cast<std::size_t>(c)])));
+        for (int c : f) q.push_back(label(c));
         std::sort(q.begin(), q.end());
         cells.push_back(q);
       }

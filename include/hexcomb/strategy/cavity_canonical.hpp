@@ -27,7 +27,6 @@ struct Canonical_form {
   std::vector<Vertex_id> vertices;  // the surface's vertex ids, ascending
   // Every labelling reaching the code (only the first when not all were asked for).
   std::vector<Canonical_labelling> labellings;
-  std::uint16_t label_of(std::size_t labelling, Vertex_id v) const;
 };
 
 // faces: a closed oriented quad surface (every directed edge once, with its
