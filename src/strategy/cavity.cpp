@@ -406,11 +406,13 @@ bool Cavity::try_move(Move_type t, std::uint32_t seed, int rotation, Move& m) co
 void Cavity::moves(std::vector<Move>& out, int max_face_delta) const {
   out.clear();
   const bool closing = alive_count_ == 6;
+  std::vector<Move> rejected;
   for (int ti = 0; ti < 7; ++ti) {
     const auto t = static_cast<Move_type>(ti);
     if (t == Move_type::close && !closing) continue;
     if (6 - 2 * glued_face_count(t) > max_face_delta) continue;
     const std::size_t first_of_type = out.size();
+    rejected.clear();
     // Rotating the first face about its centre is a symmetry of these patterns.
     const int rotations = (t == Move_type::face || t == Move_type::cap || t == Move_type::close) ? 1 : 4;
     for (std::uint32_t f = 0; f < faces_.size(); ++f) {
@@ -418,11 +420,15 @@ void Cavity::moves(std::vector<Move>& out, int max_face_delta) const {
       for (int r = 0; r < rotations; ++r) {
         Move m;
         if (!embed(t, f, r, m)) continue;
-        // Symmetries of the pattern find the same move several times.
-        if (std::any_of(out.begin() + static_cast<std::ptrdiff_t>(first_of_type), out.end(),
-                        [&](const Move& o) { return o.same_faces(m); }))
+        // Symmetries of the pattern find the same move several times, the
+        // same hex each time: checked once, kept or not.
+        const auto same = [&](const Move& o) { return o.same_faces(m); };
+        if (std::any_of(out.begin() + static_cast<std::ptrdiff_t>(first_of_type), out.end(), same) ||
+            std::any_of(rejected.begin(), rejected.end(), same))
           continue;
         if (passes_checks(m)) out.push_back(m);
+        else
+          rejected.push_back(m);
       }
       if (t == Move_type::close) break;  // one embedding of the closing hex suffices
     }
