@@ -116,11 +116,6 @@ struct Lens_arcs {
 
 std::size_t forward_distance(std::size_t from, std::size_t to, std::size_t n) { return (to + n - from) % n; }
 
-// Pairs of self-crossings p, q of a chord joined by two arcs that cross
-// neither themselves nor each other, smallest first, each arc at most
-// max_arc quads.  Other parts of the chord may cross the arcs: inside the
-// lens they are strands like any other.  Whether the arcs bound a lens (a
-// disk with its corners at p and q on one side) is decided by lens_region.
 // The stamps that lens_candidates() marks the arcs' faces with, per face
 // slot, kept from one call to the next: a fresh pair each call would cost
 // every slot, dead ones included.
@@ -129,6 +124,11 @@ struct Arc_stamps {
   std::uint32_t alpha_round = 0, beta_round = 0;
 };
 
+// Pairs of self-crossings p, q of a chord joined by two arcs that cross
+// neither themselves nor each other, smallest first, each arc at most
+// max_arc quads.  Other parts of the chord may cross the arcs: inside the
+// lens they are strands like any other.  Whether the arcs bound a lens (a
+// disk with its corners at p and q on one side) is decided by lens_region.
 std::vector<Lens_arcs> lens_candidates(const Walks& w, std::size_t max_arc, Arc_stamps& stamps) {
   std::vector<Lens_arcs> out;
   std::vector<std::uint32_t>& alpha_stamp = stamps.alpha;
@@ -209,8 +209,17 @@ class Failed_tries {
     const auto it = index_.find(k);
     return it != index_.end() && valid_[it->second] && cap_[it->second] == cap;
   }
-  // A failed try and the vertices it read.
+  // A failed try and the vertices it read.  What is remembered is bounded:
+  // past max_reads vertices read in all, everything is forgotten.
   void add(const Key& k, std::size_t cap, const std::vector<Vertex_id>& read) {
+    reads_ += read.size();
+    if (reads_ > max_reads) {
+      index_.clear();
+      valid_.clear();
+      cap_.clear();
+      at_.clear();
+      reads_ = read.size();
+    }
     const auto e = static_cast<std::uint32_t>(valid_.size());
     index_[k] = e;
     valid_.push_back(1);
@@ -238,6 +247,8 @@ class Failed_tries {
       return static_cast<std::size_t>(h);
     }
   };
+  static constexpr std::size_t max_reads = std::size_t{1} << 24;
+  std::size_t reads_ = 0;
   std::unordered_map<Key, std::uint32_t, Key_hash> index_;
   std::vector<std::uint8_t> valid_;
   std::vector<std::size_t> cap_;
