@@ -53,10 +53,10 @@ std::size_t check_adjacency_is_alpha3(const Hex_mesh& m) {
         if (w == Hex_mesh::no_face) {
           CHECK(e == d);
         } else {
-          CHECK(Hex_mesh::hex_of(e) == w / 6);
-          CHECK(Hex_mesh::face_of(e) == static_cast<int>(w % 6));
+          CHECK(Hex_mesh::hex_of(e) == Hex_mesh::hex_of_use(w));
+          CHECK(Hex_mesh::face_of(e) == Hex_mesh::face_of_use(w));
           CHECK(m.vertex(e) == m.vertex(d));
-          CHECK(m.glued_face(w / 6, static_cast<int>(w % 6)) == 6 * h + static_cast<std::size_t>(f));
+          CHECK(m.glued_face(Hex_mesh::hex_of_use(w), Hex_mesh::face_of_use(w)) == 6 * h + static_cast<std::size_t>(f));
         }
       }
     }
@@ -304,7 +304,8 @@ TEST_CASE("face clashes: a face in three hexes, a twisted pair") {
   const Hex_mesh twisted = Hex_mesh::from_hexes(hexes, g.vertex_count());
   REQUIRE(twisted.face_clash_count() == 1);
   CHECK(twisted.face_clash(0).size() == 2);
-  for (Hex_mesh::Face_use u : twisted.face_clash(0)) CHECK(twisted.is_boundary_face(u / 6, static_cast<int>(u % 6)));
+  for (Hex_mesh::Face_use u : twisted.face_clash(0))
+    CHECK(twisted.is_boundary_face(Hex_mesh::hex_of_use(u), Hex_mesh::face_of_use(u)));
 }
 
 TEST_CASE("a copy of a mesh shares its 3-G-map, built once") {

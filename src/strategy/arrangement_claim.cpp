@@ -18,11 +18,11 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh) { return check_sheet_
 Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis& sa, const Hex_chord_analysis& columns) {
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   // Boundary quad of each free hex face, numbered as Hex_mesh::boundary() lists them.
-  std::vector<std::size_t> boundary_quad(6 * mesh.hex_count(), none);
+  std::vector<std::size_t> boundary_quad(Hex_mesh::face_use(mesh.hex_count(), 0), none);
   std::size_t next = 0;
   for (std::size_t h = 0; h < mesh.hex_count(); ++h)
     for (int f = 0; f < 6; ++f)
-      if (mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3)) boundary_quad[6 * h + static_cast<std::size_t>(f)] = next++;
+      if (mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3)) boundary_quad[Hex_mesh::face_use(h, f)] = next++;
   const Quad_soup soup = compacted(mesh.boundary());
   const Quad_surface surface = Quad_surface::from_soup(soup);
   const Chords chords(surface);
@@ -35,7 +35,7 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis&
     if (!mesh.map().is_free(d, 3)) continue;
     const std::size_t s = sa.sheet_of_dart[d];
     if (chord_of_sheet[s] != none) continue;
-    const std::size_t q = boundary_quad[6 * Hex_mesh::hex_of(d) + static_cast<std::size_t>(Hex_mesh::face_of(d))];
+    const std::size_t q = boundary_quad[Hex_mesh::face_use(Hex_mesh::hex_of(d), Hex_mesh::face_of(d))];
     const int side = (Hex_mesh::local_dart(d) % 8) / 2;
     chord_of_sheet[s] = chords.chord_of(Quad_surface::dart(q, 2 * side));
   }
@@ -57,7 +57,7 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis&
         if (column.closed || column.ends.size() != 2) break;
         std::array<std::size_t, 2> at{};
         for (std::size_t k = 0; k < 2; ++k)
-          at[k] = point_at[boundary_quad[6 * column.ends[k].first + static_cast<std::size_t>(column.ends[k].second)]];
+          at[k] = point_at[boundary_quad[Hex_mesh::face_use(column.ends[k].first, column.ends[k].second)]];
         if (at[0] == none || at[1] == none || at[0] == at[1]) break;
         ++used[at[0]];
         ++used[at[1]];
@@ -74,7 +74,7 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis&
     if (column.closed || column.ends.size() != 2) continue;
     std::array<std::size_t, 2> ends{};
     for (std::size_t k = 0; k < 2; ++k)
-      ends[k] = boundary_quad[6 * column.ends[k].first + static_cast<std::size_t>(column.ends[k].second)];
+      ends[k] = boundary_quad[Hex_mesh::face_use(column.ends[k].first, column.ends[k].second)];
     std::sort(ends.begin(), ends.end());
     std::array<std::size_t, 2> at{points[0].quad, points[1].quad};
     std::sort(at.begin(), at.end());

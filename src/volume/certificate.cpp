@@ -92,8 +92,8 @@ class Cells {
       const auto it = std::lower_bound(clash_of_.begin(), clash_of_.end(), std::pair<Face_use, std::uint32_t>{u, 0});
       if (it != clash_of_.end() && it->first == u) return clash_face(u, it->second);
     }
-    const Face_use w = mesh_.glued_face(u / 6, static_cast<int>(u % 6));
-    if (w != Hex_mesh::no_face && proper_[w / 6]) return {2, std::min(u, w), w};
+    const Face_use w = mesh_.glued_face(Hex_mesh::hex_of_use(u), Hex_mesh::face_of_use(u));
+    if (w != Hex_mesh::no_face && proper_[Hex_mesh::hex_of_use(w)]) return {2, std::min(u, w), w};
     return {1, u, Hex_mesh::no_face};
   }
   // Every proper use of the face of u, increasing.
@@ -104,7 +104,7 @@ class Cells {
     std::vector<Face_use> out;
     const auto it = std::lower_bound(clash_of_.begin(), clash_of_.end(), std::pair<Face_use, std::uint32_t>{u, 0});
     for (Face_use w : mesh_.face_clash(it->second))
-      if (proper_[w / 6]) out.push_back(w);
+      if (proper_[Hex_mesh::hex_of_use(w)]) out.push_back(w);
     return out;
   }
   // The face uses of proper hexes that are a face alone (the boundary),
@@ -113,7 +113,7 @@ class Cells {
     std::vector<Face_use> out;
     for (std::size_t h = 0; h < proper_.size(); ++h)
       if (proper_[h])
-        for (Face_use u = static_cast<Face_use>(6 * h); u < 6 * h + 6; ++u)
+        for (Face_use u = Hex_mesh::face_use(h, 0); u < Hex_mesh::face_use(h + 1, 0); ++u)
           if (face(u).uses == 1) out.push_back(u);
     return out;
   }
@@ -124,7 +124,7 @@ class Cells {
   Face clash_face(Face_use u, std::uint32_t clash) const {
     Face f{0, Hex_mesh::no_face, Hex_mesh::no_face};
     for (Face_use w : mesh_.face_clash(clash)) {
-      if (!proper_[w / 6]) continue;
+      if (!proper_[Hex_mesh::hex_of_use(w)]) continue;
       ++f.uses;
       f.smallest = std::min(f.smallest, w);
       if (w != u) f.other = w;
@@ -167,9 +167,9 @@ class Checker {
   void for_each_proper_face(F&& f) const {
     for (std::size_t h = 0; h < hexes_.size(); ++h)
       if (cx_.proper(h))
-        for (Face_use u = static_cast<Face_use>(6 * h); u < 6 * h + 6; ++u) f(u);
+        for (Face_use u = Hex_mesh::face_use(h, 0); u < Hex_mesh::face_use(h + 1, 0); ++u) f(u);
   }
-  Quad face_quad(Face_use u) const { return mesh_.face(u / 6, static_cast<int>(u % 6)); }
+  Quad face_quad(Face_use u) const { return mesh_.face(Hex_mesh::hex_of_use(u), Hex_mesh::face_of_use(u)); }
   std::uint32_t boundary_index(Face_use u) const {
     return static_cast<std::uint32_t>(std::lower_bound(boundary_faces_.begin(), boundary_faces_.end(), u) -
                                       boundary_faces_.begin());
@@ -194,7 +194,7 @@ class Checker {
       if (f.smallest != u) return;
       if (f.uses >= 3) {
         std::vector<std::size_t> hs;
-        for (Face_use w : cx_.face_uses(u)) hs.push_back(w / 6);
+        for (Face_use w : cx_.face_uses(u)) hs.push_back(Hex_mesh::hex_of_use(w));
         const Quad key = detail::sorted(face_quad(u));
         report(Hex_rule::face_multiplicity, hs, {key.begin(), key.end()},
                fmt::format("face {} is in {} hexes ({})", fmt::join(key, " "), f.uses, fmt::join(hs, ", ")));
@@ -204,9 +204,9 @@ class Checker {
         // A twisted pair (same vertices, different edges) is an intersection
         // problem, reported with the pair of hexes below.
         if (detail::same_cycle(a, b) == 1)
-          report(Hex_rule::orientation, {u / 6, f.other / 6}, {a.begin(), a.end()},
-                 fmt::format("hexes {} and {} list their shared face {} in the same cyclic order", u / 6, f.other / 6,
-                             fmt::join(a, " ")));
+          report(Hex_rule::orientation, {Hex_mesh::hex_of_use(u), Hex_mesh::hex_of_use(f.other)}, {a.begin(), a.end()},
+                 fmt::format("hexes {} and {} list their shared face {} in the same cyclic order",
+                             Hex_mesh::hex_of_use(u), Hex_mesh::hex_of_use(f.other), fmt::join(a, " ")));
       }
     });
   }
@@ -227,7 +227,7 @@ class Checker {
         for (int i = 0; i < 8; ++i)
           if (hex[static_cast<std::size_t>(i)] == v) mask |= 1u << i;
       if (std::popcount(mask) != 4) continue;
-      if (const int f = tab::face_with_corners[mask]; f >= 0) out.push_back(static_cast<Face_use>(6 * (*c / 8) + f));
+      if (const int f = tab::face_with_corners[mask]; f >= 0) out.push_back(Hex_mesh::face_use(*c / 8, f));
     }
     return out;
   }
@@ -248,13 +248,13 @@ class Checker {
       }
       const Face_use use = uses.front();
       if (uses.size() != 1) {
-        report(Hex_rule::boundary_mismatch, {use / 6}, vs,
+        report(Hex_rule::boundary_mismatch, {Hex_mesh::hex_of_use(use)}, vs,
                fmt::format("{}: quad {} ({}) is an interior face of the mesh", s.where(q), q, fmt::join(quad, " ")));
         continue;
       }
       const std::uint32_t b = boundary_index(use);
       if (matched[b]) {
-        report(Hex_rule::boundary_mismatch, {use / 6}, vs,
+        report(Hex_rule::boundary_mismatch, {Hex_mesh::hex_of_use(use)}, vs,
                fmt::format("{}: quad {} ({}) is given twice", s.where(q), q, fmt::join(quad, " ")));
         continue;
       }
@@ -263,9 +263,9 @@ class Checker {
       const Quad face = face_quad(use);
       const int way = detail::same_cycle(face, quad);
       if (way == 0)
-        report(Hex_rule::boundary_mismatch, {use / 6}, vs,
+        report(Hex_rule::boundary_mismatch, {Hex_mesh::hex_of_use(use)}, vs,
                fmt::format("{}: quad {} ({}) has the vertices of boundary face {} of hex {} but other edges",
-                           s.where(q), q, fmt::join(quad, " "), fmt::join(face, " "), use / 6));
+                           s.where(q), q, fmt::join(quad, " "), fmt::join(face, " "), Hex_mesh::hex_of_use(use)));
       else if (way == -1)
         reversed.push_back(q);
     }
@@ -273,8 +273,9 @@ class Checker {
       if (!matched[b]) {
         const Face_use use = boundary_faces_[b];
         const Quad face = face_quad(use);
-        report(Hex_rule::boundary_mismatch, {use / 6}, {face.begin(), face.end()},
-               fmt::format("boundary face {} of hex {} is not a quad of the surface", fmt::join(face, " "), use / 6));
+        report(Hex_rule::boundary_mismatch, {Hex_mesh::hex_of_use(use)}, {face.begin(), face.end()},
+               fmt::format("boundary face {} of hex {} is not a quad of the surface", fmt::join(face, " "),
+                           Hex_mesh::hex_of_use(use)));
       }
     if (!reversed.empty() && reversed.size() == on_boundary && on_boundary == s.quads.size())
       report(Hex_rule::orientation, {}, {},
@@ -416,11 +417,11 @@ class Checker {
           const int f = tab::faces_at_corner[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)];
           const auto& fc = ref::faces[static_cast<std::size_t>(f)];
           const auto pos = std::find(fc.begin(), fc.end(), c) - fc.begin();
-          const Face_use x = static_cast<Face_use>(6 * h + static_cast<std::uint32_t>(f));
+          const Face_use x = Hex_mesh::face_use(h, f);
           const Cells::Face face = corner_faces[t][static_cast<std::size_t>(i)] = cx_.face(x);
           fin |= face.uses > 2;
           le += face.smallest == x;
-          if (face.uses == 2) comp.unite(t, cx_.corner_index(v, face.other / 6));
+          if (face.uses == 2) comp.unite(t, cx_.corner_index(v, Hex_mesh::hex_of_use(face.other)));
           if (face.uses == 1)
             for (auto side : {(pos + 1) % 4, (pos + 3) % 4})
               rim.push_back(hex[static_cast<std::size_t>(fc[static_cast<std::size_t>(side)])]);
@@ -484,18 +485,17 @@ class Checker {
             fin = true;
           } else if (face.uses == 1) {
             on_boundary = true;
-            const std::uint32_t b =
-                boundary_index(static_cast<Face_use>(6 * use[t].hex + static_cast<std::uint32_t>(f)));
+            const std::uint32_t b = boundary_index(Hex_mesh::face_use(use[t].hex, f));
             if (rim == Cells::absent)
               rim = b;
             else
               boundary_pieces_.unite(b, rim);
           } else {
-            const std::uint32_t other_hex = face.other / 6;
+            const std::uint32_t other_hex = Hex_mesh::hex_of_use(face.other);
             const Edge_use* s = std::lower_bound(use, use + k, Edge_use{use[t].to, other_hex, 0, 0, {}});
             if (s == use + k || s->hex != other_hex) continue;
             const auto& fo = tab::faces_of_edge[static_cast<std::size_t>(s->edge)];
-            if (fo[0] == static_cast<int>(face.other % 6) || fo[1] == static_cast<int>(face.other % 6))
+            if (fo[0] == Hex_mesh::face_of_use(face.other) || fo[1] == Hex_mesh::face_of_use(face.other))
               comp.unite(t, static_cast<std::uint32_t>(s - use));
           }
         }
@@ -532,9 +532,9 @@ class Checker {
       const Cells::Face f = cx_.face(u);
       if (f.smallest != u) return;
       ++face_count;
-      if (f.uses == 2) hex_pieces.unite(u / 6, f.other / 6);
+      if (f.uses == 2) hex_pieces.unite(Hex_mesh::hex_of_use(u), Hex_mesh::hex_of_use(f.other));
       if (f.uses > 2)
-        for (Face_use w : cx_.face_uses(u)) hex_pieces.unite(u / 6, w / 6);
+        for (Face_use w : cx_.face_uses(u)) hex_pieces.unite(Hex_mesh::hex_of_use(u), Hex_mesh::hex_of_use(w));
     });
     const long edges = static_cast<long>(edge_count_), boundary_edges = static_cast<long>(boundary_edge_count_);
     const long chi = used - edges + face_count - static_cast<long>(cx_.proper_hexes);

@@ -25,9 +25,9 @@ using Face_use = Hex_mesh::Face_use;
 // j = i +- 1: dart 2i when j = i + 1, dart 2(i - 1) + 1 when j = i - 1.
 int face_dart(int f, int i, int j) { return 8 * f + ((j == (i + 1) % 4) ? 2 * i : 2 * ((i + 3) % 4) + 1); }
 
-Quad face_of_use(const std::vector<Hex>& hexes, Face_use u) {
-  const Hex& hex = hexes[u / 6];
-  const auto& c = ref::faces[u % 6];
+Quad quad_of_use(const std::vector<Hex>& hexes, Face_use u) {
+  const Hex& hex = hexes[Hex_mesh::hex_of_use(u)];
+  const auto& c = ref::faces[static_cast<std::size_t>(Hex_mesh::face_of_use(u))];
   return {hex[c[0]], hex[c[1]], hex[c[2]], hex[c[3]]};
 }
 
@@ -68,9 +68,7 @@ Vertex_id Hex_mesh::vertex(Dart d) const {
   return hexes_[hex_of(d)][static_cast<std::size_t>(ref::corner_of(local_dart(d)))];
 }
 
-Quad Hex_mesh::face(std::size_t h, int f) const {
-  return face_of_use(hexes_, static_cast<Face_use>(6 * h + static_cast<std::size_t>(f)));
-}
+Quad Hex_mesh::face(std::size_t h, int f) const { return quad_of_use(hexes_, face_use(h, f)); }
 
 void Hex_mesh::set_points(std::vector<Point> points) {
   if (!points.empty() && points.size() != vertex_count_)
@@ -101,17 +99,17 @@ Hex_mesh Hex_mesh::from_hexes(std::vector<Hex> hexes, std::size_t vertex_count, 
   // vertex degrees, and a few flat arrays.  Degenerate faces (a repeated
   // vertex) take no part.
   const std::vector<Hex>& hx = m.hexes_;
-  const std::size_t uses = 6 * hx.size();
+  const std::size_t uses = ref::faces.size() * hx.size();
   auto degenerate = [](const Quad& k) { return k[0] == k[1] || k[1] == k[2] || k[2] == k[3]; };
   std::vector<std::uint32_t> start(vertex_count + 1, 0);
   for (Face_use u = 0; u < uses; ++u)
-    if (const Quad k = detail::sorted(face_of_use(hx, u)); !degenerate(k)) ++start[k[0] + 1];
+    if (const Quad k = detail::sorted(quad_of_use(hx, u)); !degenerate(k)) ++start[k[0] + 1];
   for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
   std::vector<Face_key> keys(start[vertex_count]);
   {
     std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
     for (Face_use u = 0; u < uses; ++u) {
-      const Quad q = face_of_use(hx, u);
+      const Quad q = quad_of_use(hx, u);
       if (degenerate(detail::sorted(q))) continue;
       const auto [bucket, key] = face_key(q, u);
       keys[next[bucket]++] = key;
@@ -164,8 +162,8 @@ const Gmap<3>& Hex_mesh::map() const {
     for (Face_use u = 0; u < glued_.size(); ++u) {
       const Face_use w = glued_[u];
       if (w == no_face || w < u) continue;
-      const std::size_t h = u / 6, h2 = w / 6;
-      const int f = static_cast<int>(u % 6), f2 = static_cast<int>(w % 6);
+      const std::size_t h = hex_of_use(u), h2 = hex_of_use(w);
+      const int f = face_of_use(u), f2 = face_of_use(w);
       const Quad q = face(h, f), q2 = face(h2, f2);
       std::array<int, 4> at{};  // position in q2 of each corner of q
       for (int i = 0; i < 4; ++i)

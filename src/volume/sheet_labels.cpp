@@ -42,15 +42,15 @@ Sheet_labels sheet_labels(const Hex_mesh& mesh) {
   // The corner of face use w at vertex v (within the face: a broken hex may
   // repeat v elsewhere).
   auto corner_at = [&](Hex_mesh::Face_use w, Vertex_id v) {
-    for (int c : ref::faces[w % 6])
-      if (hexes[w / 6][static_cast<std::size_t>(c)] == v) return c;
+    for (int c : ref::faces[static_cast<std::size_t>(Hex_mesh::face_of_use(w))])
+      if (hexes[Hex_mesh::hex_of_use(w)][static_cast<std::size_t>(c)] == v) return c;
     return -1;
   };
   for (std::size_t h = 0; h < n; ++h)
     for (int f = 0; f < 6; ++f) {
       const Hex_mesh::Face_use w = mesh.glued_face(h, f);
-      if (w == Hex_mesh::no_face || w < 6 * h + static_cast<std::size_t>(f)) continue;
-      const std::size_t h2 = w / 6;
+      if (w == Hex_mesh::no_face || w < Hex_mesh::face_use(h, f)) continue;
+      const std::size_t h2 = Hex_mesh::hex_of_use(w);
       const auto& fc = ref::faces[static_cast<std::size_t>(f)];
       for (int side = 0; side < 2; ++side) {
         const int a = fc[static_cast<std::size_t>(side)], b = fc[static_cast<std::size_t>(side + 1)];

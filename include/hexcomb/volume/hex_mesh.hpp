@@ -32,9 +32,15 @@ inline Hex inverted(const Hex& h) { return {h[4], h[5], h[6], h[7], h[0], h[1], 
 class Hex_mesh {
  public:
   // A hex face 6h + f (f in reference_hex::faces); no_face marks a face glued
-  // to nothing.
+  // to nothing.  face_use, hex_of_use and face_of_use are the only places
+  // that number them.
   using Face_use = std::uint32_t;
   static constexpr Face_use no_face = 0xFFFFFFFFu;
+  static Face_use face_use(std::size_t h, int f) {
+    return static_cast<Face_use>(reference_hex::faces.size() * h + static_cast<std::size_t>(f));
+  }
+  static std::uint32_t hex_of_use(Face_use u) { return u / static_cast<Face_use>(reference_hex::faces.size()); }
+  static int face_of_use(Face_use u) { return static_cast<int>(u % reference_hex::faces.size()); }
 
   // Finds the face adjacency in linear time.  Never throws for topologically
   // broken input: of the faces with one vertex set, the first is glued to the
@@ -53,7 +59,7 @@ class Hex_mesh {
   void set_points(std::vector<Point> points);
 
   // The face glued to face f of hex h (alpha_3 on whole faces), or no_face.
-  Face_use glued_face(std::size_t h, int f) const { return glued_[6 * h + static_cast<std::size_t>(f)]; }
+  Face_use glued_face(std::size_t h, int f) const { return glued_[face_use(h, f)]; }
   bool is_boundary_face(std::size_t h, int f) const { return glued_face(h, f) == no_face; }
   // Every set of two or more faces with one vertex set that is not exactly a
   // glued pair (a face in three hexes, a twisted pair, ...), each group's
@@ -89,7 +95,7 @@ class Hex_mesh {
   std::vector<Hex> hexes_;
   std::size_t vertex_count_ = 0;
   std::vector<Point> points_;
-  std::vector<Face_use> glued_;  // 6h + f -> glued face or no_face
+  std::vector<Face_use> glued_;  // by face use: the glued face or no_face
   std::vector<std::uint32_t> clash_start_;
   std::vector<Face_use> clash_faces_;
   // Shared by copies: the map depends on the hexes alone, which never change.
