@@ -432,12 +432,12 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
                                  shell.hexes.size()));
   std::vector<Level_hexes> inners = core_meshes(*core, options);
   struct Variant {
-    Level_hexes* inner;
+    const Level_hexes* inner;
     const Shell* shell;
     std::size_t hexes;
   };
   std::vector<Variant> variants;
-  for (Level_hexes& inner : inners) {
+  for (const Level_hexes& inner : inners) {
     variants.push_back({&inner, &shell, shell.hexes.size() + inner.hexes.size()});
     if (pillowed) variants.push_back({&inner, &*pillowed, pillowed->hexes.size() + inner.hexes.size()});
   }

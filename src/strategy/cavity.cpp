@@ -271,6 +271,7 @@ bool Cavity::check_new_faces(const Move& m, const std::array<Quad, 5>& nf, int c
       if (m.faces[static_cast<std::size_t>(i)] == f) return true;
     return false;
   };
+  corner_mask_.resize(faces_.size(), 0);
   for (int i = 0; i < count; ++i) {
     const Quad& q = nf[static_cast<std::size_t>(i)];
     // A directed edge between old vertices must not survive on an unglued face.
@@ -283,7 +284,6 @@ bool Cavity::check_new_faces(const Move& m, const std::array<Quad, 5>& nf, int c
     // Faces sharing two or more vertices with q: at most two, along an edge of
     // both.  Each face's corners of q are gathered in a byte per face slot
     // (zero again before returning), not by a search among the faces seen.
-    corner_mask_.resize(faces_.size(), 0);
     touched_.clear();
     for (int k = 0; k < 4; ++k) {
       const Vertex_id u = q[static_cast<std::size_t>(k)];

@@ -212,14 +212,8 @@ class Failed_tries {
   // A failed try and the vertices it read.  What is remembered is bounded:
   // past max_reads vertices read in all, everything is forgotten.
   void add(const Key& k, std::size_t cap, const std::vector<Vertex_id>& read) {
+    if (reads_ + read.size() > max_reads) *this = {};
     reads_ += read.size();
-    if (reads_ > max_reads) {
-      index_.clear();
-      valid_.clear();
-      cap_.clear();
-      at_.clear();
-      reads_ = read.size();
-    }
     const auto e = static_cast<std::uint32_t>(valid_.size());
     index_[k] = e;
     valid_.push_back(1);
