@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <set>
 #include <tuple>
 #include <unordered_map>
 
@@ -66,6 +67,12 @@ Passage next_passage(const Face_sides& sides, Passage p) {
 // The chords of the cavity's faces as they are now.
 struct Walks {
   std::vector<std::vector<Passage>> chords;
+  // Per chord and step, whether the face is a self-crossing of the chord
+  // (mark_crossings).  The lens candidates' arcs look only at those, and
+  // reading the flags along the chord is much cheaper than looking each
+  // face up.  Apart from the steps: a third member in Passage made every
+  // walk a quarter slower.
+  std::vector<std::vector<std::uint8_t>> crossing;
   std::vector<std::array<std::uint32_t, 2>> chord_of;  // per face slot and side parity
   std::vector<std::array<std::uint32_t, 2>> step_of;
   std::size_t self_crossings = 0;
@@ -103,6 +110,76 @@ void walk_chords(const Cavity& c, const Face_sides& sides, Walks& w) {
     if (w.is_self_crossing(f)) ++w.self_crossings;
 }
 
+// The crossing flags of w's steps, for the lens candidates; the search's
+// walks, most of all walks, count self-crossings only.
+void mark_crossings(Walks& w) {
+  w.crossing.resize(w.chords.size());
+  for (std::size_t c = 0; c < w.chords.size(); ++c) {
+    w.crossing[c].resize(w.chords[c].size());
+    for (std::size_t k = 0; k < w.chords[c].size(); ++k) w.crossing[c][k] = w.is_self_crossing(w.chords[c][k].face);
+  }
+}
+
+// The chords' steps through the faces a flip glues (chord, step), read
+// from the walk before the flip.
+std::vector<std::pair<std::uint32_t, std::size_t>> steps_through(const Walks& w, const Move& m) {
+  std::vector<std::pair<std::uint32_t, std::size_t>> out;
+  for (int i = 0; i < m.face_count; ++i)
+    for (std::size_t parity = 0; parity < 2; ++parity) {
+      const std::uint32_t f = m.faces[static_cast<std::size_t>(i)];
+      out.emplace_back(w.chord_of[f][parity], w.step_of[f][parity]);
+    }
+  return out;
+}
+
+// The walk after corner flip m, whose new faces take the cavity's last face
+// slots, with every chord on the steps it had: the faces the flip glued
+// are replaced, step for step, by the ones it adds.  `steps` are those
+// steps (steps_through before the flip).  False, with the walk to be made
+// again, where some strand does not pass as many new faces as old ones.
+bool patch_corner_flip(const Cavity& c, const Face_sides& sides, const Move& m,
+                       const std::vector<std::pair<std::uint32_t, std::size_t>>& steps, Walks& w) {
+  if (m.type != Move_type::corner) return false;
+  const auto glued = [&](std::uint32_t f) {
+    return std::find(m.faces.begin(), m.faces.begin() + m.face_count, f) != m.faces.begin() + m.face_count;
+  };
+  const auto first_new = static_cast<std::uint32_t>(c.face_slots() - static_cast<std::size_t>(6 - m.face_count));
+  for (int i = 0; i < m.face_count; ++i) {
+    const std::uint32_t f = m.faces[static_cast<std::size_t>(i)];
+    if (w.is_self_crossing(f)) --w.self_crossings;
+    w.chord_of[f] = w.step_of[f] = {none, none};
+  }
+  w.chord_of.resize(c.face_slots(), {none, none});
+  w.step_of.resize(c.face_slots(), {none, none});
+  for (const auto& [chord, k] : steps) {
+    auto& walk = w.chords[chord];
+    const std::size_t n = walk.size();
+    const std::size_t before = (k + n - 1) % n;
+    if (glued(walk[before].face)) continue;  // not where the strand comes in
+    std::size_t run = 0;
+    while (run < n && glued(walk[(k + run) % n].face)) ++run;
+    if (run == n) return false;
+    Passage p = next_passage(sides, walk[before]);
+    for (std::size_t i = 0; i < run; ++i, p = next_passage(sides, p)) {
+      if (p.face < first_new) return false;
+      const std::size_t at = (k + i) % n;
+      walk[at] = p;
+      w.chord_of[p.face][p.entry % 2] = chord;
+      w.step_of[p.face][p.entry % 2] = static_cast<std::uint32_t>(at);
+    }
+    const Passage next = walk[(k + run) % n];
+    if (p.face != next.face || p.entry != next.entry) return false;
+  }
+  for (auto f = first_new; f < c.face_slots(); ++f) {
+    if (w.chord_of[f][0] == none || w.chord_of[f][1] == none) return false;
+    const bool crossing = w.is_self_crossing(f);
+    if (crossing) ++w.self_crossings;
+    for (std::size_t parity = 0; parity < 2; ++parity)
+      w.crossing[w.chord_of[f][parity]][w.step_of[f][parity]] = crossing;
+  }
+  return true;
+}
+
 // Two arcs of one chord between self-crossings p and q: alpha is steps
 // alpha_from .. alpha_to going forward, beta runs from p's other step to q's
 // other step, forward or backward.  Neither crosses the chord in between.
@@ -114,7 +191,9 @@ struct Lens_arcs {
   std::size_t length = 0;  // quads strictly inside both arcs
 };
 
-std::size_t forward_distance(std::size_t from, std::size_t to, std::size_t n) { return (to + n - from) % n; }
+std::size_t forward_distance(std::size_t from, std::size_t to, std::size_t n) {
+  return to >= from ? to - from : to + n - from;
+}
 
 // The stamps that lens_candidates() marks the arcs' faces with, per face
 // slot, kept from one call to the next: a fresh pair each call would cost
@@ -124,71 +203,163 @@ struct Arc_stamps {
   std::uint32_t alpha_round = 0, beta_round = 0;
 };
 
-// Pairs of self-crossings p, q of a chord joined by two arcs that cross
-// neither themselves nor each other, smallest first, each arc at most
-// max_arc quads.  Other parts of the chord may cross the arcs: inside the
-// lens they are strands like any other.  Whether the arcs bound a lens (a
-// disk with its corners at p and q on one side) is decided by lens_region.
-std::vector<Lens_arcs> lens_candidates(const Walks& w, std::size_t max_arc, Arc_stamps& stamps) {
-  std::vector<Lens_arcs> out;
+// The lens candidates whose first arc starts at step t of chord c, into
+// out: pairs of self-crossings p (at t), q of c joined by two arcs that cross
+// neither themselves nor each other, each at most max_arc quads.  Other
+// parts of the chord may cross the arcs: inside the lens they are strands
+// like any other.  Whether the arcs bound a lens (a disk with its corners at
+// p and q on one side) is decided by lens_region.
+void lens_candidates_from(const Walks& w, std::uint32_t c, std::size_t t, std::size_t max_arc, Arc_stamps& stamps,
+                          std::vector<Lens_arcs>& out) {
+  const auto& walk = w.chords[c];
+  const std::size_t n = walk.size();
+  const std::vector<std::uint8_t>& crossing = w.crossing[c];
+  if (!crossing[t]) return;
+  const std::uint32_t p = walk[t].face;
   std::vector<std::uint32_t>& alpha_stamp = stamps.alpha;
   std::vector<std::uint32_t>& beta_stamp = stamps.beta;
   alpha_stamp.resize(w.chord_of.size(), 0);
   beta_stamp.resize(w.chord_of.size(), 0);
   std::uint32_t& stamp = stamps.alpha_round;
   std::uint32_t& beta_round = stamps.beta_round;
-  for (std::uint32_t c = 0; c < w.chords.size(); ++c) {
-    const auto& walk = w.chords[c];
-    const std::size_t n = walk.size();
-    auto other = [&](std::size_t k) {
-      const std::uint32_t f = walk[k].face;
-      const std::uint32_t a = w.step_of[f][0], b = w.step_of[f][1];
-      return a == k ? b : a;
-    };
-    for (std::size_t t = 0; t < n; ++t) {
-      const std::uint32_t p = walk[t].face;
-      if (!w.is_self_crossing(p)) continue;
-      const std::size_t u = other(t);
-      ++stamp;
-      alpha_stamp[p] = stamp;
-      for (std::size_t d = 1; d <= max_arc && d < n; ++d) {
-        const std::size_t t2 = (t + d) % n;
-        const std::uint32_t q = walk[t2].face;
-        if (alpha_stamp[q] == stamp) break;  // alpha would cross itself
-        alpha_stamp[q] = stamp;
-        if (!w.is_self_crossing(q)) continue;
-        const std::size_t u2 = other(t2);
-        // Beta runs between u and u2 in the part of the chord that alpha
-        // leaves out.
-        Lens_arcs l;
-        l.chord = c;
-        l.alpha_from = t;
-        l.alpha_to = t2;
-        l.beta_from = u;
-        l.beta_to = u2;
-        l.beta_forward = forward_distance(t2, u, n) < forward_distance(t2, u2, n);
-        const std::size_t beta_start = l.beta_forward ? u : u2, beta_end = l.beta_forward ? u2 : u;
-        // Each lens is found from both of its arcs; keep the one found from
-        // the arc that starts first.
-        if (beta_start < t) continue;
-        const std::size_t beta = forward_distance(beta_start, beta_end, n);
-        if (beta > max_arc) continue;
-        bool simple = true;
-        ++beta_round;
-        for (std::size_t k = 1; k < beta && simple; ++k) {
-          const std::uint32_t f = walk[(beta_start + k) % n].face;
-          simple = beta_stamp[f] != beta_round && alpha_stamp[f] != stamp;
-          beta_stamp[f] = beta_round;
-        }
-        if (!simple) continue;
-        l.length = d - 1 + beta - 1;
-        out.push_back(l);
-      }
+  auto other = [&](std::size_t k) {
+    const std::uint32_t f = walk[k].face;
+    const std::uint32_t a = w.step_of[f][0], b = w.step_of[f][1];
+    return a == k ? b : a;
+  };
+  const std::size_t u = other(t);
+  ++stamp;
+  alpha_stamp[p] = stamp;
+  // Steps are stepped with a wrap, not a division: these loops are the
+  // inner loops of untangling at scale.
+  std::size_t t2 = t;
+  for (std::size_t d = 1; d <= max_arc && d < n; ++d) {
+    if (++t2 == n) t2 = 0;
+    // A face the chord crosses once is on one arc only: the arcs are
+    // checked at self-crossings alone.
+    if (!crossing[t2]) continue;
+    const std::uint32_t q = walk[t2].face;
+    if (alpha_stamp[q] == stamp) break;  // alpha would cross itself
+    alpha_stamp[q] = stamp;
+    const std::size_t u2 = other(t2);
+    // Beta runs between u and u2 in the part of the chord that alpha
+    // leaves out.
+    Lens_arcs l;
+    l.chord = c;
+    l.alpha_from = t;
+    l.alpha_to = t2;
+    l.beta_from = u;
+    l.beta_to = u2;
+    l.beta_forward = forward_distance(t2, u, n) < forward_distance(t2, u2, n);
+    const std::size_t beta_start = l.beta_forward ? u : u2, beta_end = l.beta_forward ? u2 : u;
+    // Each lens is found from both of its arcs; keep the one found from
+    // the arc that starts first.
+    if (beta_start < t) continue;
+    const std::size_t beta = forward_distance(beta_start, beta_end, n);
+    if (beta > max_arc) continue;
+    bool simple = true;
+    ++beta_round;
+    for (std::size_t k = 1, at = beta_start; k < beta && simple; ++k) {
+      if (++at == n) at = 0;
+      if (!crossing[at]) continue;
+      const std::uint32_t f = walk[at].face;
+      simple = beta_stamp[f] != beta_round && alpha_stamp[f] != stamp;
+      beta_stamp[f] = beta_round;
     }
+    if (!simple) continue;
+    l.length = d - 1 + beta - 1;
+    out.push_back(l);
   }
+}
+
+// Every lens candidate, smallest first.
+std::vector<Lens_arcs> lens_candidates(const Walks& w, std::size_t max_arc, Arc_stamps& stamps) {
+  std::vector<Lens_arcs> out;
+  for (std::uint32_t c = 0; c < w.chords.size(); ++c)
+    for (std::size_t t = 0; t < w.chords[c].size(); ++t) lens_candidates_from(w, c, t, max_arc, stamps, out);
   std::stable_sort(out.begin(), out.end(), [](const Lens_arcs& a, const Lens_arcs& b) { return a.length < b.length; });
   return out;
 }
+
+// The lens candidates of a walk, smallest first, kept up to date through
+// corner flips.  A corner flip replaces three faces by three, and each of
+// its three strands passes two of them before and after, so every chord
+// keeps its steps: only the six steps through the new faces change
+// (patch_corner_flip).  A candidate that meets none of them keeps its faces, and
+// its ends their other steps; one that meets step s has its first arc
+// starting within max_arc steps before s, or its second arc does, at a
+// self-crossing b whose other step is an end of the first arc.  The
+// candidates from those starts, before and after the flip, are all that
+// change.  Walking and sorting everything again after every flip took most
+// of the time on surfaces of thousands of quads.
+class Lens_queue {
+ public:
+  void rebuild(const Walks& w, std::size_t max_arc) {
+    max_arc_ = max_arc;
+    ordered_.clear();
+    by_start_.clear();
+    std::vector<Lens_arcs> found;
+    for (std::uint32_t c = 0; c < w.chords.size(); ++c)
+      for (std::size_t t = 0; t < w.chords[c].size(); ++t) add_from(w, c, t, found);
+  }
+  std::size_t max_arc() const { return max_arc_; }
+  // The first arcs' starts on chord c whose candidates can meet `steps`.
+  void starts_near(const Walks& w, std::uint32_t c, const std::vector<std::size_t>& steps,
+                   std::vector<std::size_t>& out) const {
+    const auto& walk = w.chords[c];
+    const std::size_t n = walk.size();
+    auto before = [&](std::size_t s, auto&& f) {
+      for (std::size_t d = 0; d <= max_arc_ && d < n; ++d) f((s + n - d) % n);
+    };
+    for (std::size_t s : steps)
+      before(s, [&](std::size_t b) {
+        if (!w.crossing[c][b]) return;
+        const std::uint32_t f = walk[b].face;
+        out.push_back(b);
+        const std::size_t o = w.step_of[f][0] == b ? w.step_of[f][1] : w.step_of[f][0];
+        before(o, [&](std::size_t t) {
+          if (w.crossing[c][t]) out.push_back(t);
+        });
+      });
+  }
+  // The candidates from these starts of chord c found again.
+  void refresh(const Walks& w, std::uint32_t c, std::vector<std::size_t>& starts) {
+    std::sort(starts.begin(), starts.end());
+    starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+    std::vector<Lens_arcs> found;
+    for (std::size_t t : starts) {
+      const auto it = by_start_.find(key(c, t));
+      if (it != by_start_.end()) {
+        for (const Lens_arcs& l : it->second) ordered_.erase(l);
+        by_start_.erase(it);
+      }
+      add_from(w, c, t, found);
+    }
+  }
+  auto begin() const { return ordered_.begin(); }
+  auto end() const { return ordered_.end(); }
+
+ private:
+  struct By_length {
+    bool operator()(const Lens_arcs& a, const Lens_arcs& b) const {
+      return std::tie(a.length, a.chord, a.alpha_from, a.alpha_to) <
+             std::tie(b.length, b.chord, b.alpha_from, b.alpha_to);
+    }
+  };
+  static std::uint64_t key(std::uint32_t c, std::size_t t) { return (std::uint64_t{c} << 32) | t; }
+  void add_from(const Walks& w, std::uint32_t c, std::size_t t, std::vector<Lens_arcs>& found) {
+    found.clear();
+    lens_candidates_from(w, c, t, max_arc_, stamps_, found);
+    if (found.empty()) return;
+    ordered_.insert(found.begin(), found.end());
+    by_start_[key(c, t)] = found;
+  }
+
+  std::size_t max_arc_ = 0;
+  std::set<Lens_arcs, By_length> ordered_;
+  std::unordered_map<std::uint64_t, std::vector<Lens_arcs>> by_start_;
+  Arc_stamps stamps_;
+};
 
 // Lens candidates that were tried and did not flip, remembered until a flip
 // changes the surface near them.  On a large surface most candidates are
@@ -205,19 +376,23 @@ class Failed_tries {
     bool operator==(const Key&) const = default;
   };
 
-  bool has(const Key& k, std::size_t cap) const {
+  // faces: how many the surface has now.
+  bool has(const Key& k, std::size_t cap, std::size_t faces) const {
     const auto it = index_.find(k);
-    return it != index_.end() && valid_[it->second] && cap_[it->second] == cap;
+    return it != index_.end() && valid_[it->second] && cap_[it->second] == cap && faces > faces_above_[it->second];
   }
-  // A failed try and the vertices it read.  What is remembered is bounded:
-  // past max_reads vertices read in all, everything is forgotten.
-  void add(const Key& k, std::size_t cap, const std::vector<Vertex_id>& read) {
+  // A failed try and the vertices it read; faces_above: the try failed only
+  // while the surface has more faces than that (0: whatever it has).  What
+  // is remembered is bounded: past max_reads vertices read in all,
+  // everything is forgotten.
+  void add(const Key& k, std::size_t cap, const std::vector<Vertex_id>& read, std::size_t faces_above) {
     if (reads_ + read.size() > max_reads) *this = {};
     reads_ += read.size();
     const auto e = static_cast<std::uint32_t>(valid_.size());
     index_[k] = e;
     valid_.push_back(1);
     cap_.push_back(cap);
+    faces_above_.push_back(faces_above);
     for (Vertex_id v : read) {
       if (v >= at_.size()) at_.resize(v + 1);
       at_[v].push_back(e);
@@ -246,6 +421,7 @@ class Failed_tries {
   std::unordered_map<Key, std::uint32_t, Key_hash> index_;
   std::vector<std::uint8_t> valid_;
   std::vector<std::size_t> cap_;
+  std::vector<std::size_t> faces_above_;
   std::vector<std::vector<std::uint32_t>> at_;  // per vertex, the tries that read it
 };
 
@@ -269,7 +445,11 @@ class Untangler {
     Vertex_id corner_p = 0, corner_q = 0;
     std::vector<std::uint32_t> alpha, beta;  // quads strictly inside the arcs, from p to q
     std::vector<Vertex_id> region;           // the vertices inside
-    std::vector<std::uint32_t> crossed;      // faces with a side marked in crossed_side_
+    std::vector<Vertex_id> other;            // the vertices on the other side filled before stopping
+    // When the other side was filled whole and left more than the fill cap
+    // on this one: by how many vertices (wedge flips elsewhere take two away).
+    std::size_t big_side_margin = 0;
+    std::vector<std::uint32_t> crossed;  // faces with a side marked in crossed_side_
   };
   // Fills lens from the arcs, marking its region and arcs in the scratch
   // marks; true when the arcs bound a lens.  clear() undoes the marks.
@@ -280,6 +460,11 @@ class Untangler {
   // What identifies a's try across walks, and the vertices a try read.
   static Failed_tries::Key try_key(const Walks& w, const Lens_arcs& a, bool neutral);
   std::vector<Vertex_id> read_by(const Lens& lens) const;
+  // Below how many faces a failed try of lens may no longer fail: a big
+  // side found from the other side's size shrinks with the surface.
+  std::size_t faces_above(const Lens& lens) const {
+    return lens.big_side_margin == 0 ? 0 : cavity_.face_count() - lens.big_side_margin;
+  }
   // The vertices within four rings of faces around h: where a flip of h can
   // change what a try reads.
   std::vector<Vertex_id> near(const Hex& h);
@@ -290,20 +475,42 @@ class Untangler {
   bool apply_if(Move_type t, std::uint32_t seed, Vertex_id corner, const std::vector<std::uint32_t>& wanted);
   bool arcs_alive(const Walks& w, const Lens_arcs& a) const;
   bool merge_odd_chords(const Walks& w);
+  // Whether a's lens is tried (unless a try that cannot have changed failed
+  // before) and takes a flip.
+  bool flipped_in(const Walks& w, const Lens_arcs& a, bool neutral);
+  // After the last flip, w and queue as a new walk would find them, where
+  // the flip is a corner flip; false otherwise (w is then stale).
+  bool follow_flip(Walks& w, Lens_queue& queue);
+  bool full() const { return cavity_.hexes().size() - placed_ >= options_.max_hexes; }
   bool search_near(const Walks& w, const std::vector<Lens_arcs>& candidates);
-  bool search_from(std::vector<Vertex_id> near, int depth, std::size_t target, std::size_t& nodes);
+  // The chord labels of the faces a flip glues, and where its new faces
+  // start, to take the flip back.
+  struct Relabel {
+    std::array<std::array<std::uint32_t, 2>, 5> labels;
+    std::uint32_t first_new = 0;
+    std::size_t self_crossings = 0;
+  };
+  // After corner or wedge flip m (the last applied), w's chord labels and
+  // self-crossings as a walk would count them: these flips reconnect no
+  // chord, so each new face takes the labels of the strands coming into
+  // it.  False, with w unchanged, for other flips.
+  bool relabel_after_flip(const Move& m, Walks& w, Relabel& saved) const;
+  static void restore_labels(const Move& m, Walks& w, const Relabel& saved);
+  // labels: the chord labels of the faces as they are now.
+  bool search_from(std::vector<Vertex_id> near, int depth, std::size_t target, std::size_t& nodes, Walks& labels);
 
   Untangling_options options_;
   Cavity cavity_;
   Face_sides sides_;
   std::size_t placed_;
-  std::vector<char> in_region_;        // per vertex
-  std::vector<std::uint8_t> on_arc_;  // per face slot: 1 alpha, 2 beta
+  std::vector<char> in_region_;             // per vertex
+  std::vector<std::uint8_t> on_arc_;        // per face slot: 1 alpha, 2 beta
   std::vector<std::uint8_t> crossed_side_;  // per face slot: the sides the lens's arcs cross
-  std::vector<std::uint32_t> near_mark_;  // per vertex, for near()
+  std::vector<std::uint32_t> near_mark_;    // per vertex, for near()
   std::uint32_t near_round_ = 0;
   Failed_tries failed_;
-  Walks search_walk_;  // search_from's, apart from the round's
+  Walks search_walk_;               // search_from's chord labels, apart from the round's
+  std::vector<Walks> strip_walks_;  // search_from's after strip flips, one per depth
   Arc_stamps arc_stamps_;
   // The flips applied, in order (the cavity's history after the placed hexes).
   std::vector<Move> flips_;
@@ -378,6 +585,7 @@ bool Untangler::arcs_alive(const Walks& w, const Lens_arcs& a) const {
 
 void Untangler::clear(const Lens& lens) {
   for (Vertex_id v : lens.region) in_region_[v] = 0;
+  for (Vertex_id v : lens.other) in_region_[v] = 0;
   for (std::uint32_t f : lens.alpha) on_arc_[f] = 0;
   for (std::uint32_t f : lens.beta) on_arc_[f] = 0;
   for (std::uint32_t f : lens.crossed) crossed_side_[f] = 0;
@@ -416,28 +624,55 @@ bool Untangler::lens_region(const Walks& w, const Lens_arcs& a, Lens& lens) {
     if (!forward) std::reverse(inner.begin(), inner.end());
   };
   add_arc(a.alpha_from, a.alpha_to, lens.alpha, true);
-  if (a.beta_forward) add_arc(a.beta_from, a.beta_to, lens.beta, true);
-  else add_arc(a.beta_to, a.beta_from, lens.beta, false);
+  if (a.beta_forward)
+    add_arc(a.beta_from, a.beta_to, lens.beta, true);
+  else
+    add_arc(a.beta_to, a.beta_from, lens.beta, false);
 
   in_region_.resize(cavity_.vertex_count(), 0);
   on_arc_.resize(cavity_.face_slots(), 0);
   for (std::uint32_t f : lens.alpha) on_arc_[f] = 1;
   for (std::uint32_t f : lens.beta) on_arc_[f] = 2;
-  // The side of the arcs' closed curve that holds p's corner.
+  // Both sides of the arcs' closed curve are filled, a vertex of each in
+  // turn: the side that holds p's corner, and the other one from p's
+  // opposite corner (the curve turns at p between the two sides that meet at
+  // p's corner).  The curve is simple, so it splits the surface's F + 2
+  // vertices in two; when the other side is found whole first, the first
+  // side's size is known without filling it.  That is the common way a
+  // candidate fails, a curve whose small side is the outside.
+  const Quad& qp_now = cavity_.face(lens.p);
+  const Vertex_id opposite = qp_now[static_cast<std::size_t>((corner_of(qp_now, lens.corner_p) + 2) % 4)];
   lens.region.assign(1, lens.corner_p);
   in_region_[lens.corner_p] = 1;
+  lens.other.assign(1, opposite);
+  in_region_[opposite] = 2;
   const std::size_t cap = fill_cap(a);
-  for (std::size_t i = 0; i < lens.region.size(); ++i) {
-    const Vertex_id v = lens.region[i];
+  const std::size_t vertices = cavity_.face_count() + 2;
+  auto expand = [&](std::vector<Vertex_id>& side, std::size_t i, char mark) {
+    const Vertex_id v = side[i];
     for (const Cavity::Edge_out& e : cavity_.edges_out(v)) {
       // The edge v -> e.to is side corner_of(v) of its face.
       if (in_region_[e.to] || (crossed_side_[e.face] >> corner_of(cavity_.face(e.face), v)) & 1u) continue;
-      in_region_[e.to] = 1;
-      lens.region.push_back(e.to);
+      in_region_[e.to] = mark;
+      side.push_back(e.to);
     }
+  };
+  bool other_open = true;
+  for (std::size_t i = 0; i < lens.region.size(); ++i) {
+    expand(lens.region, i, 1);
     if (lens.region.size() > cap) return false;  // the big side: not taken as a lens
+    if (other_open && i < lens.other.size()) {
+      expand(lens.other, i, 2);
+      if (i + 1 == lens.other.size()) {
+        other_open = false;
+        if (vertices - lens.other.size() > cap) {
+          lens.big_side_margin = vertices - lens.other.size() - cap;
+          return false;
+        }
+      }
+    }
   }
-  return in_region_[lens.corner_q] != 0;
+  return in_region_[lens.corner_q] == 1;
 }
 
 std::size_t Untangler::fill_cap(const Lens_arcs& a) const {
@@ -465,6 +700,7 @@ Failed_tries::Key Untangler::try_key(const Walks& w, const Lens_arcs& a, bool ne
 
 std::vector<Vertex_id> Untangler::read_by(const Lens& lens) const {
   std::vector<Vertex_id> out = lens.region;
+  out.insert(out.end(), lens.other.begin(), lens.other.end());
   for (const auto* arc : {&lens.alpha, &lens.beta})
     for (std::uint32_t f : *arc) out.insert(out.end(), cavity_.face(f).begin(), cavity_.face(f).end());
   for (std::uint32_t f : {lens.p, lens.q}) out.insert(out.end(), cavity_.face(f).begin(), cavity_.face(f).end());
@@ -514,7 +750,7 @@ bool Untangler::flip_in(const Lens& lens, bool neutral) {
     if (on_arc_[f] == 1) return on_alpha;
     if (on_arc_[f] == 2) return on_beta;
     for (Vertex_id v : cavity_.face(f))
-      if (!in_region_[v]) return outside;
+      if (in_region_[v] != 1) return outside;
     return inside;
   };
   std::size_t inner_crossings = 0;
@@ -576,8 +812,7 @@ bool Untangler::flip_in(const Lens& lens, bool neutral) {
       on_b += x == on_beta;
       in += x == inside;
     }
-    if (in == 1 && (on_a == 2 || on_b == 2) &&
-        apply_if(Move_type::corner, cavity_.edges_out(v).front().face, v, {}))
+    if (in == 1 && (on_a == 2 || on_b == 2) && apply_if(Move_type::corner, cavity_.edges_out(v).front().face, v, {}))
       return true;
   }
   // Nothing above fits: a triangle of three strands inside turned over,
@@ -651,10 +886,50 @@ bool Untangler::search_near(const Walks& w, const std::vector<Lens_arcs>& candid
   std::sort(near.begin(), near.end());
   near.erase(std::unique(near.begin(), near.end()), near.end());
   std::size_t nodes = 0;
-  return search_from(near, options_.search_depth, w.self_crossings, nodes);
+  search_walk_.chord_of = w.chord_of;
+  search_walk_.self_crossings = w.self_crossings;
+  return search_from(near, options_.search_depth, w.self_crossings, nodes, search_walk_);
 }
 
-bool Untangler::search_from(std::vector<Vertex_id> near, int depth, std::size_t target, std::size_t& nodes) {
+bool Untangler::relabel_after_flip(const Move& m, Walks& w, Relabel& saved) const {
+  if (m.type != Move_type::corner && m.type != Move_type::wedge) return false;
+  const std::size_t slots = cavity_.face_slots();
+  saved.first_new = static_cast<std::uint32_t>(slots - static_cast<std::size_t>(6 - m.face_count));
+  std::array<std::array<std::uint32_t, 2>, 3> labels{};
+  for (std::uint32_t g = saved.first_new; g < slots; ++g)
+    for (std::uint8_t parity = 0; parity < 2; ++parity) {
+      Passage p{g, parity};
+      for (int steps = 0; p.face >= saved.first_new; ++steps) {
+        if (steps == 4) return false;  // a chord on the new faces alone
+        p = next_passage(sides_, p);
+      }
+      labels[g - saved.first_new][parity] = w.chord_of[p.face][p.entry % 2];
+    }
+  saved.self_crossings = w.self_crossings;
+  w.chord_of.resize(slots, {none, none});
+  for (int i = 0; i < m.face_count; ++i) {
+    const std::uint32_t f = m.faces[static_cast<std::size_t>(i)];
+    saved.labels[static_cast<std::size_t>(i)] = w.chord_of[f];
+    if (w.is_self_crossing(f)) --w.self_crossings;
+    w.chord_of[f] = {none, none};
+  }
+  for (std::uint32_t g = saved.first_new; g < slots; ++g) {
+    w.chord_of[g] = labels[g - saved.first_new];
+    if (w.is_self_crossing(g)) ++w.self_crossings;
+  }
+  return true;
+}
+
+void Untangler::restore_labels(const Move& m, Walks& w, const Relabel& saved) {
+  for (std::size_t g = saved.first_new; g < saved.first_new + static_cast<std::size_t>(6 - m.face_count); ++g)
+    w.chord_of[g] = {none, none};
+  for (int i = 0; i < m.face_count; ++i)
+    w.chord_of[m.faces[static_cast<std::size_t>(i)]] = saved.labels[static_cast<std::size_t>(i)];
+  w.self_crossings = saved.self_crossings;
+}
+
+bool Untangler::search_from(std::vector<Vertex_id> near, int depth, std::size_t target, std::size_t& nodes,
+                            Walks& labels) {
   std::vector<Move> moves;
   for (Vertex_id v : near) {
     if (v >= cavity_.vertex_count()) continue;
@@ -670,22 +945,71 @@ bool Untangler::search_from(std::vector<Vertex_id> near, int depth, std::size_t 
   for (const Move& m : moves) {
     if (nodes++ >= options_.search_nodes) return false;
     if (!apply(m)) continue;
-    walk_chords(cavity_, sides_, search_walk_);
-    if (search_walk_.self_crossings < target) return true;
+    // Corner and wedge flips relabel the faces they change; a strip flip
+    // joins or splits chords, and the chords are walked again.
+    Relabel saved;
+    const bool relabeled = relabel_after_flip(m, labels, saved);
+    Walks* after = &labels;
+    if (!relabeled) {
+      if (strip_walks_.size() < static_cast<std::size_t>(depth)) strip_walks_.resize(static_cast<std::size_t>(depth));
+      after = &strip_walks_[static_cast<std::size_t>(depth - 1)];
+      walk_chords(cavity_, sides_, *after);
+    }
+    if (after->self_crossings < target) return true;
     if (depth > 1) {
       std::vector<Vertex_id> next = near;
       next.insert(next.end(), cavity_.hexes().back().begin(), cavity_.hexes().back().end());
-      if (search_from(std::move(next), depth - 1, target, nodes)) return true;
+      if (search_from(std::move(next), depth - 1, target, nodes, *after)) return true;
     }
     undo();
+    if (relabeled) restore_labels(m, labels, saved);
   }
   return false;
+}
+
+bool Untangler::flipped_in(const Walks& w, const Lens_arcs& a, bool neutral) {
+  if (!arcs_alive(w, a)) return false;
+  const Failed_tries::Key key = try_key(w, a, neutral);
+  const std::size_t cap = fill_cap(a);
+  if (failed_.has(key, cap, cavity_.face_count())) return false;
+  Lens lens;
+  const bool is_lens = lens_region(w, a, lens) && !lens.alpha.empty() && !lens.beta.empty();
+  const bool done = is_lens && flip_in(lens, neutral);
+  if (!done) failed_.add(key, cap, read_by(lens), faces_above(lens));
+  clear(lens);
+  return done;
+}
+
+bool Untangler::follow_flip(Walks& w, Lens_queue& queue) {
+  const Move& m = flips_.back();
+  if (m.type != Move_type::corner) return false;
+  const std::vector<std::pair<std::uint32_t, std::size_t>> steps = steps_through(w, m);
+  // Per chord the flip passes: its steps there, and the candidates' starts
+  // that can meet them before the flip and after.
+  struct Chord_steps {
+    std::uint32_t chord;
+    std::vector<std::size_t> steps, starts;
+  };
+  std::vector<Chord_steps> chords;
+  for (const auto& [c, k] : steps) {
+    auto it = std::find_if(chords.begin(), chords.end(), [c = c](const Chord_steps& x) { return x.chord == c; });
+    if (it == chords.end()) it = chords.insert(chords.end(), {c, {}, {}});
+    it->steps.push_back(k);
+  }
+  for (Chord_steps& c : chords) queue.starts_near(w, c.chord, c.steps, c.starts);
+  if (!patch_corner_flip(cavity_, sides_, m, steps, w)) return false;
+  for (Chord_steps& c : chords) {
+    queue.starts_near(w, c.chord, c.steps, c.starts);
+    queue.refresh(w, c.chord, c.starts);
+  }
+  return true;
 }
 
 Untangling Untangler::run() {
   Untangling r;
   Walks w;
   walk_chords(cavity_, sides_, w);
+  mark_crossings(w);
   r.self_crossings_before = w.self_crossings;
   std::size_t best = w.self_crossings, best_flips = 0, stalled = 0;
   // Rounds: one flip in each lens whose arcs are still there, then the
@@ -703,27 +1027,35 @@ Untangling Untangler::run() {
   // Lenses are looked for with short arcs first, longer ones when no short
   // lens flips.
   std::size_t arc = std::min(options_.first_arc, options_.max_arc);
+  Lens_queue queue;  // one flip per walk: the candidates, kept through corner flips
+  bool queued = false;
   while (w.self_crossings > 0 && stalled <= stall_limit) {
-    bool flipped = false;
-    const std::vector<Lens_arcs> candidates = lens_candidates(w, arc, arc_stamps_);
+    bool flipped = false, patched = false;
+    std::vector<Lens_arcs> candidates;
     // A neutral flip only when no lens shrinks, and one at a time.
-    for (int neutral = 0; neutral < 2 && !flipped; ++neutral)
-      for (const Lens_arcs& a : candidates) {
-        if (cavity_.hexes().size() - placed_ >= options_.max_hexes) break;
-        if (!arcs_alive(w, a)) continue;
-        const Failed_tries::Key key = try_key(w, a, neutral == 1);
-        const std::size_t cap = fill_cap(a);
-        if (failed_.has(key, cap)) continue;
-        Lens lens;
-        const bool is_lens = lens_region(w, a, lens) && !lens.alpha.empty() && !lens.beta.empty();
-        const bool done = is_lens && flip_in(lens, neutral == 1);
-        if (!done) failed_.add(key, cap, read_by(lens));
-        clear(lens);
-        if (done) {
-          flipped = true;
-          if (one_per_round || neutral == 1) break;
-        }
+    if (one_per_round) {
+      if (!queued || queue.max_arc() != arc) {
+        queue.rebuild(w, arc);
+        queued = true;
       }
+      for (int neutral = 0; neutral < 2 && !flipped; ++neutral)
+        for (const Lens_arcs& a : queue)
+          if (full() || (flipped = flipped_in(w, a, neutral == 1))) break;
+      if (flipped)
+        patched = follow_flip(w, queue);
+      else
+        candidates.assign(queue.begin(), queue.end());
+    } else {
+      candidates = lens_candidates(w, arc, arc_stamps_);
+      for (int neutral = 0; neutral < 2 && !flipped; ++neutral)
+        for (const Lens_arcs& a : candidates) {
+          if (full()) break;
+          if (flipped_in(w, a, neutral == 1)) {
+            flipped = true;
+            if (neutral == 1) break;
+          }
+        }
+    }
     if (!flipped) flipped = search_near(w, candidates) || merge_odd_chords(w);
     if (!flipped) {
       if (arc >= options_.max_arc) break;
@@ -731,7 +1063,11 @@ Untangling Untangler::run() {
       continue;
     }
     ++stalled;
-    walk_chords(cavity_, sides_, w);
+    if (!patched) {
+      walk_chords(cavity_, sides_, w);
+      mark_crossings(w);
+      queued = false;
+    }
     if (w.self_crossings < best) {
       best = w.self_crossings;
       best_flips = flips_.size();

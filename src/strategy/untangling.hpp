@@ -49,8 +49,10 @@ struct Untangling_options {
   // while no lens flips.
   std::size_t first_arc = 32;
   std::size_t max_arc = 512;
-  // Up to this many quads, the chords are walked again after every flip
-  // (the smallest lens first, always); above, after one flip in every lens.
+  // Up to this many quads, the lens candidates are those of the surface
+  // after every flip (the smallest lens first, always; kept up to date
+  // through corner flips, found again after the others); above, the chords
+  // are walked again after one flip in every lens.
   std::size_t one_flip_per_walk_max_quads = 1500;
   // When no lens shrinks: a search of up to search_depth flips of any kind
   // around the smallest search_lenses lenses, at most search_nodes flips
