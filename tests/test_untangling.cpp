@@ -99,17 +99,18 @@ TEST_CASE("untangling a chord with more than 50 self-crossings on a random spher
 }
 
 TEST_CASE("in rounds, more stall rounds keep the flips of fewer and add to them") {
-  // Above 1,500 quads the flips go in rounds, and untangling stops after
-  // stall_rounds rounds without a new fewest self-crossings.  A longer run
-  // is the shorter one continued, so the flips the shorter one keeps (those
-  // up to its fewest) begin the longer one's, and it ends with no more
-  // self-crossings; here it ends with fewer, as large lenses need many
-  // rounds to empty.
+  // Above one_flip_per_walk_max_quads (here 1,500) the flips go in rounds,
+  // and untangling stops after stall_rounds rounds without a new fewest
+  // self-crossings.  A longer run is the shorter one continued, so the
+  // flips the shorter one keeps (those up to its fewest) begin the longer
+  // one's, and it ends with no more self-crossings; here it ends with
+  // fewer, as large lenses need many rounds to empty.
   const Quad_soup input = random_quad_sphere(1600, 1);
   const Quad_surface s = Quad_surface::from_soup(input);
   Untangling_options few, more;
   few.stall_rounds = 32;
   more.stall_rounds = 300;
+  few.one_flip_per_walk_max_quads = more.one_flip_per_walk_max_quads = 1500;
   const Untangling a = untangle_chords(input, {}, few), b = untangle_chords(input, {}, more);
   CHECK(a.self_crossings_before == self_crossings(s));
   CHECK(b.self_crossings_before == a.self_crossings_before);

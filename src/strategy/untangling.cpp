@@ -376,23 +376,19 @@ class Failed_tries {
     bool operator==(const Key&) const = default;
   };
 
-  // faces: how many the surface has now.
-  bool has(const Key& k, std::size_t cap, std::size_t faces) const {
+  bool has(const Key& k, std::size_t cap) const {
     const auto it = index_.find(k);
-    return it != index_.end() && valid_[it->second] && cap_[it->second] == cap && faces > faces_above_[it->second];
+    return it != index_.end() && valid_[it->second] && cap_[it->second] == cap;
   }
-  // A failed try and the vertices it read; faces_above: the try failed only
-  // while the surface has more faces than that (0: whatever it has).  What
-  // is remembered is bounded: past max_reads vertices read in all,
-  // everything is forgotten.
-  void add(const Key& k, std::size_t cap, const std::vector<Vertex_id>& read, std::size_t faces_above) {
+  // A failed try and the vertices it read.  What is remembered is bounded:
+  // past max_reads vertices read in all, everything is forgotten.
+  void add(const Key& k, std::size_t cap, const std::vector<Vertex_id>& read) {
     if (reads_ + read.size() > max_reads) *this = {};
     reads_ += read.size();
     const auto e = static_cast<std::uint32_t>(valid_.size());
     index_[k] = e;
     valid_.push_back(1);
     cap_.push_back(cap);
-    faces_above_.push_back(faces_above);
     for (Vertex_id v : read) {
       if (v >= at_.size()) at_.resize(v + 1);
       at_[v].push_back(e);
@@ -421,7 +417,6 @@ class Failed_tries {
   std::unordered_map<Key, std::uint32_t, Key_hash> index_;
   std::vector<std::uint8_t> valid_;
   std::vector<std::size_t> cap_;
-  std::vector<std::size_t> faces_above_;
   std::vector<std::vector<std::uint32_t>> at_;  // per vertex, the tries that read it
 };
 
@@ -445,10 +440,6 @@ class Untangler {
     Vertex_id corner_p = 0, corner_q = 0;
     std::vector<std::uint32_t> alpha, beta;  // quads strictly inside the arcs, from p to q
     std::vector<Vertex_id> region;           // the vertices inside
-    std::vector<Vertex_id> other;            // the vertices on the other side filled before stopping
-    // When the other side was filled whole and left more than the fill cap
-    // on this one: by how many vertices (wedge flips elsewhere take two away).
-    std::size_t big_side_margin = 0;
     std::vector<std::uint32_t> crossed;  // faces with a side marked in crossed_side_
   };
   // Fills lens from the arcs, marking its region and arcs in the scratch
@@ -460,11 +451,6 @@ class Untangler {
   // What identifies a's try across walks, and the vertices a try read.
   static Failed_tries::Key try_key(const Walks& w, const Lens_arcs& a, bool neutral);
   std::vector<Vertex_id> read_by(const Lens& lens) const;
-  // Below how many faces a failed try of lens may no longer fail: a big
-  // side found from the other side's size shrinks with the surface.
-  std::size_t faces_above(const Lens& lens) const {
-    return lens.big_side_margin == 0 ? 0 : cavity_.face_count() - lens.big_side_margin;
-  }
   // The vertices within four rings of faces around h: where a flip of h can
   // change what a try reads.
   std::vector<Vertex_id> near(const Hex& h);
@@ -585,7 +571,6 @@ bool Untangler::arcs_alive(const Walks& w, const Lens_arcs& a) const {
 
 void Untangler::clear(const Lens& lens) {
   for (Vertex_id v : lens.region) in_region_[v] = 0;
-  for (Vertex_id v : lens.other) in_region_[v] = 0;
   for (std::uint32_t f : lens.alpha) on_arc_[f] = 0;
   for (std::uint32_t f : lens.beta) on_arc_[f] = 0;
   for (std::uint32_t f : lens.crossed) crossed_side_[f] = 0;
@@ -633,46 +618,21 @@ bool Untangler::lens_region(const Walks& w, const Lens_arcs& a, Lens& lens) {
   on_arc_.resize(cavity_.face_slots(), 0);
   for (std::uint32_t f : lens.alpha) on_arc_[f] = 1;
   for (std::uint32_t f : lens.beta) on_arc_[f] = 2;
-  // Both sides of the arcs' closed curve are filled, a vertex of each in
-  // turn: the side that holds p's corner, and the other one from p's
-  // opposite corner (the curve turns at p between the two sides that meet at
-  // p's corner).  The curve is simple, so it splits the surface's F + 2
-  // vertices in two; when the other side is found whole first, the first
-  // side's size is known without filling it.  That is the common way a
-  // candidate fails, a curve whose small side is the outside.
-  const Quad& qp_now = cavity_.face(lens.p);
-  const Vertex_id opposite = qp_now[static_cast<std::size_t>((corner_of(qp_now, lens.corner_p) + 2) % 4)];
+  // The side of the arcs' closed curve that holds p's corner.
   lens.region.assign(1, lens.corner_p);
   in_region_[lens.corner_p] = 1;
-  lens.other.assign(1, opposite);
-  in_region_[opposite] = 2;
   const std::size_t cap = fill_cap(a);
-  const std::size_t vertices = cavity_.face_count() + 2;
-  auto expand = [&](std::vector<Vertex_id>& side, std::size_t i, char mark) {
-    const Vertex_id v = side[i];
+  for (std::size_t i = 0; i < lens.region.size(); ++i) {
+    const Vertex_id v = lens.region[i];
     for (const Cavity::Edge_out& e : cavity_.edges_out(v)) {
       // The edge v -> e.to is side corner_of(v) of its face.
       if (in_region_[e.to] || (crossed_side_[e.face] >> corner_of(cavity_.face(e.face), v)) & 1u) continue;
-      in_region_[e.to] = mark;
-      side.push_back(e.to);
+      in_region_[e.to] = 1;
+      lens.region.push_back(e.to);
     }
-  };
-  bool other_open = true;
-  for (std::size_t i = 0; i < lens.region.size(); ++i) {
-    expand(lens.region, i, 1);
     if (lens.region.size() > cap) return false;  // the big side: not taken as a lens
-    if (other_open && i < lens.other.size()) {
-      expand(lens.other, i, 2);
-      if (i + 1 == lens.other.size()) {
-        other_open = false;
-        if (vertices - lens.other.size() > cap) {
-          lens.big_side_margin = vertices - lens.other.size() - cap;
-          return false;
-        }
-      }
-    }
   }
-  return in_region_[lens.corner_q] == 1;
+  return in_region_[lens.corner_q] != 0;
 }
 
 std::size_t Untangler::fill_cap(const Lens_arcs& a) const {
@@ -700,7 +660,6 @@ Failed_tries::Key Untangler::try_key(const Walks& w, const Lens_arcs& a, bool ne
 
 std::vector<Vertex_id> Untangler::read_by(const Lens& lens) const {
   std::vector<Vertex_id> out = lens.region;
-  out.insert(out.end(), lens.other.begin(), lens.other.end());
   for (const auto* arc : {&lens.alpha, &lens.beta})
     for (std::uint32_t f : *arc) out.insert(out.end(), cavity_.face(f).begin(), cavity_.face(f).end());
   for (std::uint32_t f : {lens.p, lens.q}) out.insert(out.end(), cavity_.face(f).begin(), cavity_.face(f).end());
@@ -750,7 +709,7 @@ bool Untangler::flip_in(const Lens& lens, bool neutral) {
     if (on_arc_[f] == 1) return on_alpha;
     if (on_arc_[f] == 2) return on_beta;
     for (Vertex_id v : cavity_.face(f))
-      if (in_region_[v] != 1) return outside;
+      if (!in_region_[v]) return outside;
     return inside;
   };
   std::size_t inner_crossings = 0;
@@ -971,11 +930,11 @@ bool Untangler::flipped_in(const Walks& w, const Lens_arcs& a, bool neutral) {
   if (!arcs_alive(w, a)) return false;
   const Failed_tries::Key key = try_key(w, a, neutral);
   const std::size_t cap = fill_cap(a);
-  if (failed_.has(key, cap, cavity_.face_count())) return false;
+  if (failed_.has(key, cap)) return false;
   Lens lens;
   const bool is_lens = lens_region(w, a, lens) && !lens.alpha.empty() && !lens.beta.empty();
   const bool done = is_lens && flip_in(lens, neutral);
-  if (!done) failed_.add(key, cap, read_by(lens), faces_above(lens));
+  if (!done) failed_.add(key, cap, read_by(lens));
   clear(lens);
   return done;
 }

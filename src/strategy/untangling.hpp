@@ -42,7 +42,8 @@ namespace hexcomb {
 struct Untangling_options {
   std::size_t max_hexes = 2'000'000;
   // Above one_flip_per_walk_max_quads: rounds after the fewest
-  // self-crossings so far before giving up (below: flips, twice the quads).
+  // self-crossings so far before giving up (up to it: flips, twice the
+  // quads).
   // A lens is emptied one flip a round, so a large one takes hundreds.
   std::size_t stall_rounds = 1000;
   // Arcs of lenses looked for: up to first_arc quads, doubled up to max_arc
@@ -53,7 +54,10 @@ struct Untangling_options {
   // after every flip (the smallest lens first, always; kept up to date
   // through corner flips, found again after the others); above, the chords
   // are walked again after one flip in every lens.
-  std::size_t one_flip_per_walk_max_quads = 1500;
+  // One flip per walk leaves far smaller cores than rounds (notes/issue-16.md:
+  // the 10,000-quad gmsh surfaces, a fifth to a third fewer core quads) and
+  // takes 25 to 90 s there.
+  std::size_t one_flip_per_walk_max_quads = 16'000;
   // When no lens shrinks: a search of up to search_depth flips of any kind
   // around the smallest search_lenses lenses, at most search_nodes flips
   // tried, for fewer self-crossings.

@@ -55,7 +55,7 @@ struct Mesh_options {
   std::size_t dead_end_search_max_quads = 30;
   std::uint64_t dead_end_search_nodes = 20'000;
   std::size_t dead_end_max_hexes = 2'000'000;
-  // automatic: on surfaces of more than 1,500 quads, untangling flips in
+  // automatic: on surfaces of more than 16,000 quads, untangling flips in
   // rounds (one flip in every lens, then the chords walked again) and stops
   // after this many rounds that leave as many self-crossings as the best
   // round so far.  A lens is emptied one flip a round, so a large one takes
