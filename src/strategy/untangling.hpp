@@ -54,9 +54,9 @@ struct Untangling_options {
   // after every flip (the smallest lens first, always; kept up to date
   // through corner flips, found again after the others); above, the chords
   // are walked again after one flip in every lens.
-  // One flip per walk leaves far smaller cores than rounds (notes/issue-16.md:
-  // the 10,000-quad gmsh surfaces, a fifth to a third fewer core quads) and
-  // takes 25 to 90 s there.
+  // One flip per walk leaves smaller cores than rounds on three of the four
+  // 10,000-quad gmsh surfaces (8 to 27% fewer quads, notes/issue-16.md),
+  // in 9 to 70 s each.
   std::size_t one_flip_per_walk_max_quads = 16'000;
   // When no lens shrinks: a search of up to search_depth flips of any kind
   // around the smallest search_lenses lenses, at most search_nodes flips
