@@ -28,6 +28,7 @@
 // (which give its faces and degree), per vertex the placed hexes through it.
 // apply() and undo() touch only the faces and vertices of one hex.
 #pragma once
+#include <algorithm>
 
 #include "hexcomb/surface/quad_soup.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
@@ -52,6 +53,11 @@ struct Move {
   static constexpr Vertex_id new_vertex = 0x80000000u;
   // Change of the cavity's face count.
   int face_delta() const { return 6 - 2 * face_count; }
+  // The faces of the hex that the move puts on the cavity.
+  int new_face_count() const { return 6 - face_count; }
+  bool glues(std::uint32_t f) const {
+    return std::find(faces.begin(), faces.begin() + face_count, f) != faces.begin() + face_count;
+  }
   bool same_faces(const Move& o) const {
     return type == o.type && faces == o.faces;
   }

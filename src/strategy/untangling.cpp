@@ -120,6 +120,11 @@ void mark_crossings(Walks& w) {
   }
 }
 
+// The first of the face slots that the cavity's last move m added.
+std::uint32_t first_new_face(const Cavity& c, const Move& m) {
+  return static_cast<std::uint32_t>(c.face_slots() - static_cast<std::size_t>(m.new_face_count()));
+}
+
 // The chords' steps through the faces a flip glues (chord, step), read
 // from the walk before the flip.
 std::vector<std::pair<std::uint32_t, std::size_t>> steps_through(const Walks& w, const Move& m) {
@@ -140,10 +145,7 @@ std::vector<std::pair<std::uint32_t, std::size_t>> steps_through(const Walks& w,
 bool patch_corner_flip(const Cavity& c, const Face_sides& sides, const Move& m,
                        const std::vector<std::pair<std::uint32_t, std::size_t>>& steps, Walks& w) {
   if (m.type != Move_type::corner) return false;
-  const auto glued = [&](std::uint32_t f) {
-    return std::find(m.faces.begin(), m.faces.begin() + m.face_count, f) != m.faces.begin() + m.face_count;
-  };
-  const auto first_new = static_cast<std::uint32_t>(c.face_slots() - static_cast<std::size_t>(6 - m.face_count));
+  const std::uint32_t first_new = first_new_face(c, m);
   for (int i = 0; i < m.face_count; ++i) {
     const std::uint32_t f = m.faces[static_cast<std::size_t>(i)];
     if (w.is_self_crossing(f)) --w.self_crossings;
@@ -155,9 +157,9 @@ bool patch_corner_flip(const Cavity& c, const Face_sides& sides, const Move& m,
     auto& walk = w.chords[chord];
     const std::size_t n = walk.size();
     const std::size_t before = (k + n - 1) % n;
-    if (glued(walk[before].face)) continue;  // not where the strand comes in
+    if (m.glues(walk[before].face)) continue;  // not where the strand comes in
     std::size_t run = 0;
-    while (run < n && glued(walk[(k + run) % n].face)) ++run;
+    while (run < n && m.glues(walk[(k + run) % n].face)) ++run;
     if (run == n) return false;
     Passage p = next_passage(sides, walk[before]);
     for (std::size_t i = 0; i < run; ++i, p = next_passage(sides, p)) {
@@ -195,7 +197,7 @@ std::size_t forward_distance(std::size_t from, std::size_t to, std::size_t n) {
   return to >= from ? to - from : to + n - from;
 }
 
-// The stamps that lens_candidates() marks the arcs' faces with, per face
+// The stamps that lens_candidates_from() marks the arcs' faces with, per face
 // slot, kept from one call to the next: a fresh pair each call would cost
 // every slot, dead ones included.
 struct Arc_stamps {
@@ -531,13 +533,10 @@ class Untangler {
 // quad, or two corners that are not an edge of the hex): then the pillow's
 // hex on that quad meets it properly too.
 bool Untangler::meets_surface_in_cells(const Move& m) const {
-  auto glued = [&](std::uint32_t f) {
-    return std::find(m.faces.begin(), m.faces.begin() + m.face_count, f) != m.faces.begin() + m.face_count;
-  };
   for (Vertex_id v : m.hex) {
     if (v >= Move::new_vertex) continue;
     for (const Cavity::Edge_out& e : cavity_.edges_out(v)) {
-      if (glued(e.face)) continue;
+      if (m.glues(e.face)) continue;
       const Quad& q = cavity_.face(e.face);
       std::uint8_t in_hex = 0, in_quad = 0;
       for (int a = 0; a < 8; ++a)
@@ -755,10 +754,7 @@ bool Untangler::flip_in(const Lens& lens, bool neutral) {
     for (const Cavity::Edge_out& e : cavity_.edges_out(corner)) {
       Move m;
       if (!cavity_.try_move(Move_type::wedge, e.face, corner_of(cavity_.face(e.face), corner), m)) continue;
-      const auto end = m.faces.begin() + m.face_count;
-      const bool takes = std::find(m.faces.begin(), end, apex) != end && std::find(m.faces.begin(), end, a) != end &&
-                         std::find(m.faces.begin(), end, b) != end;
-      if (takes && apply(m)) return true;
+      if (m.glues(apex) && m.glues(a) && m.glues(b) && apply(m)) return true;
     }
   }
   // A crossing inside pushed out across an arc.
@@ -853,7 +849,7 @@ bool Untangler::search_near(const Walks& w, const std::vector<Lens_arcs>& candid
 bool Untangler::relabel_after_flip(const Move& m, Walks& w, Relabel& saved) const {
   if (m.type != Move_type::corner && m.type != Move_type::wedge) return false;
   const std::size_t slots = cavity_.face_slots();
-  saved.first_new = static_cast<std::uint32_t>(slots - static_cast<std::size_t>(6 - m.face_count));
+  saved.first_new = first_new_face(cavity_, m);
   std::array<std::array<std::uint32_t, 2>, 3> labels{};
   for (std::uint32_t g = saved.first_new; g < slots; ++g)
     for (std::uint8_t parity = 0; parity < 2; ++parity) {
@@ -880,7 +876,7 @@ bool Untangler::relabel_after_flip(const Move& m, Walks& w, Relabel& saved) cons
 }
 
 void Untangler::restore_labels(const Move& m, Walks& w, const Relabel& saved) {
-  for (std::size_t g = saved.first_new; g < saved.first_new + static_cast<std::size_t>(6 - m.face_count); ++g)
+  for (std::size_t g = saved.first_new; g < saved.first_new + static_cast<std::size_t>(m.new_face_count()); ++g)
     w.chord_of[g] = {none, none};
   for (int i = 0; i < m.face_count; ++i)
     w.chord_of[m.faces[static_cast<std::size_t>(i)]] = saved.labels[static_cast<std::size_t>(i)];
