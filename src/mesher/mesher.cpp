@@ -230,6 +230,10 @@ struct Shell {
     vertex_count += stage_vertex_count - left.vertex_count;
   }
 
+  bool ends_in_pillow() const {
+    return !insertions.empty() && insertions.back().kind == Surface_insertion::Kind::pillow;
+  }
+
   // A stage's hexes and the surface it leaves.
   template <class Stage>
   void add(const Stage& stage) {
@@ -242,11 +246,12 @@ struct Shell {
 };
 
 // A pillow on a surface: one hex per quad, stacked on a copy of it, and the
-// copy left (a stage for Shell::add).  Between untangling flips and the
-// construction: the flips' hexes hold pairs of the surface's vertices that
-// are not adjacent on it (a glued quad's diagonal), and the construction,
-// which knows only the surface, may join such a pair; on the copy it shares
-// no vertex with them.
+// copy left (a stage for Shell::add).  Between untangling flips and what
+// comes after them: the flips' hexes hold pairs of the surface's vertices
+// that are not adjacent on it (a glued quad's diagonal), and the
+// construction, which knows only the surface, may join such a pair, as may
+// peeled layers and further flips, which the flips' hexes then forbid; on
+// the copy they share no vertex with them.
 struct Pillow {
   std::vector<Hex> hexes;
   std::size_t vertex_count = 0;
@@ -264,6 +269,29 @@ struct Pillow {
     for (Vertex_id v = 0; v < n; ++v) left_ids.push_back(v + n);
   }
 };
+
+// The shell with a pillow on what it leaves.
+Shell with_pillow(const Shell& shell) {
+  Shell out = shell;
+  out.add(Pillow(shell.left));
+  Surface_insertion rec;
+  rec.kind = Surface_insertion::Kind::pillow;
+  rec.quads = shell.left.quads.size();
+  rec.layer_hexes = shell.left.quads.size();
+  out.insertions.push_back(rec);
+  return out;
+}
+
+// What a shell is worth when the construction meshes what it leaves (about
+// 64 hexes a quad, construct.hpp): the measure by which a stage on a pillow
+// is kept or not.
+constexpr std::size_t core_hexes_per_quad = 64;
+std::size_t estimate(const Shell& shell) { return shell.hexes.size() + core_hexes_per_quad * shell.left.quads.size(); }
+// The same, once a stage's hexes are added.
+template <class Stage>
+std::size_t estimate(const Shell& shell, const Stage& stage) {
+  return shell.hexes.size() + stage.hexes.size() + core_hexes_per_quad * stage.left.quads.size();
+}
 
 // The surface a stage leaves, when it is still a hexable sphere: peeling
 // keeps every vertex in three quads, but two quads can still end up sharing
@@ -363,23 +391,52 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   Shell shell(surface);
   Peeling_options po;
   po.max_hexes = options.arrangement.max_peeled_hexes;
+  Untangling_options uo;
+  uo.stall_rounds = options.untangle_stall_rounds;
   bool reached_cube = false;
   for (bool changed = true; changed && !reached_cube;) {
     changed = false;
     const Quad_surface now = Quad_surface::from_soup(shell.left);
     Layer_peeling p = peel_layers(now, po);
-    if (!p.layers.empty() && shell.fits(p.hexes) && hexable(p.left)) {
-      std::vector<Surface_insertion> layers = insertions_of(p);
-      shell.insertions.insert(shell.insertions.end(), layers.rbegin(), layers.rend());
-      reached_cube = p.reached_cube();
-      shell.add(p);
-      changed = true;
-      if (reached_cube) break;
+    if (!p.layers.empty() && hexable(p.left)) {
+      // Layers that cut through the shell's flips fit on a pillow, when
+      // that is worth its hexes.
+      std::optional<Shell> on_pillow;
+      const bool fits = shell.fits(p.hexes);
+      if (!fits && options.shell_pillows && !shell.ends_in_pillow()) {
+        on_pillow = with_pillow(shell);
+        if (!on_pillow->fits(p.hexes) || estimate(*on_pillow, p) >= estimate(shell)) on_pillow.reset();
+      }
+      if (fits || on_pillow) {
+        if (on_pillow) shell = std::move(*on_pillow);
+        std::vector<Surface_insertion> layers = insertions_of(p);
+        shell.insertions.insert(shell.insertions.end(), layers.rbegin(), layers.rend());
+        reached_cube = p.reached_cube();
+        shell.add(p);
+        changed = true;
+        if (reached_cube) break;
+      }
     }
-    Untangling_options uo;
-    uo.stall_rounds = options.untangle_stall_rounds;
-    Untangling u = untangle_chords(shell.left, shell.inner_hexes(), uo);
-    if (u.self_crossings_after < u.self_crossings_before) {
+    // Untangling again right after untangling mostly stops where it
+    // stopped (so it is left out when pillows are on), but it can go on over
+    // a pillow: the shell's hexes on what it leaves
+    // (earlier flips, peeled layers) forbid flips that would meet them
+    // badly, and a pillow's meet them only one under each quad.  The pillow
+    // is kept when it lowers the estimate.
+    const auto untangled = [](const Untangling& x) { return x.self_crossings_after < x.self_crossings_before; };
+    const bool untangled_last =
+        !shell.insertions.empty() && shell.insertions.back().kind == Surface_insertion::Kind::untangle;
+    Untangling u;
+    if (!untangled_last || !options.shell_pillows) u = untangle_chords(shell.left, shell.inner_hexes(), uo);
+    if (!untangled(u) && options.shell_pillows && !shell.hexes.empty() && !shell.ends_in_pillow()) {
+      Shell on_pillow = with_pillow(shell);
+      Untangling v = untangle_chords(on_pillow.left, on_pillow.inner_hexes(), uo);
+      if (untangled(v) && estimate(on_pillow, v) < estimate(shell)) {
+        shell = std::move(on_pillow);
+        u = std::move(v);
+      }
+    }
+    if (untangled(u)) {
       Surface_insertion rec;
       rec.kind = Surface_insertion::Kind::untangle;
       rec.quads = shell.left.quads.size();
@@ -392,6 +449,19 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     if (options.progress && changed)
       options.progress(fmt::format("{}: shell of {} hexes, {} quads left", surface.name(), shell.hexes.size(),
                                    shell.left.quads.size()));
+  }
+  // After untangling flips, the core's mesh is tried on the shell as it is
+  // and inside a pillow (one hex per core quad, on a copy of the core), which
+  // keeps it away from vertices the flips' hexes hold that the core's
+  // surface does not join; every variant fewest hexes first, and the first
+  // whole that certifies is kept.
+  const bool flipped = std::any_of(shell.insertions.begin(), shell.insertions.end(), [](const Surface_insertion& i) {
+    return i.kind == Surface_insertion::Kind::untangle;
+  });
+  std::optional<Shell> pillowed;
+  if (!reached_cube && flipped && !shell.ends_in_pillow()) {
+    pillowed = with_pillow(shell);
+    std::reverse(pillowed->insertions.begin(), pillowed->insertions.end());
   }
   std::reverse(shell.insertions.begin(), shell.insertions.end());
   auto result = [&](Hexes h, const std::string& strategy) -> std::optional<Mesh_result> {
@@ -409,24 +479,6 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     return result({shell.hexes, shell.vertex_count, 0, shell.insertions, Mesh_store::none, 0, {}}, "arrangement");
   const std::optional<Quad_surface> core = hexable(shell.left);
   if (!core) return std::nullopt;
-  // After untangling flips, the core's mesh is tried on the shell as it is
-  // and inside a pillow (one hex per core quad, on a copy of the core), which
-  // keeps it away from vertices the flips' hexes hold that the core's
-  // surface does not join; every variant fewest hexes first, and the first
-  // whole that certifies is kept.
-  const bool flipped = std::any_of(shell.insertions.begin(), shell.insertions.end(), [](const Surface_insertion& i) {
-    return i.kind == Surface_insertion::Kind::untangle;
-  });
-  std::optional<Shell> pillowed;
-  if (flipped) {
-    pillowed = shell;
-    pillowed->add(Pillow(shell.left));
-    Surface_insertion rec;
-    rec.kind = Surface_insertion::Kind::pillow;
-    rec.quads = core->quad_count();
-    rec.layer_hexes = core->quad_count();
-    pillowed->insertions.insert(pillowed->insertions.begin(), rec);
-  }
   if (options.progress)
     options.progress(fmt::format("{}: the {}-quad core inside a shell of {} hexes", surface.name(), core->quad_count(),
                                  shell.hexes.size()));

@@ -463,8 +463,8 @@ class Untangler {
   bool apply_if(Move_type t, std::uint32_t seed, Vertex_id corner, const std::vector<std::uint32_t>& wanted);
   bool arcs_alive(const Walks& w, const Lens_arcs& a) const;
   bool merge_odd_chords(const Walks& w);
-  // Whether a's lens is tried (unless a try that cannot have changed failed
-  // before) and takes a flip.
+  // Whether a's lens, whose arcs are alive, is tried (unless a try that
+  // cannot have changed failed before) and takes a flip.
   bool flipped_in(const Walks& w, const Lens_arcs& a, bool neutral);
   // After the last flip, w and queue as a new walk would find them, where
   // the flip is a corner flip; false otherwise (w is then stale).
@@ -923,7 +923,6 @@ bool Untangler::search_from(std::vector<Vertex_id> near, int depth, std::size_t 
 }
 
 bool Untangler::flipped_in(const Walks& w, const Lens_arcs& a, bool neutral) {
-  if (!arcs_alive(w, a)) return false;
   const Failed_tries::Key key = try_key(w, a, neutral);
   const std::size_t cap = fill_cap(a);
   if (failed_.has(key, cap)) return false;
@@ -1005,7 +1004,9 @@ Untangling Untangler::run() {
       for (int neutral = 0; neutral < 2 && !flipped; ++neutral)
         for (const Lens_arcs& a : candidates) {
           if (full()) break;
-          if (flipped_in(w, a, neutral == 1)) {
+          // Flips earlier in the round may have taken a's quads; one flip
+          // per walk's queue holds live arcs only.
+          if (arcs_alive(w, a) && flipped_in(w, a, neutral == 1)) {
             flipped = true;
             if (neutral == 1) break;
           }

@@ -62,6 +62,10 @@ struct Mesh_options {
   // hundreds of rounds; each is a walk of the whole surface, which is what
   // this bounds (figures in notes/issue-16.md).
   std::size_t untangle_stall_rounds = 1000;
+  // automatic: where the shell's own hexes stop untangling or a peeled
+  // layer, a pillow (one hex per quad) between them and what comes next,
+  // kept when it lowers shell hexes + 64 per quad left.
+  bool shell_pillows = true;
   // The certified mesh gets coordinates for its interior vertices, and for
   // its boundary on the unit sphere when the surface has none
   // (geometry/embedding.hpp).
