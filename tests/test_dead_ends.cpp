@@ -87,12 +87,15 @@ TEST_CASE("the search meshes small cores left inside a shell, and the output say
   CHECK(searched >= 2);
 }
 
-TEST_CASE("where the shell's own hexes stop untangling, it goes on over a pillow, for fewer hexes") {
+TEST_CASE("where the shell's own hexes stop flips or layers, they go on over a pillow, for fewer hexes") {
   // Untangling checks every flip against the hexes the shell has on the
-  // surface it leaves (its own earlier flips, peeled layers), and on these
-  // surfaces that stops it with lenses left; on a pillow (one hex per quad,
-  // on a copy of the surface) the flips meet only the pillow's hexes.
-  for (const char* name : {"gmsh/cylinder_q100.txt", "gmsh/box_blossom_q100.txt"}) {
+  // surface it leaves (its own earlier flips, peeled layers), and peeling's
+  // layers must fit them too; on a pillow (one hex per quad, on a copy of
+  // the surface) what comes next meets only the pillow's hexes.
+  // cylinder_q100's flips go on over a pillow, box_blossom_q100's layers.
+  using Kind = Surface_insertion::Kind;
+  for (const auto& [name, kind] : {std::pair{std::string("gmsh/cylinder_q100.txt"), Kind::untangle},
+                                   std::pair{std::string("gmsh/box_blossom_q100.txt"), Kind::peel}}) {
     CAPTURE(name);
     const Quad_surface s = Quad_surface::from_soup(io::read_surface(test::corpus(name)));
     // No elimination on the core: its clock would make the path depend
@@ -106,22 +109,19 @@ TEST_CASE("where the shell's own hexes stop untangling, it goes on over a pillow
     CHECK(with.certificate.valid());
     CHECK(without.certificate.valid());
     CHECK(with.mesh.hex_count() < without.mesh.hex_count());
-    // Innermost first: a pillow with a stage laid on its copy just inside
-    // it (on as many quads) and flips outside it.
-    const auto pillows_inside = [](const Mesh_result& r) {
+    // Innermost first: a pillow with a stage of this kind laid on its copy
+    // just inside it (on as many quads) and flips outside it.
+    const auto pillows_under = [](const Mesh_result& r, Kind k) {
       std::size_t n = 0;
       const auto& in = r.insertions;
-      for (std::size_t i = 1; i < in.size(); ++i) {
-        using Kind = Surface_insertion::Kind;
-        if (in[i].kind != Kind::pillow || in[i - 1].quads != in[i].quads) continue;
-        if (in[i - 1].kind != Kind::untangle && in[i - 1].kind != Kind::peel) continue;
-        if (std::any_of(in.begin() + static_cast<std::ptrdiff_t>(i), in.end(),
+      for (std::size_t i = 1; i < in.size(); ++i)
+        if (in[i].kind == Kind::pillow && in[i - 1].kind == k && in[i - 1].quads == in[i].quads &&
+            std::any_of(in.begin() + static_cast<std::ptrdiff_t>(i), in.end(),
                         [](const Surface_insertion& x) { return x.kind == Kind::untangle; }))
           ++n;
-      }
       return n;
     };
-    CHECK(pillows_inside(with) >= 1);
-    CHECK(pillows_inside(without) == 0);
+    CHECK(pillows_under(with, kind) >= 1);
+    CHECK(pillows_under(without, Kind::untangle) + pillows_under(without, Kind::peel) == 0);
   }
 }

@@ -148,7 +148,7 @@ Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options
 // Hexes laid from the outside in on the input's vertex ids, and the surface
 // they leave: each stage meshes between the surface left so far and the one
 // it leaves, numbering that surface's vertices 0..n-1 and its own new ones
-// from n (Layer_peeling, Untangling).
+// from n (Layer_peeling, Untangling, Pillow).
 struct Shell {
   static constexpr Vertex_id none = 0xffffffffu;
   std::vector<Hex> hexes;
@@ -230,10 +230,6 @@ struct Shell {
     vertex_count += stage_vertex_count - left.vertex_count;
   }
 
-  bool ends_in_pillow() const {
-    return !insertions.empty() && insertions.back().kind == Surface_insertion::Kind::pillow;
-  }
-
   // A stage's hexes and the surface it leaves.
   template <class Stage>
   void add(const Stage& stage) {
@@ -246,12 +242,12 @@ struct Shell {
 };
 
 // A pillow on a surface: one hex per quad, stacked on a copy of it, and the
-// copy left (a stage for Shell::add).  Between untangling flips and what
-// comes after them: the flips' hexes hold pairs of the surface's vertices
-// that are not adjacent on it (a glued quad's diagonal), and the
-// construction, which knows only the surface, may join such a pair, as may
-// peeled layers and further flips, which the flips' hexes then forbid; on
-// the copy they share no vertex with them.
+// copy left (a stage for Shell::add).  Between the shell's hexes (flips,
+// peeled layers) and what comes after them: those hexes hold pairs of the
+// surface's vertices that are not adjacent on it (a flip's glued quad's
+// diagonal), and the construction, which knows only the surface, may join
+// such a pair; further flips and layers that would are refused.  On the
+// copy nothing after shares a vertex with them.
 struct Pillow {
   std::vector<Hex> hexes;
   std::size_t vertex_count = 0;
@@ -384,9 +380,10 @@ std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_option
 // auto's last step before the whole-surface construction: a shell of
 // peeled layers (simple chords' disks under their thin sides) and untangling
 // flips (lenses of self-crossing chords closed by hexes on the boundary),
-// each making room for the other, around a mesh of the core they leave
-// (core_meshes).  Nothing when the core is not a hexable sphere or the whole
-// does not certify.
+// each making room for the other, with a pillow in between where the
+// shell's own hexes stop the next stage, around a mesh of the core they
+// leave (core_meshes).  Nothing when the core is not a hexable sphere or
+// the whole does not certify.
 std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_options& options, Clock::time_point start) {
   Shell shell(surface);
   Peeling_options po;
@@ -399,11 +396,12 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     const Quad_surface now = Quad_surface::from_soup(shell.left);
     Layer_peeling p = peel_layers(now, po);
     if (!p.layers.empty() && hexable(p.left)) {
-      // Layers that cut through the shell's flips fit on a pillow, when
-      // that is worth its hexes.
+      // Layers that cut through the shell's hexes fit on a pillow, when
+      // that is worth its hexes.  (A pillow is kept only with the stage on
+      // it, so two are never next to each other.)
       std::optional<Shell> on_pillow;
       const bool fits = shell.fits(p.hexes);
-      if (!fits && options.shell_pillows && !shell.ends_in_pillow()) {
+      if (!fits && options.shell_pillows) {
         on_pillow = with_pillow(shell);
         if (!on_pillow->fits(p.hexes) || estimate(*on_pillow, p) >= estimate(shell)) on_pillow.reset();
       }
@@ -418,17 +416,19 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
       }
     }
     // Untangling again right after untangling mostly stops where it
-    // stopped (so it is left out when pillows are on), but it can go on over
-    // a pillow: the shell's hexes on what it leaves
-    // (earlier flips, peeled layers) forbid flips that would meet them
-    // badly, and a pillow's meet them only one under each quad.  The pillow
-    // is kept when it lowers the estimate.
+    // stopped (so with pillows on it is left out, though a run that stopped
+    // on its stall budget can go a little further), but it can go on over
+    // a pillow: the shell's hexes on what it leaves (earlier flips, peeled
+    // layers) forbid flips that would meet them badly, and a pillow's meet
+    // them only one under each quad.  So the pillow is tried right after
+    // untangling and wherever untangling as it is finds nothing, and kept
+    // when it lowers the estimate.
     const auto untangled = [](const Untangling& x) { return x.self_crossings_after < x.self_crossings_before; };
     const bool untangled_last =
         !shell.insertions.empty() && shell.insertions.back().kind == Surface_insertion::Kind::untangle;
     Untangling u;
     if (!untangled_last || !options.shell_pillows) u = untangle_chords(shell.left, shell.inner_hexes(), uo);
-    if (!untangled(u) && options.shell_pillows && !shell.hexes.empty() && !shell.ends_in_pillow()) {
+    if (!untangled(u) && options.shell_pillows && !shell.hexes.empty()) {
       Shell on_pillow = with_pillow(shell);
       Untangling v = untangle_chords(on_pillow.left, on_pillow.inner_hexes(), uo);
       if (untangled(v) && estimate(on_pillow, v) < estimate(shell)) {
@@ -459,7 +459,7 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     return i.kind == Surface_insertion::Kind::untangle;
   });
   std::optional<Shell> pillowed;
-  if (!reached_cube && flipped && !shell.ends_in_pillow()) {
+  if (!reached_cube && flipped) {
     pillowed = with_pillow(shell);
     std::reverse(pillowed->insertions.begin(), pillowed->insertions.end());
   }

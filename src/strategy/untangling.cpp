@@ -1004,8 +1004,9 @@ Untangling Untangler::run() {
       for (int neutral = 0; neutral < 2 && !flipped; ++neutral)
         for (const Lens_arcs& a : candidates) {
           if (full()) break;
-          // Flips earlier in the round may have taken a's quads; one flip
-          // per walk's queue holds live arcs only.
+          // Flips earlier in the round may have taken a's quads.  (With one
+          // flip per walk, the walk is patched or made again after every
+          // flip, so every face on it is alive.)
           if (arcs_alive(w, a) && flipped_in(w, a, neutral == 1)) {
             flipped = true;
             if (neutral == 1) break;

@@ -64,7 +64,9 @@ struct Mesh_options {
   std::size_t untangle_stall_rounds = 1000;
   // automatic: where the shell's own hexes stop untangling or a peeled
   // layer, a pillow (one hex per quad) between them and what comes next,
-  // kept when it lowers shell hexes + 64 per quad left.
+  // kept when it lowers shell hexes + 64 per quad left; untangling is then
+  // not run again as it is right after untangling.  False gives the shell
+  // without them (figures in notes/issue-16.md).
   bool shell_pillows = true;
   // The certified mesh gets coordinates for its interior vertices, and for
   // its boundary on the unit sphere when the surface has none
