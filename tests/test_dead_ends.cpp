@@ -94,8 +94,14 @@ TEST_CASE("where the shell's own hexes stop flips or layers, they go on over a p
   // the surface) what comes next meets only the pillow's hexes.
   // cylinder_q100's flips go on over a pillow, box_blossom_q100's layers.
   using Kind = Surface_insertion::Kind;
-  for (const auto& [name, kind] : {std::pair{std::string("gmsh/cylinder_q100.txt"), Kind::untangle},
-                                   std::pair{std::string("gmsh/box_blossom_q100.txt"), Kind::peel}}) {
+  struct Case {
+    std::string name;
+    Kind kind;
+  };
+  for (const Case& c :
+       {Case{"gmsh/cylinder_q100.txt", Kind::untangle}, Case{"gmsh/box_blossom_q100.txt", Kind::peel}}) {
+    const std::string& name = c.name;
+    const Kind kind = c.kind;
     CAPTURE(name);
     const Quad_surface s = Quad_surface::from_soup(io::read_surface(test::corpus(name)));
     // No elimination on the core: its clock would make the path depend
