@@ -68,6 +68,10 @@ struct Mesh_options {
   // not run again as it is right after untangling.  False gives the shell
   // without them (figures in notes/issue-16.md).
   bool shell_pillows = true;
+  // automatic: on surfaces of up to this many quads the shell and its core
+  // are built twice, with untangling's short search (untangling.hpp) two
+  // and three flips deep, and the mesh with fewer hexes is kept; above, two.
+  std::size_t deeper_untangling_max_quads = 500;
   // The certified mesh gets coordinates for its interior vertices, and for
   // its boundary on the unit sphere when the surface has none
   // (geometry/embedding.hpp).
