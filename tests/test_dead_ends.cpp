@@ -12,7 +12,6 @@
 #include "hexcomb/surface/random_surface.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 
 using namespace hexcomb;
@@ -37,11 +36,7 @@ const Surface_insertion* find_kind(const Mesh_result& r, Surface_insertion::Kind
 
 TEST_CASE("the elimination shrinks box_q100's core before the construction meshes what is left") {
   const Quad_surface s = Quad_surface::from_soup(io::read_surface(test::corpus("gmsh/box_q100.txt")));
-  // The shell as untangling's two-deep search leaves it (the three-deep
-  // one leaves a core the search meshes: below).
-  Mesh_options o = unclocked();
-  o.deeper_untangling_max_quads = 0;
-  const Mesh_result r = mesh_surface(s, o);
+  const Mesh_result r = mesh_surface(s, unclocked());
   CHECK(r.certificate.valid());
   CHECK(r.strategy == "construct");
   CHECK(source_of(r) == "shell, arrangement and construct");
@@ -135,30 +130,4 @@ TEST_CASE("where the shell's own hexes stop flips or layers, they go on over a p
     CHECK(pillows_under(with, kind) >= 1);
     CHECK(pillows_under(without, Kind::untangle) + pillows_under(without, Kind::peel) == 0);
   }
-}
-
-TEST_CASE("on a small surface, untangling three flips deep as well leaves box_q100 a core the search meshes") {
-  // Which flips untangling's short search finds decides where it gets
-  // stuck: on box_q100, three flips deep leaves a core of at most 30 quads,
-  // which the search meshes, where two deep leaves one for the
-  // construction.  auto builds both on small surfaces and keeps the
-  // smaller mesh.
-  const Quad_surface s = Quad_surface::from_soup(io::read_surface(test::corpus("gmsh/box_q100.txt")));
-  Mesh_options o;
-  o.place_vertices = false;
-  o.automatic_arrangement_max_quads = 0;  // no elimination on the core, so no clock
-  const Mesh_result both = mesh_surface(s, o);
-  o.deeper_untangling_max_quads = 0;
-  const Mesh_result two = mesh_surface(s, o);
-  CHECK(both.certificate.valid());
-  CHECK(two.certificate.valid());
-  const Surface_insertion* search = find_kind(both, Surface_insertion::Kind::search);
-  REQUIRE(search != nullptr);
-  CHECK(search->quads <= o.dead_end_search_max_quads);
-  CHECK(find_kind(two, Surface_insertion::Kind::search) == nullptr);
-  CHECK(find_kind(two, Surface_insertion::Kind::construct) != nullptr);
-  // Under the hex target for F quads, 4 (F/6)^1.5 + 4F (about 872 here).
-  const auto f = static_cast<double>(s.quad_count());
-  CHECK(static_cast<double>(both.mesh.hex_count()) <= 4 * std::pow(f / 6, 1.5) + 4 * f);
-  CHECK(both.mesh.hex_count() < two.mesh.hex_count());
 }

@@ -189,7 +189,6 @@ TEST_CASE("auto peels what it can off a gmsh surface and constructs only the cor
   Mesh_options o;
   o.place_vertices = false;
   o.automatic_arrangement_max_quads = 0;
-  o.deeper_untangling_max_quads = 0;  // the shell of the two-deep search (test_dead_ends.cpp has the other)
   const Mesh_result r = mesh_surface(s, o);
   CHECK(r.certificate.valid());
   CHECK(r.strategy == "construct");

@@ -60,8 +60,6 @@ struct Level_hexes {
   std::vector<Surface_insertion> insertions;
 };
 
-void place(const Quad_surface& surface, Mesh_result& r, const Mesh_options& options);
-
 // Certifies hexes against the input surface; never lets an invalid mesh out
 // (a mesh the strategy itself certified against the surface is not certified
 // twice: on a million hexes that is seconds).  Then places the interior vertices when asked (the certificate is
@@ -96,14 +94,6 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
                 0,
                 {},
                 std::move(h.insertions)};
-  place(surface, r, options);
-  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return r;
-}
-
-// Coordinates for a certified mesh's interior vertices, when asked (the
-// certificate is combinatorial, so they cannot change it).
-void place(const Quad_surface& surface, Mesh_result& r, const Mesh_options& options) {
   if (options.place_vertices) {
     if (surface.has_points()) {
       // Interior vertices start at the centroid of the boundary; they stay
@@ -121,6 +111,8 @@ void place(const Quad_surface& surface, Mesh_result& r, const Mesh_options& opti
       r.placement = geometry::place_interior_vertices(r.mesh, options.placement);
     }
   }
+  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return r;
 }
 
 // The search, or a limit Mesh_failure with how far it got.
@@ -392,14 +384,12 @@ std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_option
 // shell's own hexes stop the next stage, around a mesh of the core they
 // leave (core_meshes).  Nothing when the core is not a hexable sphere or
 // the whole does not certify.
-std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_options& options, int search_depth,
-                                   Clock::time_point start) {
+std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_options& options, Clock::time_point start) {
   Shell shell(surface);
   Peeling_options po;
   po.max_hexes = options.arrangement.max_peeled_hexes;
   Untangling_options uo;
   uo.stall_rounds = options.untangle_stall_rounds;
-  uo.search_depth = search_depth;
   bool reached_cube = false;
   for (bool changed = true; changed && !reached_cube;) {
     changed = false;
@@ -529,28 +519,6 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   return std::nullopt;
 }
 
-// shelled with untangling's short search two flips deep, and on small
-// surfaces three flips deep as well, the mesh with fewer hexes kept.  The
-// flips decide where untangling gets stuck, and neither depth leaves the
-// smaller core everywhere (notes/issue-16.md); on small surfaces both cost
-// little.  Only the kept mesh is placed.
-std::optional<Mesh_result> best_shelled(const Quad_surface& surface, const Mesh_options& options,
-                                        Clock::time_point start) {
-  if (surface.quad_count() > options.deeper_untangling_max_quads) return shelled(surface, options, 2, start);
-  Mesh_options unplaced = options;
-  unplaced.place_vertices = false;
-  std::optional<Mesh_result> best;
-  for (int depth : {2, 3}) {
-    std::optional<Mesh_result> r = shelled(surface, unplaced, depth, start);
-    if (r && (!best || r->mesh.hex_count() < best->mesh.hex_count())) best = std::move(r);
-  }
-  if (best) {
-    place(surface, *best, options);
-    best->seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  }
-  return best;
-}
-
 }  // namespace
 
 std::string source_of(const Mesh_result& r) {
@@ -621,7 +589,7 @@ Mesh_result mesh_surface(const Quad_surface& surface, const Mesh_options& option
       } catch (const Mesh_failure& f) {
         if (f.kind() != Mesh_failure::Kind::limit) throw;
       }
-      if (std::optional<Mesh_result> r = best_shelled(surface, options, start)) return std::move(*r);
+      if (std::optional<Mesh_result> r = shelled(surface, options, start)) return std::move(*r);
       if (options.progress) options.progress(fmt::format("{}: linear construction", surface.name()));
       return constructed(surface, options, start);
     }

@@ -68,13 +68,6 @@ struct Mesh_options {
   // not run again as it is right after untangling.  False gives the shell
   // without them (figures in notes/issue-16.md).
   bool shell_pillows = true;
-  // automatic: on surfaces of up to this many quads the shell and its core
-  // are built twice, with untangling's short search (untangling.hpp) two
-  // and three flips deep, and the mesh with fewer hexes is kept; above, two.
-  // Three deep costs several times the time where many lenses stay stuck
-  // (random 300-quad spheres, notes/issue-16.md), hence small surfaces
-  // only (the gmsh q100 surfaces have 78 to 206 quads).
-  std::size_t deeper_untangling_max_quads = 250;
   // The certified mesh gets coordinates for its interior vertices, and for
   // its boundary on the unit sphere when the surface has none
   // (geometry/embedding.hpp).
