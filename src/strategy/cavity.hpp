@@ -28,11 +28,11 @@
 // (which give its faces and degree), per vertex the placed hexes through it.
 // apply() and undo() touch only the faces and vertices of one hex.
 #pragma once
-#include <algorithm>
 
 #include "hexcomb/surface/quad_soup.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
