@@ -139,8 +139,8 @@ void run_pillow(FuzzedDataProvider& in) {
   Hex_mesh mesh = hex_grid(nx, ny, nz);
   const auto before = boundary_set(mesh);
   for (int round = 0; round < 2 && in.remaining_bytes() > 0; ++round) {
-    std::vector<std::size_t> shrink;
-    for (std::size_t h = 0; h < mesh.hex_count(); ++h)
+    std::vector<Hex_index> shrink;
+    for (Hex_index h : mesh.hex_indices())
       if (in.ConsumeBool()) shrink.push_back(h);
     if (!is_pillowable(mesh, shrink)) continue;
     const std::size_t layer = shrink_boundary(mesh, shrink).size();
@@ -174,12 +174,13 @@ void run_inflation(FuzzedDataProvider& in) {
     return static_cast<std::int8_t>(p);
   };
   // hex_grid numbers cells with x fastest; a hex's cell is its corner 0.
-  const auto cell = [&](std::size_t h) {
-    return std::array<long, 3>{static_cast<long>(h) % n[0], static_cast<long>(h) / n[0] % n[1], static_cast<long>(h) / (n[0] * n[1])};
+  const auto cell = [&](Hex_index hex) {
+    const auto h = static_cast<long>(hex.index());
+    return std::array<long, 3>{h % n[0], h / n[0] % n[1], h / (n[0] * n[1])};
   };
   const Sheet_cut cut(mesh);
   std::vector<std::int8_t> side;
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h) side.push_back(parity(cell(h)));
+  for (Hex_index h : mesh.hex_indices()) side.push_back(parity(cell(h)));
   if (in.ConsumeBool()) {
     // The outside of each boundary quad: the cell across it.
     for (std::size_t b = 0; b < cut.boundary_face_count(); ++b) {
@@ -198,9 +199,10 @@ void run_inflation(FuzzedDataProvider& in) {
   const Inflated_sheet& s = *r.sheet;
   fuzz::require(s.hexes.size() == mesh.hex_count() + s.sheet_hexes + s.column_hexes + s.triple_hexes,
                 "inflation added hexes it does not count");
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h)
+  for (Hex_index h : mesh.hex_indices())
     for (std::size_t k = 0; k < 8; ++k)
-      fuzz::require(s.original[s.hexes[h][k]] == mesh.hexes()[h][k], "an old hex is not on copies of its vertices");
+      fuzz::require(s.original[s.hexes[h.index()][k]] == mesh.hexes()[h][k],
+                    "an old hex is not on copies of its vertices");
   const Certificate c = certify(Hex_mesh::from_hexes(s.hexes, s.vertex_count));
   if (!c.valid()) fuzz::fail("inflating a locally valid cut of a grid gave an invalid mesh: " + c.violations.front().detail);
 }
@@ -213,8 +215,8 @@ void run_complex_layers(FuzzedDataProvider& in) {
     Layer_insertion step;
     switch (in.ConsumeIntegralInRange<int>(0, 2)) {
       case 0: {
-        std::vector<std::size_t> set;
-        for (std::size_t h = 0; h < k.hex_count(); ++h)
+        std::vector<Hex_index> set;
+        for (Hex_index h : k.hex_indices())
           if (in.ConsumeBool()) set.push_back(h);
         step = pillow_hexes(k, set);
         break;
@@ -261,7 +263,8 @@ void run_complex_layers(FuzzedDataProvider& in) {
     Hex_complex back = next;
     while (back.hex_count() > k.hex_count()) {
       const Sheet_analysis sa = sheets(back.map());
-      const auto smaller = collapse_sheet(back, sa, sa.sheet_of_dart[Hex_complex::dart(back.hex_count() - 1, vertical)]);
+      const auto smaller =
+          collapse_sheet(back, sa, sa.sheet_of_dart[Hex_complex::dart(hex_at(back.hex_count() - 1), vertical)]);
       fuzz::require(smaller.has_value(), "a new sheet does not collapse");
       fuzz::require(smaller->hex_count() >= k.hex_count(), "collapsing a new sheet removed old hexes");
       back = *smaller;
@@ -279,8 +282,8 @@ void run_complex_columns(FuzzedDataProvider& in) {
   Hex_complex k(hex_grid(in.ConsumeIntegralInRange<std::size_t>(1, 3), in.ConsumeIntegralInRange<std::size_t>(1, 3),
                          in.ConsumeIntegralInRange<std::size_t>(1, 2)));
   for (int round = in.ConsumeIntegralInRange<int>(0, 2); round > 0; --round) {
-    std::vector<std::size_t> set;
-    for (std::size_t h = 0; h < k.hex_count(); ++h)
+    std::vector<Hex_index> set;
+    for (Hex_index h : k.hex_indices())
       if (in.ConsumeBool()) set.push_back(h);
     Layer_insertion p = pillow_hexes(k, set);
     if (p.complex) k = std::move(*p.complex);

@@ -212,13 +212,17 @@ Vertex_map<Point> points_of(const py::object& o) {
   return points;
 }
 
-template <std::size_t N>
-py::array_t<std::int64_t> ids_array(const std::vector<std::array<Vertex_id, N>>& rows) {
+// Rows of vertex ids (quads or hexes) in order, as an n x N array.
+template <typename Rows>
+py::array_t<std::int64_t> ids_array(const Rows& rows) {
+  constexpr std::size_t N = std::tuple_size_v<std::decay_t<decltype(*rows.begin())>>;
   py::array_t<std::int64_t> a({static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(N)});
   auto w = a.template mutable_unchecked<2>();
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t k = 0; k < N; ++k)
-      w(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(k)) = rows[i][k].index();
+  py::ssize_t i = 0;
+  for (const auto& row : rows) {
+    for (std::size_t k = 0; k < N; ++k) w(i, static_cast<py::ssize_t>(k)) = row[k].index();
+    ++i;
+  }
   return a;
 }
 
@@ -500,12 +504,7 @@ Py_hex_mesh read_hex_mesh(const std::string& path) {
 template <typename Ids, typename V>
 py::list file_ids(const Ids& ids, const std::vector<V>& indices) {
   py::list l;
-  for (V i : indices) {
-    if constexpr (std::is_same_v<V, Vertex_id>)
-      l.append(ids[i.index()]);
-    else
-      l.append(ids[i]);
-  }
+  for (V i : indices) l.append(ids[i.index()]);
   return l;
 }
 

@@ -14,9 +14,9 @@ namespace hexcomb::test {
 
 template <typename F>
 void for_each_valid_submesh(const Hex_mesh& mesh, std::size_t seeds, F&& f) {
-  for (std::size_t seed = 0; seed < std::min(seeds, mesh.hex_count()); ++seed) {
-    std::vector<std::size_t> order{seed};
-    std::vector<bool> in(mesh.hex_count(), false);
+  for (Hex_index seed : hex_indices(std::min(seeds, mesh.hex_count()))) {
+    std::vector<Hex_index> order{seed};
+    Hex_map<bool> in(mesh.hex_count(), false);
     in[seed] = true;
     for (std::size_t i = 0; i < order.size(); ++i)
       for (int face = 0; face < 6; ++face) {

@@ -271,11 +271,12 @@ void check_insertion(std::size_t nx, std::size_t ny, std::size_t nz, const std::
   for (std::size_t q = 0; q < inner_boundary.quad_count(); ++q) {
     Quad k = inner_boundary.quads()[q];
     std::sort(k.begin(), k.end());
-    for (std::size_t h = 0; h < inner.mesh.hex_count(); ++h)
+    for (Hex_index h : inner.mesh.hex_indices())
       for (int f = 0; f < 6; ++f) {
         Quad g = inner.mesh.face(h, f);
         std::sort(g.begin(), g.end());
-        if (g == k && inner.mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3)) quad_side.push_back(side[h]);
+        if (g == k && inner.mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3))
+          quad_side.push_back(Sheet_cut::side_of(side, h));
       }
   }
   REQUIRE(quad_side.size() == inner_boundary.quad_count());

@@ -340,8 +340,8 @@ TEST_CASE("binary MSH in the other byte order, with $Entities and $PhysicalNames
   for (std::uint64_t n : {1, 2, 1, 2}) put(n);
   for (std::int32_t n : {3, 1, 5}) put(n);
   put(std::uint64_t{2});
-  for (std::size_t h = 0; h < 2; ++h) {
-    put(std::uint64_t{h + 1});
+  for (Hex_index h : hex_indices(2)) {
+    put(std::uint64_t{h.index()} + 1);
     for (Vertex_id v : g.hexes()[h]) put(std::uint64_t{v.index()} + 1);
   }
   s << "\n$EndElements\n";

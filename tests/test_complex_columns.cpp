@@ -91,7 +91,7 @@ bool meets_boundary_at_ends_only(const Hex_mesh& m, const Hex_chord& chord) {
   std::vector<Vertex_id> ends;
   for (auto [h, f] : chord.ends)
     for (Vertex_id v : m.face(h, f)) ends.push_back(v);
-  for (std::size_t h : chord.hexes)
+  for (Hex_index h : chord.hexes)
     for (Vertex_id v : m.hexes()[h])
       if (on_boundary[v] && std::find(ends.begin(), ends.end(), v) == ends.end()) return false;
   return true;
@@ -203,7 +203,7 @@ TEST_CASE("a column opened along a straight ladder in a grid is a certified mesh
   CHECK(certify(*mesh).valid());
   CHECK(mesh->boundary().quads.size() == 24 + 2);
   // Collapsing the new column from its bottom end gives the grid back.
-  const std::size_t column = 8;  // the first new hex
+  const Hex_index column(8);  // the first new hex
   std::optional<Dart> bottom;
   for (int j = 0; j < 48 && !bottom; ++j)
     if (opened->map().is_free(Hex_complex::dart(column, j), 3)) bottom = Hex_complex::dart(column, j);

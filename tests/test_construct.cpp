@@ -240,7 +240,7 @@ TEST_CASE("templates: certified meshes of A16 and B18; their pillowed variants m
   // separate edge meets it in no single cell.
   CHECK(hexes_touching_boundary_badly({make_hex({0, 1, 2, 3, 4, 5, 6, 7})},
                                       {make_quad({0, 3, 2, 1}), make_quad({4, 5, 9, 8})}) ==
-        std::vector<std::size_t>{0});
+        std::vector<Hex_index>{Hex_index(0)});
   CHECK(template_a16().walls == Wall_pattern{true, false, false, false});
   CHECK(template_b18().walls == Wall_pattern{true, true, true, false});
 }

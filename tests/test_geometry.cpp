@@ -30,7 +30,7 @@ Hex_points mapped(F f) {
 
 // The n^3 grid of unit cubes, with its boundary vertices.
 struct Grid {
-  std::vector<Hex> hexes;
+  Hex_map<Hex> hexes;
   Vertex_map<Point> points;
   Vertex_map<bool> boundary;
 };
@@ -123,7 +123,7 @@ TEST_CASE("the scaled Jacobian does not depend on the scale: cubes and sheared h
 }
 
 TEST_CASE("quality summary: min, mean, histogram bins and the inverted count") {
-  const std::vector<double> sj{1.0, 0.5, -0.25, 0.0, 0.85, 0.1};
+  const Hex_map<double> sj{1.0, 0.5, -0.25, 0.0, 0.85, 0.1};
   const Quality_summary q = summarize_quality(sj);
   CHECK(q.hexes == 6);
   CHECK(q.min == -0.25);
@@ -133,7 +133,7 @@ TEST_CASE("quality summary: min, mean, histogram bins and the inverted count") {
   CHECK(q.positive_fraction() == doctest::Approx(4.0 / 6));
   const std::array<std::size_t, 6> bins{1, 2, 0, 1, 0, 2};
   CHECK(q.histogram == bins);
-  const std::vector<std::size_t> subset{0, 4};
+  const std::vector<Hex_index> subset{Hex_index(0), Hex_index(4)};
   const Quality_summary s = summarize_quality(sj, subset);
   CHECK(s.hexes == 2);
   CHECK(s.min == 0.85);

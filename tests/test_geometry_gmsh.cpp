@@ -61,7 +61,7 @@ void check_agreement(const Hex_mesh& mesh, const std::string& name) {
   const auto msh = dir / (name + ".msh");
   io::write_hex_mesh(msh.string(), mesh);
   const std::vector<double> ige = gmsh_ige(msh);
-  const std::vector<double> sj = geometry::scaled_jacobians(mesh.hexes(), mesh.points());
+  const std::vector<double> sj = geometry::scaled_jacobians(mesh.hexes(), mesh.points()).values();
   REQUIRE(ige.size() == sj.size());
   for (std::size_t h = 0; h < sj.size(); ++h) {
     CAPTURE(h);

@@ -277,6 +277,16 @@ TEST_CASE("union-find: the smallest index represents its class, whatever the ord
   CHECK(u.size() == 2);
   CHECK(u.count() == 2);
   CHECK(u.find(1) == 1);
+  // Over typed elements the classes are the same, and a class is named by
+  // its smallest element.
+  struct Element_tag;
+  using Element = Handle<Element_tag>;
+  Union_find_of<Element> typed(6);
+  CHECK(typed.unite(Element(5), Element(3)));
+  CHECK(typed.unite(Element(3), Element(4)));
+  CHECK_FALSE(typed.unite(Element(4), Element(5)));
+  CHECK(typed.find(Element(5)) == Element(3));
+  CHECK(typed.count() == 4);
 }
 
 TEST_CASE("free_mark of a mark that is not reserved throws, in every build") {

@@ -63,7 +63,7 @@ TEST_CASE("collapsing any sheet of the 3x3x3 grid gives the 3x3x2 grid; a layer 
   }
   // The 9 faces between the two levels of the 3x3x2 grid, as a sheet: 9 new hexes.
   std::vector<Dart> faces;
-  for (std::size_t h = 0; h < smaller.hex_count(); ++h) {
+  for (Hex_index h : smaller.hex_indices()) {
     const Dart d = Hex_complex::dart(h, 8);  // top face
     if (!smaller.map().is_free(d, 3)) faces.push_back(d);
   }
@@ -81,8 +81,9 @@ TEST_CASE("collapsing any sheet of the 3x3x3 grid gives the 3x3x2 grid; a layer 
 
 TEST_CASE("pillowing hexes of a complex is the mesh pillow") {
   const Hex_mesh g = hex_grid(3, 3, 2);
-  for (const std::vector<std::size_t>& set : {std::vector<std::size_t>{4}, std::vector<std::size_t>{0, 1, 2},
-                                               std::vector<std::size_t>{4, 13}}) {
+  using Set = std::vector<Hex_index>;
+  for (const Set& set :
+       {Set{Hex_index(4)}, Set{Hex_index(0), Hex_index(1), Hex_index(2)}, Set{Hex_index(4), Hex_index(13)}}) {
     const Layer_insertion p = pillow_hexes(Hex_complex(g), set);
     REQUIRE(p.complex);
     const Hex_mesh m = pillow(g, set);
@@ -93,7 +94,7 @@ TEST_CASE("pillowing hexes of a complex is the mesh pillow") {
 
 TEST_CASE("a pillow around one interior face: two hexes crossing its curve segment, removable again") {
   const Hex_complex g(hex_grid(3, 3, 3));
-  const Dart face = Hex_complex::dart(13, 8);  // the centre hex's top face
+  const Dart face = Hex_complex::dart(Hex_index(13), 8);  // the centre hex's top face
   const Layer_insertion p = insert_layer(g, std::vector<Dart>{face}, Layer::pillow);
   REQUIRE(p.complex);
   const Hex_complex& k = *p.complex;
@@ -116,7 +117,7 @@ TEST_CASE("a pillow around one interior face: two hexes crossing its curve segme
   REQUIRE(back);
   CHECK(isomorphic(*back, g));
   // A pillow may not touch the boundary.
-  CHECK_FALSE(insert_layer(g, std::vector<Dart>{Hex_complex::dart(0, 0)}, Layer::pillow).complex);
+  CHECK_FALSE(insert_layer(g, std::vector<Dart>{Hex_complex::dart(Hex_index(0), 0)}, Layer::pillow).complex);
 }
 
 TEST_CASE("the paper's Table 1 taken apart surface by surface") {
@@ -137,7 +138,7 @@ TEST_CASE("the paper's Table 1 taken apart surface by surface") {
   // paper's "two triple points"), 4 where the disk crosses its
   // self-intersection curves, 6 where the cylinder does, 8 of all three.
   std::map<std::vector<std::uint32_t>, int> kinds;
-  for (std::size_t h = 0; h < t1.hex_count(); ++h) {
+  for (Hex_index h : t1.hex_indices()) {
     std::vector<std::uint32_t> k;
     for (int d : reference_hex::first_dart_in_direction) k.push_back(sa.sheet_of_dart[Hex_complex::dart(h, d)]);
     std::sort(k.begin(), k.end());
@@ -189,7 +190,7 @@ TEST_CASE("the cylinder and the disk of Table 1 each cross curve segments twice 
   const Sheet_analysis sa = sheets(t1.map());
   auto stacked = [&](std::uint32_t s) {
     std::size_t n = 0;
-    for (std::size_t h : sa.sheets[s].hexes)
+    for (Hex_index h : sa.sheets[s].hexes)
       for (int f = 0; f < 6; ++f) {
         const Dart d = Hex_complex::dart(h, 8 * f);
         // A face across the sheet's direction holds no edge of the sheet.
@@ -245,8 +246,7 @@ TEST_CASE("the collar of a surface, and a mesh's boundary layer removed again") 
   // A layer along the whole boundary of a grid is a collar; taking it off
   // gives the grid back.
   const Hex_mesh g = hex_grid(2, 2, 1);
-  std::vector<std::size_t> all{0, 1, 2, 3};
-  const Layer_insertion layer = pillow_hexes(Hex_complex(g), all);
+  const Layer_insertion layer = pillow_hexes(Hex_complex(g), g.hex_indices().to_vector());
   REQUIRE(layer.complex);
   CHECK(layer.complex->hex_count() == 4 + 16);
   // remove_collar() expects the collar first; the grid's hexes come first
@@ -263,7 +263,7 @@ TEST_CASE("recovery of complexes: Table 1 and a pillow pair become certified mes
   CHECK(boundary_is(Hex_complex(*t1.repair.mesh), test::pyramid()));
 
   const Hex_complex g(hex_grid(3, 3, 3));
-  const Layer_insertion p = insert_layer(g, std::vector<Dart>{Hex_complex::dart(13, 8)}, Layer::pillow);
+  const Layer_insertion p = insert_layer(g, std::vector<Dart>{Hex_complex::dart(Hex_index(13), 8)}, Layer::pillow);
   REQUIRE(p.complex);
   REQUIRE_FALSE(p.complex->to_hex_mesh());
   const Complex_repair_result r = repair_complex(*p.complex);
@@ -303,7 +303,7 @@ TEST_CASE("folded layers: Table 1's disk put back from its trace, and the grid's
   }
   // An odd number of copies around an interior edge cannot be paired.
   const Hex_complex big(hex_grid(3, 3, 3));
-  Folded_layer odd{{Hex_complex::dart(13, 8)}, {1}};
+  Folded_layer odd{{Hex_complex::dart(Hex_index(13), 8)}, {1}};
   const Layer_insertion refused = insert_folded(big, odd);
   CHECK_FALSE(refused.complex);
   CHECK(refused.reason.find("cannot be paired") != std::string::npos);

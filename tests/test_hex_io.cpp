@@ -72,7 +72,7 @@ TEST_CASE("MSH 2.2 and 4.1 are both written and read; node tags are 1-based") {
 }
 
 TEST_CASE("a mesh without coordinates: NASTRAN leaves GRID out, the others write zeros") {
-  const Hex_mesh g = Hex_mesh::from_hexes(hex_grid(2, 2, 2).hexes(), 27);
+  const Hex_mesh g = Hex_mesh::from_hexes(hex_grid(2, 2, 2).hexes().values(), 27);
   REQUIRE_FALSE(g.has_points());
   const std::string nas = (scratch() / "bare.nas").string();
   io::write_hex_mesh(nas, g);
@@ -98,8 +98,9 @@ TEST_CASE("the paper's Table 1 is free-field CHEXA without GRID: node k is verte
   CHECK(f.element_ids.front() == 17);
   CHECK(f.element_ids.back() == 36);
   for (std::size_t v = 0; v < 33; ++v) CHECK(f.node_ids[v] == static_cast<std::int64_t>(v + 1));
-  CHECK(f.mesh.hexes()[0] == make_hex({0, 1, 2, 3, 4, 5, 6, 7}));
-  CHECK(f.mesh.hexes()[19] == make_hex({16, 7, 22, 12, 32, 24, 25, 31}));  // CHEXA 36: 17 8 23 13 33 25 26 32
+  CHECK(f.mesh.hexes()[Hex_index(0)] == make_hex({0, 1, 2, 3, 4, 5, 6, 7}));
+  CHECK(f.mesh.hexes()[Hex_index(19)] ==
+        make_hex({16, 7, 22, 12, 32, 24, 25, 31}));  // CHEXA 36: 17 8 23 13 33 25 26 32
   CHECK(f.element_lines.front() == 2);
 }
 
@@ -170,7 +171,7 @@ TEST_CASE("VTK voxels are read in hexahedron order") {
                                       "0 0 0 1 0 0 0 1 0 1 1 0 0 0 1 1 0 1 0 1 1 1 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\n"
                                       "CELL_TYPES 1\n11\n");
   const io::Hex_mesh_file f = io::read_hex_mesh(path);
-  CHECK(f.mesh.hexes()[0] == make_hex({0, 1, 3, 2, 4, 5, 7, 6}));
+  CHECK(f.mesh.hexes()[Hex_index(0)] == make_hex({0, 1, 3, 2, 4, 5, 7, 6}));
 }
 
 TEST_CASE("gmsh reads our .msh (2.2 and 4.1) and .vtk output without error") {
@@ -194,7 +195,7 @@ TEST_CASE("gmsh reads our .msh (2.2 and 4.1) and .vtk output without error") {
 
 TEST_CASE("NASTRAN large field continues in 16 columns after named (*G1), bare '*' and blank markers") {
   const io::Hex_mesh_file f = io::read_hex_mesh(std::string(HEXCOMB_CORPUS_DIR) + "/io/box_large_field.nas");
-  CHECK(f.mesh.hexes() == std::vector<Hex>{make_hex({0, 1, 2, 3, 4, 5, 6, 7})});
+  CHECK(f.mesh.hexes().values() == std::vector<Hex>{make_hex({0, 1, 2, 3, 4, 5, 6, 7})});
   REQUIRE(f.mesh.points().size() == 8);
   // X3 on the continuation line, all 15 characters of -1.23456789E+02.
   for (std::uint32_t v = 0; v < 4; ++v)
@@ -246,7 +247,7 @@ TEST_CASE("MEDIT and NASTRAN files starting with a UTF-8 byte order mark read as
   for (const char* name : {"bom_grid211.mesh", "bom_grid211.nas"}) {
     CAPTURE(name);
     const io::Hex_mesh_file f = io::read_hex_mesh(corpus_file(std::string("io/") + name));
-    CHECK(f.mesh.hexes() ==
+    CHECK(f.mesh.hexes().values() ==
           std::vector<Hex>{make_hex({0, 1, 4, 3, 6, 7, 10, 9}), make_hex({1, 2, 5, 4, 7, 8, 11, 10})});
     CHECK(f.mesh.points()[Vertex_id{11}] == Point{2, 1, 1});
   }

@@ -80,7 +80,7 @@ TEST_CASE("peeling gives the structured mesh of an L-shaped prism and of a box w
     for (std::size_t k = 0; k < n; ++k)
       for (std::size_t j = 0; j < n; ++j)
         for (std::size_t i = 0; i < n; ++i)
-          if (i < cx || j < cy || k < cz) kept.push_back(g.hexes()[i + n * (j + n * k)]);
+          if (i < cx || j < cy || k < cz) kept.push_back(g.hexes()[hex_at(i + n * (j + n * k))]);
     Vertex_map<Vertex_id> id(g.vertex_count(), no_vertex);
     std::uint32_t next = 0;
     for (Hex& h : kept)

@@ -24,9 +24,10 @@ std::multiset<std::set<Vertex_id>> quad_sets(const Quad_soup& soup) {
   return out;
 }
 
-std::vector<std::size_t> all_hexes(const Hex_mesh& m) {
-  std::vector<std::size_t> s(m.hex_count());
-  for (std::size_t h = 0; h < s.size(); ++h) s[h] = h;
+// A shrink set from hex numbers written in a test.
+std::vector<Hex_index> hexes(std::initializer_list<std::uint32_t> ids) {
+  std::vector<Hex_index> s;
+  for (std::uint32_t h : ids) s.push_back(Hex_index(h));
   return s;
 }
 
@@ -34,7 +35,7 @@ std::vector<std::size_t> all_hexes(const Hex_mesh& m) {
 
 TEST_CASE("pillowing one cube gives the 7-hex pillowed cube, valid, with the same 6 boundary quads") {
   const Hex_mesh cube = hex_grid(1, 1, 1);
-  const std::vector<std::size_t> s{0};
+  const std::vector<Hex_index> s = hexes({0});
   CHECK(is_pillowable(cube, s));
   CHECK(shrink_boundary(cube, s).size() == 6);
   const Hex_mesh p = pillow(cube, s);
@@ -45,7 +46,7 @@ TEST_CASE("pillowing one cube gives the 7-hex pillowed cube, valid, with the sam
   CHECK(c.valid());
   CHECK(quad_sets(p.boundary()) == quad_sets(b));
   // The shrunk cube uses only the 8 copies; the input vertices stay on the boundary.
-  for (Vertex_id v : p.hexes()[0]) CHECK(v.index() >= 8);
+  for (Vertex_id v : p.hexes()[Hex_index(0)]) CHECK(v.index() >= 8);
   REQUIRE(p.has_points());
   for (std::uint32_t i = 8; i < 16; ++i)
     for (std::size_t k = 0; k < 3; ++k)
@@ -56,14 +57,14 @@ TEST_CASE("a pillow adds one hex per quad of the shrink set's boundary and keeps
   const Hex_mesh grid = hex_grid(3, 3, 3);
   const Quad_soup b = grid.boundary();
   SUBCASE("the centre hex: 6 interior quads") {
-    const std::vector<std::size_t> s{13};
+    const std::vector<Hex_index> s = hexes({13});
     CHECK(shrink_boundary(grid, s).size() == 6);
     const Hex_mesh p = pillow(grid, s);
     CHECK(p.hex_count() == 27 + 6);
     CHECK(certify(p, &b).valid());
   }
   SUBCASE("a 1x1x3 column through the grid: 14 quads, 2 of them on the domain boundary") {
-    const std::vector<std::size_t> s{4, 13, 22};
+    const std::vector<Hex_index> s = hexes({4, 13, 22});
     CHECK(shrink_boundary(grid, s).size() == 14);
     const Hex_mesh p = pillow(grid, s);
     CHECK(p.hex_count() == 27 + 14);
@@ -71,7 +72,7 @@ TEST_CASE("a pillow adds one hex per quad of the shrink set's boundary and keeps
     CHECK(quad_sets(p.boundary()) == quad_sets(b));
   }
   SUBCASE("the whole mesh: a boundary layer of 54 hexes") {
-    const Hex_mesh p = pillow(grid, all_hexes(grid));
+    const Hex_mesh p = pillow(grid, grid.hex_indices().to_vector());
     CHECK(p.hex_count() == 27 + 54);
     CHECK(certify(p, &b).valid());
     CHECK(quad_sets(p.boundary()) == quad_sets(b));
@@ -81,33 +82,31 @@ TEST_CASE("a pillow adds one hex per quad of the shrink set's boundary and keeps
 TEST_CASE("pillow_problem names shrink sets whose boundary surface is not a 2-manifold") {
   const Hex_mesh grid = hex_grid(2, 2, 2);
   SUBCASE("two hexes meeting in an edge: the edge is in 4 quads of dS") {
-    const std::vector<std::size_t> s{0, 3};
+    const std::vector<Hex_index> s = hexes({0, 3});
     const auto p = pillow_problem(grid, s);
     REQUIRE(p);
     CHECK(p->find("in 4 of its quads") != std::string::npos);
     CHECK_THROWS_AS(pillow(grid, s), std::invalid_argument);
   }
   SUBCASE("two hexes meeting in a vertex: dS is pinched there") {
-    const std::vector<std::size_t> s{0, 7};
+    const std::vector<Hex_index> s = hexes({0, 7});
     const auto p = pillow_problem(grid, s);
     REQUIRE(p);
     CHECK(p->find("pinched at vertex 13") != std::string::npos);  // the grid centre (1,1,1)
   }
   SUBCASE("empty, repeated and out-of-range shrink sets") {
-    CHECK(pillow_problem(grid, std::vector<std::size_t>{}));
-    CHECK(pillow_problem(grid, std::vector<std::size_t>{1, 1}));
-    CHECK(pillow_problem(grid, std::vector<std::size_t>{8}));
+    CHECK(pillow_problem(grid, hexes({})));
+    CHECK(pillow_problem(grid, hexes({1, 1})));
+    CHECK(pillow_problem(grid, hexes({8})));
   }
-  SUBCASE("a face-connected L of three hexes is pillowable") {
-    CHECK(is_pillowable(grid, std::vector<std::size_t>{0, 1, 3}));
-  }
+  SUBCASE("a face-connected L of three hexes is pillowable") { CHECK(is_pillowable(grid, hexes({0, 1, 3}))); }
 }
 
 TEST_CASE("a malformed hex cannot be pillowed, and repair says so") {
   // A hex with a repeated vertex next to a good one.
   const Hex_mesh m =
       Hex_mesh::from_hexes({make_hex({0, 1, 2, 3, 4, 5, 6, 7}), make_hex({1, 8, 9, 2, 5, 10, 10, 6})}, 11);
-  const auto p = pillow_problem(m, std::vector<std::size_t>{1});
+  const auto p = pillow_problem(m, hexes({1}));
   REQUIRE(p);
   CHECK(p->find("8 distinct vertices") != std::string::npos);
   const Repair_result r = repair(m);
@@ -148,7 +147,7 @@ TEST_CASE("the paper's Table 1 mesh (20 hexes, convexity lost) is pillowed to a 
   CHECK(r.mesh->boundary().quads.size() == 16);
   // Input vertex ids are kept; new vertices come after them.
   CHECK(r.mesh->vertex_count() > table1.vertex_count());
-  for (std::size_t h = 0; h < table1.hex_count(); ++h)
+  for (Hex_index h : table1.hex_indices())
     for (Vertex_id v : r.mesh->hexes()[h]) CHECK(v.index() < r.mesh->vertex_count());
   // Each pillow adds one hex per quad of its shrink set's boundary and removes violations.
   std::size_t hexes = table1.hex_count();

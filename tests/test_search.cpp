@@ -364,7 +364,7 @@ TEST_CASE("search with the built-in database meshes the octagonal spindle and Sc
   // them as its source.
   const io::Hex_mesh_file recipe = io::read_hex_mesh(test::corpus("arrangement/schneiders_pyramid_recipe_38.vtk"));
   auto known = std::make_shared<Mesh_database>();
-  known->insert(recipe.mesh.boundary().quads, recipe.mesh.hexes(), recipe.mesh.vertex_count());
+  known->insert(recipe.mesh.boundary().quads, recipe.mesh.hexes().values(), recipe.mesh.vertex_count());
   o.known_meshes = known;
   const Search_result stored = search_hexes(pyramid, o);
   REQUIRE(stored.status == Search_result::Status::solved);

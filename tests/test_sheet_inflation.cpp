@@ -57,8 +57,8 @@ TEST_CASE("one mid-plane of the 2x2x2 grid inflates to the 2x2x3 grid: one sheet
   CHECK(r.hexes.size() == 12);
   // The old hexes come first, on copies of their vertices.
   const Hex_mesh g = hex_grid(2, 2, 2);
-  for (std::size_t h = 0; h < g.hex_count(); ++h)
-    for (std::size_t k = 0; k < 8; ++k) CHECK(r.original[r.hexes[h][k]] == g.hexes()[h][k]);
+  for (Hex_index h : g.hex_indices())
+    for (std::size_t k = 0; k < 8; ++k) CHECK(r.original[r.hexes[h.index()][k]] == g.hexes()[h][k]);
 }
 
 TEST_CASE("two crossing mid-planes: the surface crosses itself along a column of two hexes, giving the 3x3x2 grid") {

@@ -3,8 +3,10 @@
 #include <doctest/doctest.h>
 
 #include "corpus_path.hpp"
+#include "handle_checks.hpp"
 
 #include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/kernel/handle_format.hpp"
 #include "hexcomb/strategy/construct.hpp"
 #include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/hex_grid.hpp"
@@ -14,6 +16,8 @@
 #include "hexcomb/volume/sheets.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <type_traits>
 
 using namespace hexcomb;
 
@@ -43,7 +47,7 @@ std::pair<Hex_mesh, Quad_soup> constructed(const std::string& relative) {
 std::size_t check_adjacency_is_alpha3(const Hex_mesh& m) {
   const Gmap<3>& g = m.map();
   std::size_t glued = 0;
-  for (std::size_t h = 0; h < m.hex_count(); ++h)
+  for (Hex_index h : m.hex_indices())
     for (int f = 0; f < 6; ++f) {
       const Hex_mesh::Face_use w = m.glued_face(h, f);
       glued += w != Hex_mesh::no_face;
@@ -56,7 +60,8 @@ std::size_t check_adjacency_is_alpha3(const Hex_mesh& m) {
           CHECK(Hex_mesh::hex_of(e) == Hex_mesh::hex_of_use(w));
           CHECK(Hex_mesh::face_of(e) == Hex_mesh::face_of_use(w));
           CHECK(m.vertex(e) == m.vertex(d));
-          CHECK(m.glued_face(Hex_mesh::hex_of_use(w), Hex_mesh::face_of_use(w)) == 6 * h + static_cast<std::size_t>(f));
+          CHECK(m.glued_face(Hex_mesh::hex_of_use(w), Hex_mesh::face_of_use(w)) ==
+                6 * h.index() + static_cast<std::size_t>(f));
         }
       }
     }
@@ -71,17 +76,47 @@ void check_sheet_labels(const Hex_mesh& m) {
   REQUIRE(labels.of_hex.size() == m.hex_count());
   CHECK(labels.count == sa.sheets.size());
   std::size_t mismatches = 0;
-  for (std::size_t h = 0; h < m.hex_count(); ++h)
+  for (Hex_index h : m.hex_indices())
     for (int dir = 0; dir < 3; ++dir)
       mismatches +=
           labels.of_hex[h][static_cast<std::size_t>(dir)] !=
           sa.sheet_of_dart[Hex_mesh::dart(h, reference_hex::first_dart_in_direction[static_cast<std::size_t>(dir)])];
   CHECK(mismatches == 0);
-  const std::vector<std::vector<std::size_t>> hexes = labels.hexes_of_sheets();
+  const std::vector<std::vector<Hex_index>> hexes = labels.hexes_of_sheets();
   for (std::size_t s = 0; s < sa.sheets.size(); ++s) CHECK(hexes[s] == sa.sheets[s].hexes);
 }
 
 }  // namespace
+
+TEST_CASE("a hex index is a handle of its own: no integer, vertex id or dart passes for one") {
+  static_assert(test::is_own_handle<Hex_index, Hex_map<int>>);
+  static_assert(!std::is_convertible_v<Vertex_id, Hex_index> && !std::is_constructible_v<Hex_index, Vertex_id> &&
+                !std::is_constructible_v<Hex_index, Dart> && !std::is_convertible_v<Hex_index, Dart>);
+  static_assert(!test::indexable_by<Hex_map<int>, Vertex_id> && !test::indexable_by<Hex_map<int>, Dart> &&
+                !test::indexable_by<Vertex_map<int>, Hex_index>);
+  static_assert(std::numeric_limits<Hex_index>::max() == no_hex);
+
+  // A mesh hands out its hexes as indices; darts and face uses lead back to them.
+  const Hex_mesh g = hex_grid(3, 2, 1);
+  CHECK(g.hex_indices().size() == 6);
+  std::size_t seen = 0;
+  for (Hex_index h : g.hex_indices()) {
+    CHECK(g.hexes().contains(h));
+    for (int k = 0; k < reference_hex::darts; ++k) CHECK(Hex_mesh::hex_of(Hex_mesh::dart(h, k)) == h);
+    for (int f = 0; f < 6; ++f) CHECK(Hex_mesh::hex_of_use(Hex_mesh::face_use(h, f)) == h);
+    ++seen;
+  }
+  CHECK(seen == 6);
+  CHECK_FALSE(g.hexes().contains(hex_at(6)));
+  // The certificate names hexes by index, and a message prints one as its number.
+  std::vector<Hex> hexes = g.hexes().values();
+  hexes[4] = inverted(hexes[4]);
+  const Certificate c = certify(Hex_mesh::from_hexes(hexes, g.vertex_count()));
+  REQUIRE_FALSE(c.valid());
+  CHECK(std::find(c.violations.front().hexes.begin(), c.violations.front().hexes.end(), hex_at(4)) !=
+        c.violations.front().hexes.end());
+  CHECK(fmt::format("hex {}", hex_at(4)) == "hex 4");
+}
 
 TEST_CASE("a single hex is a valid 3-G-map with 48 darts and 6 boundary quads") {
   const Hex_mesh m = Hex_mesh::from_hexes({make_hex({0, 1, 2, 3, 4, 5, 6, 7})}, 8);
@@ -151,7 +186,7 @@ TEST_CASE("a 10x10x10 grid is valid") {
 TEST_CASE("a hex removed: rejected against the original boundary, and a cavity is not a ball") {
   const Hex_mesh full = hex_grid(2, 2, 2);
   const Quad_soup b = full.boundary();
-  std::vector<Hex> hexes = full.hexes();
+  std::vector<Hex> hexes = full.hexes().values();
   hexes.erase(hexes.begin());
   const Hex_mesh corner = Hex_mesh::from_hexes(hexes, full.vertex_count());
   CHECK(certify(corner).valid());  // a 2x2x2 grid minus a corner is still a ball
@@ -161,7 +196,7 @@ TEST_CASE("a hex removed: rejected against the original boundary, and a cavity i
   CHECK(count_rule(c, Hex_rule::boundary_mismatch) == 6);  // 3 quads missing, 3 faces extra
 
   const Hex_mesh g3 = hex_grid(3, 3, 3);
-  std::vector<Hex> holed = g3.hexes();
+  std::vector<Hex> holed = g3.hexes().values();
   holed.erase(holed.begin() + 13);  // the centre hex
   const Certificate c2 = certify(Hex_mesh::from_hexes(holed, g3.vertex_count()));
   CHECK_FALSE(c2.valid());
@@ -178,7 +213,7 @@ TEST_CASE("two hexes glued twice share six vertices: intersection") {
   REQUIRE(has_rule(c, Hex_rule::intersection));
   const auto& v = *std::find_if(c.violations.begin(), c.violations.end(),
                                 [](const Hex_violation& x) { return x.rule == Hex_rule::intersection; });
-  CHECK(v.hexes == std::vector<std::size_t>{0, 1});
+  CHECK(v.hexes == std::vector<Hex_index>{Hex_index(0), Hex_index(1)});
   CHECK(v.vertices ==
         std::vector<Vertex_id>{Vertex_id{0}, Vertex_id{1}, Vertex_id{2}, Vertex_id{4}, Vertex_id{5}, Vertex_id{6}});
 }
@@ -198,7 +233,7 @@ TEST_CASE("two hexes sharing a diagonal through a vertex in many hexes: intersec
   REQUIRE(has_rule(c, Hex_rule::intersection));
   const auto& v = *std::find_if(c.violations.begin(), c.violations.end(),
                                 [](const Hex_violation& x) { return x.rule == Hex_rule::intersection; });
-  CHECK(v.hexes == std::vector<std::size_t>{0, 1});
+  CHECK(v.hexes == std::vector<Hex_index>{Hex_index(0), Hex_index(1)});
   CHECK(v.vertices == std::vector<Vertex_id>{Vertex_id{0}, Vertex_id{6}});
   CHECK(count_rule(c, Hex_rule::intersection) == 1);
 }
@@ -217,7 +252,7 @@ TEST_CASE("a pinched vertex: two cubes sharing one corner") {
 
 TEST_CASE("a twisted face: same four vertices, other edges, is not glued and is an intersection") {
   const Hex_mesh g = hex_grid(2, 1, 1);
-  std::vector<Hex> hexes = g.hexes();
+  std::vector<Hex> hexes = g.hexes().values();
   std::swap(hexes[1][4], hexes[1][7]);  // hex 1's face towards hex 0 becomes 2-1-6-5
   const Hex_mesh m = Hex_mesh::from_hexes(hexes, g.vertex_count());
   CHECK(m.map().is_valid());
@@ -228,7 +263,7 @@ TEST_CASE("a twisted face: same four vertices, other edges, is not glued and is 
 }
 
 TEST_CASE("an inverted hex breaks the orientation rule; a mirrored mesh is oriented inward") {
-  std::vector<Hex> hexes = hex_grid(2, 1, 1).hexes();
+  std::vector<Hex> hexes = hex_grid(2, 1, 1).hexes().values();
   const Hex h = hexes[1];
   hexes[1] = {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]};
   const Certificate c = certify(Hex_mesh::from_hexes(hexes, 12));
@@ -237,7 +272,7 @@ TEST_CASE("an inverted hex breaks the orientation rule; a mirrored mesh is orien
 
   const Hex_mesh g = hex_grid(2, 2, 2);
   const Quad_soup b = g.boundary();
-  std::vector<Hex> mirrored = g.hexes();
+  std::vector<Hex> mirrored = g.hexes().values();
   for (Hex& x : mirrored) x = {x[4], x[5], x[6], x[7], x[0], x[1], x[2], x[3]};
   const Certificate c2 = certify(Hex_mesh::from_hexes(mirrored, g.vertex_count()), &b);
   CHECK(c2.violation_count == 1);
@@ -257,7 +292,7 @@ TEST_CASE("a degenerate hex and a face in three hexes") {
 }
 
 TEST_CASE("the violation list is capped, the count is not") {
-  std::vector<Hex> hexes = hex_grid(4, 4, 4).hexes();
+  std::vector<Hex> hexes = hex_grid(4, 4, 4).hexes().values();
   for (Hex& x : hexes) x = {x[4], x[5], x[6], x[7], x[0], x[1], x[2], x[3]};
   for (std::size_t k = 0; k < hexes.size(); k += 2) {
     Hex& x = hexes[k];
@@ -295,15 +330,15 @@ TEST_CASE("face clashes: a face in three hexes, a twisted pair") {
   const Hex_mesh fin = Hex_mesh::from_hexes({make_hex({0, 1, 2, 3, 4, 5, 6, 7}), make_hex({4, 5, 6, 7, 8, 9, 10, 11}),
                                              make_hex({4, 5, 6, 7, 12, 13, 14, 15})},
                                             16);
-  CHECK(fin.glued_face(0, 1) == 6 * 1 + 0);
-  CHECK(fin.glued_face(1, 0) == 6 * 0 + 1);
-  CHECK(fin.is_boundary_face(2, 0));
+  CHECK(fin.glued_face(Hex_index(0), 1) == 6 * 1 + 0);
+  CHECK(fin.glued_face(Hex_index(1), 0) == 6 * 0 + 1);
+  CHECK(fin.is_boundary_face(Hex_index(2), 0));
   REQUIRE(fin.face_clash_count() == 1);
   CHECK(fin.face_clash(0) == std::vector<Hex_mesh::Face_use>{1, 6, 12});
   check_adjacency_is_alpha3(fin);
 
   const Hex_mesh g = hex_grid(2, 1, 1);
-  std::vector<Hex> hexes = g.hexes();
+  std::vector<Hex> hexes = g.hexes().values();
   std::swap(hexes[1][4], hexes[1][7]);
   const Hex_mesh twisted = Hex_mesh::from_hexes(hexes, g.vertex_count());
   REQUIRE(twisted.face_clash_count() == 1);
@@ -329,7 +364,7 @@ TEST_CASE("sheet labels from the face adjacency are the 3-G-map's sheets") {
   check_sheet_labels(m);
   check_sheet_labels(constructed("gmsh/lshape_q100.obj").first);
   // A twisted face and a face in three hexes: glued as the map is.
-  std::vector<Hex> hexes = hex_grid(2, 1, 1).hexes();
+  std::vector<Hex> hexes = hex_grid(2, 1, 1).hexes().values();
   std::swap(hexes[1][4], hexes[1][7]);
   check_sheet_labels(Hex_mesh::from_hexes(hexes, 12));
   check_sheet_labels(Hex_mesh::from_hexes({make_hex({0, 1, 2, 3, 4, 5, 6, 7}), make_hex({4, 5, 6, 7, 8, 9, 10, 11}),

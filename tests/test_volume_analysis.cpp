@@ -117,7 +117,7 @@ TEST_CASE("Table 1 of Suzuki, Takahashi and Shepherd: the 20-hex mesh whose conv
   std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
   for (const Hex_pair_defect& p : d.hexes_sharing_faces) {
     CHECK(p.shared_faces == 2);
-    pairs.emplace_back(f.element_ids[p.first], f.element_ids[p.second]);
+    pairs.emplace_back(f.element_ids[p.first.index()], f.element_ids[p.second.index()]);
   }
   CHECK(pairs == std::vector<std::pair<std::int64_t, std::int64_t>>{
                      {23, 25}, {24, 26}, {25, 26}, {27, 28}, {29, 30}, {31, 32}, {31, 35}, {32, 36}});

@@ -44,7 +44,7 @@ int run(const Bench_certify_options& o) {
   std::size_t vertices = 0;
   if (o.mesh.empty()) {
     const Hex_mesh g = hex_grid(o.n, o.n, o.n);
-    hexes = g.hexes();
+    hexes = g.hexes().values();
     vertices = g.vertex_count();
     j["mesh"] = fmt::format("grid {0}x{0}x{0}", o.n);
   } else {

@@ -80,7 +80,7 @@ Bench_place_report bench_place(const Bench_place_options& o) {
     if (!on_boundary[v]) points[v] = centroid;
   r.hexes = mesh->hex_count();
   r.interior_vertices = points.size() - boundary_vertices;
-  const std::vector<Hex> hexes = mesh->hexes();
+  const Hex_map<Hex> hexes = mesh->hexes();
   mesh.reset();  // the G-map is not the placement's: its memory is given back first
   r.input_peak_memory_bytes = peak_memory_bytes();
   r.peak_memory_restarted = restart_peak_memory();

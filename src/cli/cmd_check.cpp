@@ -46,9 +46,9 @@ const char* to_string(io::Surface_ids ids) {
 // Hex indices and vertex ids also in the file's own numbering.
 struct Naming {
   const io::Hex_mesh_file& file;
-  nlohmann::json elements(const std::vector<std::size_t>& hexes) const {
+  nlohmann::json elements(const std::vector<Hex_index>& hexes) const {
     nlohmann::json a = nlohmann::json::array();
-    for (std::size_t h : hexes) a.push_back(file.element_ids[h]);
+    for (Hex_index h : hexes) a.push_back(file.element_ids[h.index()]);
     return a;
   }
   nlohmann::json nodes(const std::vector<Vertex_id>& vs) const {
@@ -181,7 +181,7 @@ nlohmann::json hex_chords_json(const Check_report& r, bool list_hexes) {
     nlohmann::json list = nlohmann::json::array();
     for (const Hex_chord& c : r.chords.chords) {
       nlohmann::json ends = nlohmann::json::array();
-      for (auto [h, f] : c.ends) ends.push_back({{"element", r.file.element_ids[h]}, {"face", f}});
+      for (auto [h, f] : c.ends) ends.push_back({{"element", r.file.element_ids[h.index()]}, {"face", f}});
       list.push_back(
           {{"elements", name.elements(c.hexes)}, {"length", c.length}, {"closed", c.closed}, {"ends", ends}});
     }
@@ -200,7 +200,7 @@ nlohmann::json defects_json(const Check_report& r) {
                      {"shared_faces", p.shared_faces}});
   nlohmann::json face_pairs = nlohmann::json::array();
   for (const Face_pair_defect& p : def.faces_sharing_two_edges)
-    face_pairs.push_back({{"element", r.file.element_ids[p.hex]},
+    face_pairs.push_back({{"element", r.file.element_ids[p.hex.index()]},
                           {"hex", p.hex},
                           {"faces", {p.first_face, p.second_face}},
                           {"shared_edges", p.shared_edges}});
@@ -265,7 +265,7 @@ void print_text(const Check_report& r) {
     fmt::print("  valid: no, {} violations; {}\n", cert.violation_count, geometry_verdict(r.quality));
   for (const Hex_violation& v : cert.violations) {
     std::vector<std::int64_t> elements;
-    for (std::size_t h : v.hexes) elements.push_back(file.element_ids[h]);
+    for (Hex_index h : v.hexes) elements.push_back(file.element_ids[h.index()]);
     fmt::print("  {}: {}{}\n", to_string(v.rule), v.detail,
                elements.empty() || file.format == "vtk" || file.format == "vtu"
                    ? ""
@@ -285,7 +285,7 @@ void print_text(const Check_report& r) {
         r.claim->cases.size(), r.claim->counterexamples());
   std::vector<std::string> pairs;
   for (const Hex_pair_defect& p : r.defects.hexes_sharing_faces)
-    pairs.push_back(fmt::format("({},{})", file.element_ids[p.first], file.element_ids[p.second]));
+    pairs.push_back(fmt::format("({},{})", file.element_ids[p.first.index()], file.element_ids[p.second.index()]));
   fmt::print("  hex pairs sharing two or more faces: {}{}\n", pairs.size(),
              pairs.empty() ? "" : fmt::format(" {}", fmt::join(pairs, " ")));
   fmt::print("  dual face graph simple: {}\n", r.defects.dual_graph_simple() ? "yes" : "no");

@@ -51,12 +51,12 @@ geometry::Hex_colors sheet_colors(const Hex_mesh& mesh, std::vector<std::size_t>
       if (sa.sheets[s].hexes.size() > sa.sheets[largest].hexes.size()) largest = s;
     shown.push_back(largest);
   }
-  geometry::Hex_colors colors{geometry::Render_coloring::group, std::vector<double>(mesh.hex_count(), -1.0)};
+  geometry::Hex_colors colors{geometry::Render_coloring::group, Hex_map<double>(mesh.hex_count(), -1.0)};
   for (std::size_t k = shown.size(); k-- > 0;) {
     if (shown[k] >= sa.sheets.size())
       throw Failure{exit_usage,
                     fmt::format("{}: there is no sheet {} (the mesh has {})", path, shown[k], sa.sheets.size())};
-    for (std::size_t h : sa.sheets[shown[k]].hexes) colors.values[h] = double(k);
+    for (Hex_index h : sa.sheets[shown[k]].hexes) colors.values[h] = double(k);
   }
   return colors;
 }

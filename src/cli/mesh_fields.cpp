@@ -17,11 +17,12 @@ io::Vtk_fields mesh_fields(const Hex_mesh& mesh, const Sheet_labels& sheets, con
   constexpr std::array<std::size_t, 3> directions = {direction(0, 1), direction(0, 3), direction(0, 4)};
   const char* names[3] = {"sheet_i", "sheet_j", "sheet_k"};
   for (int d = 0; d < 3; ++d) {
-    std::vector<double> ids(n);
-    for (std::size_t h = 0; h < n; ++h) ids[h] = sheets.of_hex.at(h)[directions[static_cast<std::size_t>(d)]];
+    std::vector<double> ids;
+    for (const auto& of_hex : sheets.of_hex) ids.push_back(of_hex[directions[static_cast<std::size_t>(d)]]);
     f.cell_data.emplace_back(names[d], std::move(ids));
   }
-  if (mesh.has_points()) f.cell_data.emplace_back("scaled_jacobian", geometry::scaled_jacobians(mesh.hexes(), mesh.points()));
+  if (mesh.has_points())
+    f.cell_data.emplace_back("scaled_jacobian", geometry::scaled_jacobians(mesh.hexes(), mesh.points()).values());
   double code = 0;
   try {
     code = static_cast<double>(strategy_from_string(strategy));

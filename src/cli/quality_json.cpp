@@ -21,9 +21,9 @@ nlohmann::json to_json(const geometry::Quality_summary& q) {
 
 std::optional<Mesh_quality> mesh_quality(const Hex_mesh& mesh, const Sheet_labels& sheets) {
   if (!mesh.has_points()) return std::nullopt;
-  const std::vector<double> sj = geometry::scaled_jacobians(mesh.hexes(), mesh.points());
+  const Hex_map<double> sj = geometry::scaled_jacobians(mesh.hexes(), mesh.points());
   Mesh_quality q{geometry::summarize_quality(sj), {}};
-  for (const std::vector<std::size_t>& hexes : sheets.hexes_of_sheets())
+  for (const std::vector<Hex_index>& hexes : sheets.hexes_of_sheets())
     q.sheets.push_back(geometry::summarize_quality(sj, hexes));
   return q;
 }

@@ -59,12 +59,12 @@ bool all_finite(const Vertex_map<Point>& points) {
                      [](const Point& p) { return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); });
 }
 
-Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, Vertex_map<Point>& points,
+Placement_report place_in_unit_frame(const Hex_map<Hex>& hexes, Vertex_map<Point>& points,
                                      const Vertex_map<bool>& fixed, const Placement_options& options);
 
 }  // namespace
 
-Placement_report place_interior_vertices(const std::vector<Hex>& hexes, Vertex_map<Point>& points,
+Placement_report place_interior_vertices(const Hex_map<Hex>& hexes, Vertex_map<Point>& points,
                                          const Vertex_map<bool>& fixed, const Placement_options& options) {
   const Vertex_map<Point> given = points;
   const Frame frame(points, fixed);
@@ -91,28 +91,28 @@ using Clock = std::chrono::steady_clock;
 // The hexes around each vertex, as compressed lists.
 struct Vertex_hexes {
   std::vector<std::size_t> start;
-  std::vector<std::size_t> hexes;
-  Vertex_hexes(const std::vector<Hex>& mesh, std::size_t vertex_count) : start(vertex_count + 1, 0) {
+  std::vector<Hex_index> hexes;
+  Vertex_hexes(const Hex_map<Hex>& mesh, std::size_t vertex_count) : start(vertex_count + 1, 0) {
     for (const Hex& h : mesh)
       for (Vertex_id v : h) ++start[v.index() + 1];
     for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
     hexes.resize(start.back());
     std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for (std::size_t h = 0; h < mesh.size(); ++h)
+    for (Hex_index h : mesh.keys())
       for (Vertex_id v : mesh[h]) hexes[next[v.index()]++] = h;
   }
   // The hexes at v.
-  std::span<const std::size_t> at(Vertex_id v) const {
+  std::span<const Hex_index> at(Vertex_id v) const {
     return {hexes.data() + start[v.index()], hexes.data() + start[v.index() + 1]};
   }
 };
 
 // The hexes that need the optimisation: inverted, degenerate or below the
 // threshold, and with a vertex that may move (the others cannot change).
-std::vector<std::size_t> hexes_needing_work(const std::vector<Hex>& hexes, const std::vector<double>& sj,
-                                            const Vertex_map<bool>& fixed, double threshold) {
-  std::vector<std::size_t> needs;
-  for (std::size_t h = 0; h < hexes.size(); ++h)
+std::vector<Hex_index> hexes_needing_work(const Hex_map<Hex>& hexes, const Hex_map<double>& sj,
+                                          const Vertex_map<bool>& fixed, double threshold) {
+  std::vector<Hex_index> needs;
+  for (Hex_index h : hexes.keys())
     if ((sj[h] <= 0 || sj[h] < threshold) &&
         std::any_of(hexes[h].begin(), hexes[h].end(), [&](Vertex_id v) { return !fixed[v]; }))
       needs.push_back(h);
@@ -125,25 +125,25 @@ std::vector<std::size_t> hexes_needing_work(const std::vector<Hex>& hexes, const
 // follow the mesh's order, so the whole mesh as a local problem is the mesh.
 struct Local_problem {
   Vertex_map<Vertex_id> vertex;  // local id -> mesh id
-  std::vector<std::size_t> hex;  // local hex -> mesh hex
-  std::vector<Hex> hexes;
+  Hex_map<Hex_index> hex;        // local hex -> mesh hex
+  Hex_map<Hex> hexes;
   Vertex_map<Point> points;
   Vertex_map<bool> fixed;
 
-  Local_problem(const std::vector<Hex>& mesh, const Vertex_map<Point>& mesh_points, const Vertex_map<bool>& mesh_fixed,
-                const Vertex_hexes& around, const std::vector<bool>& chosen_hex) {
+  Local_problem(const Hex_map<Hex>& mesh, const Vertex_map<Point>& mesh_points, const Vertex_map<bool>& mesh_fixed,
+                const Vertex_hexes& around, const Hex_map<bool>& chosen_hex) {
     const std::size_t n = mesh_points.size();
     Vertex_map<bool> variable(n, false);
-    std::vector<bool> taken(mesh.size(), false);
-    for (std::size_t h = 0; h < mesh.size(); ++h)
+    Hex_map<bool> taken(mesh.size(), false);
+    for (Hex_index h : mesh.keys())
       if (chosen_hex[h])
         for (Vertex_id v : mesh[h])
           if (!mesh_fixed[v]) variable[v] = true;
     for (Vertex_id v : vertices(n))
       if (variable[v])
-        for (std::size_t h : around.at(v)) taken[h] = true;
+        for (Hex_index h : around.at(v)) taken[h] = true;
     Vertex_map<std::int64_t> local(n, -1);
-    for (std::size_t h = 0; h < mesh.size(); ++h)
+    for (Hex_index h : mesh.keys())
       if (taken[h]) {
         hex.push_back(h);
         for (Vertex_id v : mesh[h]) local[v] = 0;
@@ -155,7 +155,7 @@ struct Local_problem {
         points.push_back(mesh_points[v]);
         fixed.push_back(!variable[v]);
       }
-    for (std::size_t h : hex) {
+    for (Hex_index h : hex) {
       Hex q;
       for (int i = 0; i < 8; ++i) q[i] = vertex_at(local[mesh[h][i]]);
       hexes.push_back(q);
@@ -164,15 +164,15 @@ struct Local_problem {
 };
 
 // The chosen hexes grown by rings of hexes sharing a vertex.
-void grow(std::vector<bool>& chosen, const std::vector<Hex>& hexes, const Vertex_hexes& around, std::size_t rings) {
-  std::vector<std::size_t> front;
-  for (std::size_t h = 0; h < hexes.size(); ++h)
+void grow(Hex_map<bool>& chosen, const Hex_map<Hex>& hexes, const Vertex_hexes& around, std::size_t rings) {
+  std::vector<Hex_index> front;
+  for (Hex_index h : hexes.keys())
     if (chosen[h]) front.push_back(h);
   for (std::size_t ring = 0; ring < rings && !front.empty(); ++ring) {
-    std::vector<std::size_t> next;
-    for (std::size_t h : front)
+    std::vector<Hex_index> next;
+    for (Hex_index h : front)
       for (Vertex_id v : hexes[h])
-        for (std::size_t g : around.at(v))
+        for (Hex_index g : around.at(v))
           if (!chosen[g]) chosen[g] = true, next.push_back(g);
     front = std::move(next);
   }
@@ -186,8 +186,8 @@ bool worse(const Quality_summary& a, const Quality_summary& b) {
 // Untangles, then raises the minimum of, one local problem; its result goes
 // back to the mesh unless it is worse there than what it started from.
 // Returns whether a pass ran out of time.
-bool optimise(Local_problem& problem, Vertex_map<Point>& points, std::vector<double>& sj, Untangle_options limits) {
-  const Quality_summary before = summarize_quality(sj, problem.hex);
+bool optimise(Local_problem& problem, Vertex_map<Point>& points, Hex_map<double>& sj, Untangle_options limits) {
+  const Quality_summary before = summarize_quality(sj, problem.hex.values());
   // Two interior vertices with the same neighbours (a pillow layer, for
   // one) get the same harmonic position, and every symmetric energy keeps
   // them together: a small fixed-seed jitter lets the untangler separate them.
@@ -211,12 +211,12 @@ bool optimise(Local_problem& problem, Vertex_map<Point>& points, std::vector<dou
   if (worse(ascent.after, before)) return out_of_time;
   for (Vertex_id v : problem.vertex.keys())
     if (!problem.fixed[v]) points[problem.vertex[v]] = problem.points[v];
-  const std::vector<double> after = scaled_jacobians(problem.hexes, problem.points);
-  for (std::size_t h = 0; h < problem.hex.size(); ++h) sj[problem.hex[h]] = after[h];
+  const Hex_map<double> after = scaled_jacobians(problem.hexes, problem.points);
+  for (Hex_index h : problem.hex.keys()) sj[problem.hex[h]] = after[h];
   return out_of_time;
 }
 
-Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, Vertex_map<Point>& points,
+Placement_report place_in_unit_frame(const Hex_map<Hex>& hexes, Vertex_map<Point>& points,
                                      const Vertex_map<bool>& fixed, const Placement_options& options) {
   const auto start = Clock::now();
   const auto deadline =
@@ -236,12 +236,12 @@ Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, Vertex_map<P
     detail::solve_harmonic(adjacency, fixed, points);
   }
   report.harmonic_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  std::vector<double> sj = scaled_jacobians(hexes, points);
+  Hex_map<double> sj = scaled_jacobians(hexes, points);
   report.harmonic = summarize_quality(sj);
   if (options.optimise) {
     std::optional<Vertex_hexes> around;
     std::size_t rings = options.rings;
-    std::vector<std::size_t> needs = hexes_needing_work(hexes, sj, fixed, options.quality_threshold);
+    std::vector<Hex_index> needs = hexes_needing_work(hexes, sj, fixed, options.quality_threshold);
     while (!needs.empty()) {
       const double remaining = std::chrono::duration<double>(deadline - Clock::now()).count();
       if (remaining <= 0) {
@@ -249,8 +249,8 @@ Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, Vertex_map<P
         break;
       }
       if (!around) around.emplace(hexes, points.size());
-      std::vector<bool> chosen(hexes.size(), false);
-      for (std::size_t h : needs) chosen[h] = true;
+      Hex_map<bool> chosen(hexes.size(), false);
+      for (Hex_index h : needs) chosen[h] = true;
       grow(chosen, hexes, *around, rings);
       if (double(std::count(chosen.begin(), chosen.end(), true)) >= options.whole_mesh_fraction * double(hexes.size()))
         chosen.assign(hexes.size(), true), report.whole_mesh = true;
@@ -266,7 +266,7 @@ Placement_report place_in_unit_frame(const std::vector<Hex>& hexes, Vertex_map<P
       // little at a much higher cost: a sharp corner of the boundary keeps
       // its low hexes however much of the mesh moves).
       needs = hexes_needing_work(hexes, sj, fixed, options.quality_threshold);
-      if (std::none_of(needs.begin(), needs.end(), [&](std::size_t h) { return sj[h] <= 0; })) break;
+      if (std::none_of(needs.begin(), needs.end(), [&](Hex_index h) { return sj[h] <= 0; })) break;
       rings *= 2;
     }
   }

@@ -22,16 +22,16 @@ void finish(Quality_summary& s) {
 }
 }  // namespace
 
-Quality_summary summarize_quality(std::span<const double> scaled_jacobians) {
+Quality_summary summarize_quality(const Hex_map<double>& scaled_jacobians) {
   Quality_summary s;
   for (double v : scaled_jacobians) add(s, v);
   finish(s);
   return s;
 }
 
-Quality_summary summarize_quality(std::span<const double> scaled_jacobians, std::span<const std::size_t> hexes) {
+Quality_summary summarize_quality(const Hex_map<double>& scaled_jacobians, std::span<const Hex_index> hexes) {
   Quality_summary s;
-  for (std::size_t h : hexes) add(s, scaled_jacobians[h]);
+  for (Hex_index h : hexes) add(s, scaled_jacobians[h]);
   finish(s);
   return s;
 }

@@ -48,7 +48,7 @@ Rgb quality_color(double sj) {
   return c;
 }
 
-Rgb hex_color(const Hex_colors& colors, std::size_t h) {
+Rgb hex_color(const Hex_colors& colors, Hex_index h) {
   const double v = colors.values.at(h);
   if (colors.coloring == Render_coloring::quality) return quality_color(v);
   if (v < 0) return {0.86, 0.86, 0.84};  // not in any group shown
@@ -75,7 +75,7 @@ std::vector<Face> scene(const Hex_mesh& mesh, const Hex_colors& colors, const Re
   light = scale(light, 1 / norm(light));
 
   std::vector<Face> faces;
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
+  for (Hex_index h : mesh.hex_indices()) {
     std::array<Vec, 8> p;
     Vec c{0, 0, 0};
     for (int i = 0; i < 8; ++i) p[i] = points[mesh.hexes()[h][i]], c = add(c, scale(p[i], 0.125));

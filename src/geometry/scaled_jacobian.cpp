@@ -36,10 +36,9 @@ double scaled_jacobian(const Hex_points& p) {
   return std::clamp(worst, -1.0, 1.0);
 }
 
-std::vector<double> scaled_jacobians(const std::vector<Hex>& hexes, const Vertex_map<Point>& points) {
-  std::vector<double> sj;
-  sj.reserve(hexes.size());
-  for (const Hex& h : hexes) sj.push_back(scaled_jacobian(hex_points(h, points)));
+Hex_map<double> scaled_jacobians(const Hex_map<Hex>& hexes, const Vertex_map<Point>& points) {
+  Hex_map<double> sj(hexes.size());
+  for (Hex_index h : hexes.keys()) sj[h] = scaled_jacobian(hex_points(hexes[h], points));
   return sj;
 }
 

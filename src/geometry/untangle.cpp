@@ -32,7 +32,7 @@ double signed_volume(const Hex_points& p) {
 }
 
 // The length that makes the reference cube's volume the mean hex volume.
-double reference_length(const std::vector<Hex>& hexes, const Vertex_map<Point>& points) {
+double reference_length(const Hex_map<Hex>& hexes, const Vertex_map<Point>& points) {
   double volume = 0, edges = 0;
   for (const Hex& h : hexes) {
     const Hex_points p = hex_points(h, points);
@@ -46,23 +46,24 @@ double reference_length(const std::vector<Hex>& hexes, const Vertex_map<Point>& 
 // The free vertices as one vector of unknowns, in units of the reference
 // length, and which of the 9 frames of each hex they can change.
 struct Free_vertices {
-  const std::vector<Hex>& hexes;
+  const Hex_map<Hex>& hexes;
   Vertex_map<Point>& points;
   Vertex_map<std::int64_t> index;  // variable block of each vertex, -1 when fixed
   std::size_t blocks = 0;
   double length = 1;
-  std::vector<bool> movable;  // per (hex, frame): some vertex of the frame is free
+  std::vector<bool> movable;  // per frame_use(hex, frame): some vertex of the frame is free
+  static std::size_t frame_use(Hex_index h, int f) { return 9 * h.index() + static_cast<std::size_t>(f); }
 
-  Free_vertices(const std::vector<Hex>& h, Vertex_map<Point>& p, const Vertex_map<bool>& fixed)
+  Free_vertices(const Hex_map<Hex>& h, Vertex_map<Point>& p, const Vertex_map<bool>& fixed)
       : hexes(h), points(p), index(p.size(), -1), length(reference_length(h, p)), movable(9 * h.size(), false) {
     for (const Hex& hex : hexes)
       for (Vertex_id v : hex)
         if (!fixed[v] && index[v] < 0) index[v] = std::int64_t(blocks++);
-    for (std::size_t hx = 0; hx < hexes.size(); ++hx)
+    for (Hex_index hx : hexes.keys())
       for (int f = 0; f < 9; ++f)
         for (int i = 0; i < 8; ++i)
           for (int k = 0; k < 3; ++k)
-            if (frame_weights[f][k][i] != 0 && index[hexes[hx][i]] >= 0) movable[9 * hx + std::size_t(f)] = true;
+            if (frame_weights[f][k][i] != 0 && index[hexes[hx][i]] >= 0) movable[frame_use(hx, f)] = true;
   }
   std::vector<double> gather() const {
     std::vector<double> x(3 * blocks);
@@ -108,14 +109,14 @@ struct Elliptic_energy {
     if (grad) std::fill(grad->begin(), grad->end(), 0.0);
     double energy = 0;
     min_det = std::numeric_limits<double>::max();
-    for (std::size_t hx = 0; hx < vars.hexes.size(); ++hx) {
+    for (Hex_index hx : vars.hexes.keys()) {
       const Hex& h = vars.hexes[hx];
       const Hex_points p = vars.scaled_points(h);
       for (int f = 0; f < 9; ++f) {
         // A frame on fixed vertices only is a constant, and a large one when
         // the boundary makes it degenerate: leaving it out keeps the
         // convergence tests meaningful.
-        if (!vars.movable[9 * hx + std::size_t(f)]) continue;
+        if (!vars.movable[Free_vertices::frame_use(hx, f)]) continue;
         const auto [a, b, c] = frame(p, f);
         const double tr = dot(a, a) + dot(b, b) + dot(c, c);
         const double d = det(a, b, c);
@@ -151,17 +152,17 @@ struct Soft_min_energy {
     set(x);
     if (grad) std::fill(grad->begin(), grad->end(), 0.0);
     struct Term {
-      std::size_t hex;
+      Hex_index hex;
       int f;
       double value;
       std::array<Vec, 3> dvalue;
     };
     std::vector<Term> terms;
     double low = std::numeric_limits<double>::max();
-    for (std::size_t hx = 0; hx < vars.hexes.size(); ++hx) {
+    for (Hex_index hx : vars.hexes.keys()) {
       const Hex_points p = vars.scaled_points(vars.hexes[hx]);
       for (int f = 0; f < 9; ++f) {
-        if (!vars.movable[9 * hx + std::size_t(f)]) continue;
+        if (!vars.movable[Free_vertices::frame_use(hx, f)]) continue;
         const auto col = frame(p, f);
         const double la = norm(col[0]), lb = norm(col[1]), lc = norm(col[2]);
         if (!(la > 0 && lb > 0 && lc > 0)) return std::numeric_limits<double>::infinity();
@@ -260,7 +261,7 @@ bool better(const Quality_summary& a, const Quality_summary& b) {
 
 }  // namespace
 
-Untangle_report untangle(const std::vector<Hex>& hexes, Vertex_map<Point>& points, const Vertex_map<bool>& fixed,
+Untangle_report untangle(const Hex_map<Hex>& hexes, Vertex_map<Point>& points, const Vertex_map<bool>& fixed,
                          const Untangle_options& options) {
   Untangle_report report;
   report.before = summarize_quality(scaled_jacobians(hexes, points));
@@ -300,10 +301,10 @@ Untangle_report untangle(const std::vector<Hex>& hexes, Vertex_map<Point>& point
   return report;
 }
 
-Untangle_report maximize_min_scaled_jacobian(const std::vector<Hex>& hexes, Vertex_map<Point>& points,
+Untangle_report maximize_min_scaled_jacobian(const Hex_map<Hex>& hexes, Vertex_map<Point>& points,
                                              const Vertex_map<bool>& fixed, const Untangle_options& options) {
   Untangle_report report;
-  std::vector<double> sj = scaled_jacobians(hexes, points);
+  Hex_map<double> sj = scaled_jacobians(hexes, points);
   report.before = summarize_quality(sj);
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(options.time_limit_seconds));
@@ -319,13 +320,13 @@ Untangle_report maximize_min_scaled_jacobian(const std::vector<Hex>& hexes, Vert
       minimize_lbfgs(energy, x, options.max_iterations, deadline);
     }
     vars.set(x);
-    std::vector<double> moved = scaled_jacobians(hexes, points);
+    Hex_map<double> moved = scaled_jacobians(hexes, points);
     if (better(summarize_quality(moved), report.before)) sj = std::move(moved);
     else points = start;
   }
   // Then one vertex at a time.
-  Vertex_map<std::vector<std::size_t>> incident(points.size());
-  for (std::size_t h = 0; h < hexes.size(); ++h)
+  Vertex_map<std::vector<Hex_index>> incident(points.size());
+  for (Hex_index h : hexes.keys())
     for (Vertex_id v : hexes[h]) incident[v].push_back(h);
 
   // The scaled Jacobians around v, sorted: a move is taken when this list
@@ -334,7 +335,7 @@ Untangle_report maximize_min_scaled_jacobian(const std::vector<Hex>& hexes, Vert
   // block the others.
   auto local_values = [&](Vertex_id v) {
     std::vector<double> values;
-    for (std::size_t h : incident[v]) values.push_back(scaled_jacobian(hex_points(hexes[h], points)));
+    for (Hex_index h : incident[v]) values.push_back(scaled_jacobian(hex_points(hexes[h], points)));
     std::sort(values.begin(), values.end());
     return values;
   };
@@ -352,7 +353,7 @@ Untangle_report maximize_min_scaled_jacobian(const std::vector<Hex>& hexes, Vert
   auto soft_min = [&](Vertex_id v) {
     constexpr double beta = 30;
     std::vector<double> values;
-    for (std::size_t h : incident[v]) {
+    for (Hex_index h : incident[v]) {
       const Hex_points p = hex_points(hexes[h], points);
       for (int f = 0; f < 9; ++f) values.push_back(normalized_det(frame(p, f)));
     }
@@ -364,7 +365,7 @@ Untangle_report maximize_min_scaled_jacobian(const std::vector<Hex>& hexes, Vert
   auto mean_edge = [&](Vertex_id v) {
     double sum = 0;
     int count = 0;
-    for (std::size_t h : incident[v]) {
+    for (Hex_index h : incident[v]) {
       const Hex_points p = hex_points(hexes[h], points);
       for (int c = 0; c < 4; ++c) sum += norm(sub(p[c], p[(c + 1) % 4])) + norm(sub(p[c], p[c + 4])), count += 2;
     }
@@ -380,7 +381,7 @@ Untangle_report maximize_min_scaled_jacobian(const std::vector<Hex>& hexes, Vert
     const double worst = *std::min_element(sj.begin(), sj.end());
     std::vector<std::pair<double, Vertex_id>> active;
     Vertex_map<bool> seen(points.size(), false);
-    for (std::size_t h = 0; h < hexes.size(); ++h)
+    for (Hex_index h : hexes.keys())
       if (sj[h] <= worst + band)
         for (Vertex_id v : hexes[h])
           if (!fixed[v] && !seen[v]) seen[v] = true, active.emplace_back(local_values(v).front(), v);
@@ -417,7 +418,7 @@ Untangle_report maximize_min_scaled_jacobian(const std::vector<Hex>& hexes, Vert
         continue;
       }
       improved = true;
-      for (std::size_t hx : incident[v]) sj[hx] = scaled_jacobian(hex_points(hexes[hx], points));
+      for (Hex_index hx : incident[v]) sj[hx] = scaled_jacobian(hex_points(hexes[hx], points));
     }
     // Widen the active set when its vertices are stuck, narrow it again
     // after progress so that the sweeps stay on the worst hexes.

@@ -61,8 +61,8 @@ void write_binary(std::ostream& out, const Hex_mesh& mesh) {
   for (std::uint64_t x : {std::uint64_t{1}, n, std::uint64_t{1}, n}) b.put(x);
   for (std::int32_t x : {3, 1, 5}) b.put(x);
   b.put(n);
-  for (std::uint64_t c = 0; c < n; ++c) {
-    b.put(c + 1);
+  for (Hex_index c : mesh.hex_indices()) {
+    b.put(std::uint64_t{c.index()} + 1);
     for (Vertex_id v : mesh.hexes()[c]) b.put(std::uint64_t{v.index()} + 1);
   }
   b.text("\n$EndElements\n");
@@ -100,12 +100,14 @@ void write_msh_hexes(std::ostream& out, const Hex_mesh& mesh, double version, bo
   t.print("$EndNodes\n$Elements\n");
   if (v4) t.print("1 {} 1 {}\n3 1 5 {}\n", n, n, n);
   else t.print("{}\n", n);
-  for (std::size_t c = 0; c < n; ++c) {
+  for (Hex_index c : mesh.hex_indices()) {
     const Hex& h = mesh.hexes()[c];
     // MSH 2.2: physical group 1 and elementary entity 1, the two tags most
     // readers require.
-    if (v4) t.print("{}", c + 1);
-    else t.print("{} 5 2 1 1", c + 1);
+    if (v4)
+      t.print("{}", c.index() + 1);
+    else
+      t.print("{} 5 2 1 1", c.index() + 1);
     for (Vertex_id v : h) t.print(" {}", v.index() + 1);
     t.print("\n");
   }

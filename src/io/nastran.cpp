@@ -217,10 +217,10 @@ void write_nastran(std::ostream& out, const Hex_mesh& mesh) {
       const Point& p = mesh.points()[v];
       t.print("GRID,{},,{},{},{}\n", v.index() + 1, p[0], p[1], p[2]);
     }
-  for (std::size_t c = 0; c < mesh.hex_count(); ++c) {
+  for (Hex_index c : mesh.hex_indices()) {
     const Hex& h = mesh.hexes()[c];
-    t.print("CHEXA,{},1,{},{},{},{},{},{},+\n+,{},{}\n", c + 1, h[0].index() + 1, h[1].index() + 1, h[2].index() + 1,
-            h[3].index() + 1, h[4].index() + 1, h[5].index() + 1, h[6].index() + 1, h[7].index() + 1);
+    t.print("CHEXA,{},1,{},{},{},{},{},{},+\n+,{},{}\n", c.index() + 1, h[0].index() + 1, h[1].index() + 1,
+            h[2].index() + 1, h[3].index() + 1, h[4].index() + 1, h[5].index() + 1, h[6].index() + 1, h[7].index() + 1);
   }
   t.print("ENDDATA\n");
 }

@@ -1,5 +1,6 @@
 #include "hexcomb/repair/complex_repair.hpp"
 
+#include "hexcomb/kernel/handle_format.hpp"
 #include "hexcomb/volume/complex_sheets.hpp"
 
 #include <fmt/format.h>
@@ -28,11 +29,11 @@ Complex_repair_result as_mesh_then_repair(Hex_complex current, const Repair_opti
     if (!step.complex) {
       // Both hexes at the face: their corners inside the pillow get vertices
       // of their own, so the face no longer shares its vertex set with another.
-      const std::size_t h = loop ? Hex_mesh::hex_of(*loop) : problem.hex;
-      std::vector<std::size_t> set{h};
+      const Hex_index h = loop ? Hex_mesh::hex_of(*loop) : problem.hex;
+      std::vector<Hex_index> set{h};
       if (!loop && problem.across != h) set.push_back(problem.across);
       step = pillow_hexes(current, set);
-      if (!step.complex && set.size() > 1) step = pillow_hexes(current, std::vector<std::size_t>{h});
+      if (!step.complex && set.size() > 1) step = pillow_hexes(current, std::vector<Hex_index>{h});
     }
     if (!step.complex) {
       out.reason = fmt::format("hex {} ({}) cannot be pillowed: {}", problem.hex, problem.reason, step.reason);
@@ -55,8 +56,8 @@ Complex_repair_result repair_complex(const Hex_complex& complex, const Repair_op
   // Greedy pillowing stalled: give every hex a pillow of its own first, so
   // that no two of the complex's hexes touch, and try again.
   Hex_complex shelled = complex;
-  for (std::size_t h = 0; h < complex.hex_count(); ++h) {
-    Layer_insertion p = pillow_hexes(shelled, std::vector<std::size_t>{h});
+  for (Hex_index h : complex.hex_indices()) {
+    Layer_insertion p = pillow_hexes(shelled, std::vector<Hex_index>{h});
     if (!p.complex) return first;
     shelled = std::move(*p.complex);
   }

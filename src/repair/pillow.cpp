@@ -13,10 +13,10 @@ namespace hexcomb {
 
 namespace {
 
-std::vector<bool> membership(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set) {
-  std::vector<bool> in(mesh.hex_count(), false);
-  for (std::size_t h : shrink_set)
-    if (h < in.size()) in[h] = true;
+Hex_map<bool> membership(const Hex_mesh& mesh, std::span<const Hex_index> shrink_set) {
+  Hex_map<bool> in(mesh.hex_count(), false);
+  for (Hex_index h : shrink_set)
+    if (in.contains(h)) in[h] = true;
   return in;
 }
 
@@ -28,14 +28,14 @@ int position(const Quad& q, Vertex_id v) {
 
 }  // namespace
 
-std::vector<Shrink_face> shrink_boundary(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set) {
-  const std::vector<bool> in = membership(mesh, shrink_set);
+std::vector<Shrink_face> shrink_boundary(const Hex_mesh& mesh, std::span<const Hex_index> shrink_set) {
+  const Hex_map<bool> in = membership(mesh, shrink_set);
   std::vector<Shrink_face> out;
-  std::vector<std::size_t> sorted_set(shrink_set.begin(), shrink_set.end());
+  std::vector<Hex_index> sorted_set(shrink_set.begin(), shrink_set.end());
   std::sort(sorted_set.begin(), sorted_set.end());
   sorted_set.erase(std::unique(sorted_set.begin(), sorted_set.end()), sorted_set.end());
-  for (std::size_t h : sorted_set) {
-    if (h >= mesh.hex_count()) continue;
+  for (Hex_index h : sorted_set) {
+    if (!in.contains(h)) continue;
     for (int f = 0; f < 6; ++f) {
       const Dart d = Hex_mesh::dart(h, 8 * f);
       const Dart e = mesh.map().alpha(d, 3);
@@ -46,12 +46,11 @@ std::vector<Shrink_face> shrink_boundary(const Hex_mesh& mesh, std::span<const s
   return out;
 }
 
-std::optional<std::string> pillow_problem(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set) {
+std::optional<std::string> pillow_problem(const Hex_mesh& mesh, std::span<const Hex_index> shrink_set) {
   if (shrink_set.empty()) return "the shrink set is empty";
-  std::vector<bool> seen(mesh.hex_count(), false);
-  for (std::size_t h : shrink_set) {
-    if (h >= mesh.hex_count())
-      return fmt::format("hex {} is not in the mesh ({} hexes)", h, mesh.hex_count());
+  Hex_map<bool> seen(mesh.hex_count(), false);
+  for (Hex_index h : shrink_set) {
+    if (!seen.contains(h)) return fmt::format("hex {} is not in the mesh ({} hexes)", h, mesh.hex_count());
     if (seen[h]) return fmt::format("hex {} is listed twice in the shrink set", h);
     seen[h] = true;
     Hex sorted = mesh.hexes()[h];
@@ -96,7 +95,7 @@ std::optional<std::string> pillow_problem(const Hex_mesh& mesh, std::span<const 
   return std::nullopt;
 }
 
-Hex_mesh pillow(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set) {
+Hex_mesh pillow(const Hex_mesh& mesh, std::span<const Hex_index> shrink_set) {
   if (auto problem = pillow_problem(mesh, shrink_set))
     throw std::invalid_argument("pillow: " + *problem);
   const std::vector<Shrink_face> faces = shrink_boundary(mesh, shrink_set);
@@ -110,9 +109,9 @@ Hex_mesh pillow(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set) {
   for (Vertex_id v : mesh.vertices())
     if (on_faces[v]) copy[v] = Vertex_id(vertex_count++);
 
-  std::vector<Hex> hexes = mesh.hexes();
+  Hex_map<Hex> hexes = mesh.hexes();
   hexes.reserve(hexes.size() + faces.size());
-  for (std::size_t h : shrink_set)
+  for (Hex_index h : shrink_set)
     for (Vertex_id& v : hexes[h])
       if (copy[v] != no_copy) v = copy[v];
   // Layer hex on (a,b,c,d), outward from S: bottom = the copies (facing S),
@@ -129,7 +128,7 @@ Hex_mesh pillow(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set) {
     points.resize(vertex_count);
     Vertex_map<Point> centre_sum(mesh.vertex_count(), Point{0, 0, 0});
     Vertex_map<double> centre_count(mesh.vertex_count(), 0.0);
-    for (std::size_t h : shrink_set) {
+    for (Hex_index h : shrink_set) {
       Point c{0, 0, 0};
       for (Vertex_id v : mesh.hexes()[h])
         for (int k = 0; k < 3; ++k) c[static_cast<std::size_t>(k)] += mesh.points()[v][static_cast<std::size_t>(k)] / 8.0;
@@ -143,7 +142,7 @@ Hex_mesh pillow(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set) {
         for (std::size_t k = 0; k < 3; ++k)
           points[copy[v]][k] = 0.5 * (mesh.points()[v][k] + centre_sum[v][k] / centre_count[v]);
   }
-  return Hex_mesh::from_hexes(std::move(hexes), vertex_count, std::move(points));
+  return Hex_mesh::from_hexes(std::move(hexes).values(), vertex_count, std::move(points));
 }
 
 }  // namespace hexcomb

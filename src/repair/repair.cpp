@@ -1,5 +1,6 @@
 #include "hexcomb/repair/repair.hpp"
 
+#include "hexcomb/kernel/handle_format.hpp"
 #include "hexcomb/repair/pillow.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 
@@ -41,7 +42,7 @@ bool pillow_can_remove(Hex_rule rule) {
 
 std::string describe(const Hex_violation& v) {
   std::string hexes;
-  for (std::size_t h : v.hexes) hexes += fmt::format("{}{}", hexes.empty() ? "" : ",", h);
+  for (Hex_index h : v.hexes) hexes += fmt::format("{}{}", hexes.empty() ? "" : ",", h);
   return fmt::format("{}{}: {}", to_string(v.rule), hexes.empty() ? "" : " (hexes " + hexes + ")", v.detail);
 }
 
@@ -70,7 +71,7 @@ std::optional<Boundary_problem> boundary_problem(const Quad_soup& soup) {
   return std::nullopt;
 }
 
-using Shrink_set = std::vector<std::size_t>;
+using Shrink_set = std::vector<Hex_index>;
 
 // Shrink sets that separate hexes in conflict: each hex of a violation alone,
 // and for each such hex the face-connected set grown from it by adding
@@ -80,23 +81,23 @@ using Shrink_set = std::vector<std::size_t>;
 // boundary).
 std::vector<Shrink_set> candidates(const Hex_mesh& mesh, const Certificate& cert) {
   const std::size_t n = mesh.hex_count();
-  std::vector<std::vector<std::size_t>> conflicts(n);
-  std::vector<std::size_t> bad;
+  Hex_map<std::vector<Hex_index>> conflicts(n);
+  std::vector<Hex_index> bad;
   for (const Hex_violation& v : cert.violations) {
     if (!pillow_can_remove(v.rule)) continue;
-    for (std::size_t h : v.hexes)
-      if (h < n) bad.push_back(h);
-    for (std::size_t a : v.hexes)
-      for (std::size_t b : v.hexes)
-        if (a != b && a < n && b < n) conflicts[a].push_back(b);
+    for (Hex_index h : v.hexes)
+      if (conflicts.contains(h)) bad.push_back(h);
+    for (Hex_index a : v.hexes)
+      for (Hex_index b : v.hexes)
+        if (a != b && conflicts.contains(a) && conflicts.contains(b)) conflicts[a].push_back(b);
   }
   std::sort(bad.begin(), bad.end());
   bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
 
   std::set<Shrink_set> out;
-  for (std::size_t h : bad) out.insert({h});
-  for (std::size_t seed : bad) {
-    std::vector<bool> in(n, false);
+  for (Hex_index h : bad) out.insert({h});
+  for (Hex_index seed : bad) {
+    Hex_map<bool> in(n, false);
     Shrink_set s{seed};
     in[seed] = true;
     for (bool grew = true; grew;) {
@@ -106,10 +107,11 @@ std::vector<Shrink_set> candidates(const Hex_mesh& mesh, const Certificate& cert
           const Dart d = Hex_mesh::dart(s[k], 8 * f);
           const Dart e = mesh.map().alpha(d, 3);
           if (e == d) continue;
-          const std::size_t g = Hex_mesh::hex_of(e);
+          const Hex_index g = Hex_mesh::hex_of(e);
           if (in[g] || conflicts[g].empty()) continue;
-          const bool clash = std::any_of(conflicts[g].begin(), conflicts[g].end(), [&](std::size_t x) { return in[x]; });
-          const bool separates = std::any_of(conflicts[g].begin(), conflicts[g].end(), [&](std::size_t x) { return !in[x]; });
+          const bool clash = std::any_of(conflicts[g].begin(), conflicts[g].end(), [&](Hex_index x) { return in[x]; });
+          const bool separates =
+              std::any_of(conflicts[g].begin(), conflicts[g].end(), [&](Hex_index x) { return !in[x]; });
           if (clash || !separates) continue;
           in[g] = true;
           s.push_back(g);
@@ -121,9 +123,7 @@ std::vector<Shrink_set> candidates(const Hex_mesh& mesh, const Certificate& cert
       out.insert(s);
     }
   }
-  Shrink_set all(n);
-  for (std::size_t h = 0; h < n; ++h) all[h] = h;
-  out.insert(all);
+  out.insert(mesh.hex_indices().to_vector());
   return {out.begin(), out.end()};
 }
 

@@ -319,7 +319,7 @@ class Eliminator {
       }
       ins.recovery_pillows = r.steps.size();
       ins.recovery_hexes = r.mesh->hex_count() - m.hex_count();
-      out.hexes = r.mesh->hexes();
+      out.hexes = r.mesh->hexes().values();
       out.vertex_count = r.mesh->vertex_count();
     }
     out.insertions = inner.insertions;
@@ -347,7 +347,7 @@ bool take_certified(Arrangement_result& result, const Quad_surface& surface, std
     return false;
   }
   result.status = Arrangement_result::Status::meshed;
-  result.hexes = mesh.hexes();
+  result.hexes = mesh.hexes().values();
   result.vertex_count = vertex_count;
   result.mesh = std::move(mesh);
   result.insertions = std::move(insertions);
@@ -435,7 +435,7 @@ Arrangement_result arrange_surfaces(const Quad_surface& surface, const Arrangeme
   rec.recovery_hexes = step.recovery_hexes;
   result.status = Arrangement_result::Status::meshed;
   result.vertex_count = c.mesh->vertex_count();
-  result.hexes = c.mesh->hexes();
+  result.hexes = c.mesh->hexes().values();
   result.mesh = std::move(c.mesh);
   result.insertions = {rec};
   result.reason.clear();

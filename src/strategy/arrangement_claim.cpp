@@ -18,9 +18,9 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh) { return check_sheet_
 Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis& sa, const Hex_chord_analysis& columns) {
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   // Boundary quad of each free hex face, numbered as Hex_mesh::boundary() lists them.
-  std::vector<std::size_t> boundary_quad(Hex_mesh::face_use(mesh.hex_count(), 0), none);
+  std::vector<std::size_t> boundary_quad(reference_hex::faces.size() * mesh.hex_count(), none);
   std::size_t next = 0;
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h)
+  for (Hex_index h : mesh.hex_indices())
     for (int f = 0; f < 6; ++f)
       if (mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3)) boundary_quad[Hex_mesh::face_use(h, f)] = next++;
   const Quad_soup soup = compacted(mesh.boundary());

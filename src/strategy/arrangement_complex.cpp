@@ -50,7 +50,7 @@ Hex_mesh Arrangement_complex::to_hex_mesh() const {
       const int k = local[d];
       for (int j = 0; j < 3; ++j) {
         const Dart e = map_.alpha(d, 3 - j);
-        const int l = Hex_mesh::local_dart(reference.map().alpha(Hex_mesh::dart(0, k), j));
+        const int l = Hex_mesh::local_dart(reference.map().alpha(Hex_mesh::dart(Hex_index(0), k), j));
         if (local[e] == unmatched && dart_of[static_cast<std::size_t>(l)] == null_dart) {
           local[e] = l;
           dart_of[static_cast<std::size_t>(l)] = e;

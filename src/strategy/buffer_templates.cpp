@@ -3,7 +3,6 @@
 #include "hexcomb/repair/pillow.hpp"
 
 #include <algorithm>
-#include <numeric>
 #include <set>
 #include <stdexcept>
 
@@ -227,13 +226,12 @@ const Buffer_template& template_b18() {
 }
 
 Buffer_template pillowed(const Buffer_template& t) {
-  std::vector<std::size_t> all(t.hexes.size());
-  std::iota(all.begin(), all.end(), std::size_t{0});
-  const Hex_mesh layered = pillow(Hex_mesh::from_hexes(t.hexes, t.vertex_count), all);
-  return {t.walls, layered.vertex_count(), layered.hexes()};
+  const Hex_mesh bare = Hex_mesh::from_hexes(t.hexes, t.vertex_count);
+  const Hex_mesh layered = pillow(bare, bare.hex_indices().to_vector());
+  return {t.walls, layered.vertex_count(), layered.hexes().values()};
 }
 
-std::vector<std::size_t> hexes_touching_boundary_badly(const std::vector<Hex>& hexes, const std::vector<Quad>& boundary) {
+std::vector<Hex_index> hexes_touching_boundary_badly(const std::vector<Hex>& hexes, const std::vector<Quad>& boundary) {
   std::set<std::vector<Vertex_id>> cells;  // sorted vertex sets of the boundary's edges and quads
   std::set<Vertex_id> on_boundary;
   for (const Quad& q : boundary) {
@@ -243,12 +241,12 @@ std::vector<std::size_t> hexes_touching_boundary_badly(const std::vector<Hex>& h
       on_boundary.insert(q[static_cast<std::size_t>(i)]);
     }
   }
-  std::vector<std::size_t> bad;
+  std::vector<Hex_index> bad;
   for (std::size_t h = 0; h < hexes.size(); ++h) {
     std::vector<Vertex_id> touch;
     for (Vertex_id v : hexes[h])
       if (on_boundary.count(v)) touch.push_back(v);
-    if (touch.size() > 1 && !cells.count(sorted(touch))) bad.push_back(h);
+    if (touch.size() > 1 && !cells.count(sorted(touch))) bad.push_back(hex_at(h));
   }
   return bad;
 }

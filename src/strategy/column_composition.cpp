@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
-#include <numeric>
 
 namespace hexcomb {
 
@@ -307,9 +306,7 @@ class Composer {
     // of room, and the ladders found differ.
     Hex_mesh wrapped = bare;
     for (std::size_t layers = 1; layers <= options_.cylinders; ++layers) {
-      std::vector<std::size_t> all(wrapped.hex_count());
-      std::iota(all.begin(), all.end(), std::size_t{0});
-      wrapped = pillow(wrapped, all);
+      wrapped = pillow(wrapped, wrapped.hex_indices().to_vector());
       const Hex_complex complex(wrapped);
       const Hex_complex::Cells edges = complex.edges();
       const auto anchor = anchor_of(wrapped, surface_, sm, glued_p, glued_q);

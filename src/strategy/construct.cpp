@@ -60,8 +60,8 @@ bool flag_violating_cells(const Construction& c, const Certificate& cert, std::v
   bool any_named = false;
   for (const Hex_violation& v : cert.violations) {
     std::vector<std::size_t> cells;
-    for (std::size_t h : v.hexes)
-      if (h >= c.core_hexes) cells.push_back(cell_of(h));
+    for (Hex_index h : v.hexes)
+      if (h.index() >= c.core_hexes) cells.push_back(cell_of(h.index()));
     if (cells.empty()) {
       for (Vertex_id x : v.vertices) named[x] = 1;
       any_named = any_named || !v.vertices.empty();

@@ -41,7 +41,7 @@ std::optional<Inner_surface> inner_surface(const Hex_complex& c, std::size_t col
   Dart_map<Dart> keep;  // the boundary dart of each dart of out.map
   for (Dart k : b.map.darts()) {
     const Dart d = b.of_dart[k];
-    if (Hex_mesh::hex_of(d) < collar && Hex_mesh::face_of(d) == inner_face) {
+    if (Hex_mesh::hex_of(d).index() < collar && Hex_mesh::face_of(d) == inner_face) {
       keep.push_back(k);
       out.of_dart.push_back(d);
     }
@@ -61,6 +61,10 @@ std::optional<Inner_surface> inner_surface(const Hex_complex& c, std::size_t col
 // A collar hex's dart across the collar sheet (direction 2: bottom to top).
 constexpr int vertical_dart = ref::first_dart_in_direction[2];
 
+// The collar hex under quad q: the collar numbers its hexes as the surface
+// numbers its quads.
+Hex_index collar_hex(std::size_t q) { return hex_at(q); }
+
 }  // namespace
 
 Hex_complex collar(const Quad_surface& surface) {
@@ -70,7 +74,8 @@ Hex_complex collar(const Quad_surface& surface) {
   // Surface dart 8q + j is dart j of the outer face of hex q (the same quad
   // numbering); across an edge the side faces above it are glued.
   auto above = [&](Dart d) {
-    return c.map().alpha(Hex_complex::dart(Quad_surface::quad_of(d), 8 * outer_face + Quad_surface::local_dart(d)), 2);
+    return c.map().alpha(
+        Hex_complex::dart(collar_hex(Quad_surface::quad_of(d)), 8 * outer_face + Quad_surface::local_dart(d)), 2);
   };
   for (Dart d : m.darts()) {
     const Dart e = m.alpha(d, 2);
@@ -82,9 +87,9 @@ Hex_complex collar(const Quad_surface& surface) {
 std::optional<Hex_complex> remove_collar(const Hex_complex& complex, std::size_t collar_hexes) {
   if (collar_hexes == 0 || collar_hexes > complex.hex_count()) return std::nullopt;
   const Sheet_analysis sa = sheets(complex.map());
-  const std::uint32_t sheet = sa.sheet_of_dart[Hex_complex::dart(0, vertical_dart)];
+  const std::uint32_t sheet = sa.sheet_of_dart[Hex_complex::dart(Hex_index(0), vertical_dart)];
   const Sheet& s = sa.sheets[sheet];
-  if (!s.closed || s.hexes.size() != collar_hexes || s.hexes.back() != collar_hexes - 1) return std::nullopt;
+  if (!s.closed || s.hexes.size() != collar_hexes || s.hexes.back() != hex_at(collar_hexes - 1)) return std::nullopt;
   auto out = collapse_sheet(complex, sa, sheet);
   if (!out || out->boundary().map.number_of_darts() != complex.boundary().map.number_of_darts()) return std::nullopt;
   return out;
@@ -116,8 +121,9 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
           for (std::size_t q = p + 1; q < f; ++q)
             for (int j = 0; j < 8; ++j) {
               Hex_complex g = c;
-              if (!g.map().is_free(Hex_complex::dart(p, 8 * inner_face), 3) ||
-                  !g.glue(Hex_complex::dart(p, 8 * inner_face), Hex_complex::dart(q, 8 * inner_face + j)))
+              if (!g.map().is_free(Hex_complex::dart(collar_hex(p), 8 * inner_face), 3) ||
+                  !g.glue(Hex_complex::dart(collar_hex(p), 8 * inner_face),
+                          Hex_complex::dart(collar_hex(q), 8 * inner_face + j)))
                 continue;
               bare.push_back({p, q});
               add_bare(g, p + 1, bare);
@@ -139,7 +145,9 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
     if (++result.gluings_tried % 100000 == 0 && options.progress) options.progress(result.gluings_tried);
     Hex_complex inner;
     for (std::size_t h = 0; h < t; ++h) inner.add_hex();
-    auto slot_dart = [](std::size_t a, int j) { return Hex_complex::dart(a / 6, 8 * static_cast<int>(a % 6) + j); };
+    auto slot_dart = [](std::size_t a, int j) {
+      return Hex_complex::dart(hex_at(a / 6), 8 * static_cast<int>(a % 6) + j);
+    };
     for (std::size_t a = 0; a < slots; ++a)
       if (partner[a] > static_cast<int>(a) &&
           !inner.glue(slot_dart(a, 0), slot_dart(static_cast<std::size_t>(partner[a]), orient[a])))
@@ -153,7 +161,9 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
         Hex_complex c = target.complex;
         // The dart of c that a dart of inner is, once inner's hexes are added to c.
         const std::size_t first_hex = c.hex_count();
-        auto added = [&](Dart d) { return Hex_mesh::dart(first_hex + Hex_mesh::hex_of(d), Hex_mesh::local_dart(d)); };
+        auto added = [&](Dart d) {
+          return Hex_mesh::dart(hex_at(first_hex + Hex_mesh::hex_of(d).index()), Hex_mesh::local_dart(d));
+        };
         for (std::size_t h = 0; h < t; ++h) c.add_hex();
         bool ok = true;
         for (std::size_t a = 0; a < slots && ok; ++a)
@@ -171,7 +181,7 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
         ++result.complexes_found;
         if (std::any_of(found.begin(), found.end(), [&](const Spanning_surface& s) { return isomorphic(s.complex, c); }))
           continue;
-        const std::uint32_t collar_sheet = sa.sheet_of_dart[Hex_complex::dart(0, vertical_dart)];
+        const std::uint32_t collar_sheet = sa.sheet_of_dart[Hex_complex::dart(Hex_index(0), vertical_dart)];
         Spanning_surface s;
         s.sheet = 1 - collar_sheet;
         s.orientable = sa.sheets[s.sheet].orientable;

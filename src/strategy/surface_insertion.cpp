@@ -13,8 +13,6 @@ namespace hexcomb {
 
 namespace {
 
-constexpr std::uint32_t no_hex = static_cast<std::uint32_t>(-1);
-
 class Cut_search {
  public:
   Cut_search(const Hex_mesh& inner, const Quad_surface& target, const Surface_insertion_options& options)
@@ -34,7 +32,7 @@ class Cut_search {
     }
     const std::size_t n = cut_.mesh().hex_count();
     side_.assign(n + cut_.boundary_face_count(), -1);
-    std::vector<bool> queued(n, false);
+    Hex_map<bool> queued(n, false);
     for (std::size_t b = 0; b < cut_.boundary_face_count(); ++b) {
       const auto [h, f] = cut_.boundary_face(b);
       Quad k = cut_.mesh().face(h, f);
@@ -50,12 +48,13 @@ class Cut_search {
     // Breadth first from the boundary, so that the rules bite early.
     for (std::size_t i = 0; order_.size() < n; ++i) {
       if (i == order_.size()) {
-        const auto h = static_cast<std::uint32_t>(std::find(queued.begin(), queued.end(), false) - queued.begin());
+        const Hex_index h =
+            hex_at(static_cast<std::size_t>(std::find(queued.begin(), queued.end(), false) - queued.begin()));
         order_.push_back(h);
         queued[h] = true;
       }
       for (int f = 0; f < 6; ++f) {
-        const std::uint32_t nb = cut_.neighbour(order_[i], f);
+        const Hex_index nb = cut_.neighbour(order_[i], f);
         if (nb != no_hex && !queued[nb]) {
           queued[nb] = true;
           order_.push_back(nb);
@@ -94,23 +93,23 @@ class Cut_search {
     if (i == order_.size()) return accept();
     if ((++nodes_ & 255) == 0 && exhausted()) return false;
     if (nodes_ >= options_.max_nodes) return false;
-    const std::uint32_t h = order_[i];
+    const Hex_index h = order_[i];
     // Prefer the side most face neighbours (and boundary quads) already
     // have: fewer quads cut.
     const std::size_t n = cut_.mesh().hex_count();
     const auto side_across = [&](int f) -> int {
-      const std::uint32_t nb = cut_.neighbour(h, f);
-      return nb != no_hex ? side_[nb] : side_[n + cut_.boundary_face_at(h, f)];
+      const Hex_index nb = cut_.neighbour(h, f);
+      return nb != no_hex ? side(nb) : side_[n + cut_.boundary_face_at(h, f)];
     };
     int votes = 0;
     for (int f = 0; f < 6; ++f)
       if (const int x = side_across(f); x != -1) votes += x == 1 ? 1 : -1;
     const std::array<std::int8_t, 2> values{votes > 0 ? std::int8_t{1} : std::int8_t{0}, votes > 0 ? std::int8_t{0} : std::int8_t{1}};
     for (int c = 0; c < 2; ++c) {
-      side_[h] = values[static_cast<std::size_t>(c)];
+      side(h) = values[static_cast<std::size_t>(c)];
       std::size_t added = 0;
       for (int f = 0; f < 6; ++f)
-        if (const int x = side_across(f); x != -1 && x != side_[h]) ++added;
+        if (const int x = side_across(f); x != -1 && x != side(h)) ++added;
       bool ok = true;
       for (std::uint32_t e : cut_.edges_of(h))
         if (--edge_left_[e] == 0 && ok) {
@@ -126,7 +125,7 @@ class Cut_search {
       const bool done = ok && descend(i + 1, cost + added);
       for (std::uint32_t e : cut_.edges_of(h)) ++edge_left_[e];
       for (Vertex_id v : cut_.mesh().hexes()[h]) ++vertex_left_[v];
-      side_[h] = -1;
+      side(h) = -1;
       if (done) return true;
     }
     return false;
@@ -179,7 +178,9 @@ class Cut_search {
   Canonical_form target_form_;
   bool hexable_;
   std::vector<std::int8_t> side_;  // hexes, then boundary quads
-  std::vector<std::uint32_t> order_, edge_left_;
+  std::int8_t& side(Hex_index h) { return side_[h.index()]; }
+  std::vector<Hex_index> order_;
+  std::vector<std::uint32_t> edge_left_;
   Vertex_map<std::uint32_t> vertex_left_;
   std::size_t bound_ = 0, next_bound_ = 0, nodes_ = 0, candidates_ = 0;
   std::optional<Inserted_surface> found_;

@@ -10,7 +10,7 @@ namespace hexcomb {
 std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords& chords, std::size_t c) {
   const std::size_t n = s.quad_count();
   std::vector<bool> strip(n, false);
-  Union_find classes(s.vertex_count());
+  Union_find_of<Vertex_id> classes(s.vertex_count());
   for (Dart d : chords.darts(c)) {
     const std::size_t q = Quad_surface::quad_of(d);
     const auto e = static_cast<std::size_t>(Quad_surface::side_of(d));
@@ -18,11 +18,11 @@ std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords
     const Quad& quad = s.quads()[q];
     // The chord crosses the rungs (sides e and e+2): their ends are glued.
     for (auto [x, y] : {std::pair{quad[e], quad[(e + 1) % 4]}, std::pair{quad[(e + 3) % 4], quad[(e + 2) % 4]}})
-      classes.unite(x.index(), y.index());
+      classes.unite(x, y);
   }
   Chord_collapse out;
   out.rep.resize(s.vertex_count());
-  for (Vertex_id v : s.vertices()) out.rep[v] = Vertex_id(classes.find(v.index()));
+  for (Vertex_id v : s.vertices()) out.rep[v] = classes.find(v);
   for (std::size_t q = 0; q < n; ++q) {
     if (strip[q]) continue;
     out.kept.push_back(q);

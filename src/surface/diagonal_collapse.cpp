@@ -7,18 +7,17 @@
 namespace hexcomb {
 
 std::optional<Chord_collapse> collapse_diagonals(const Quad_surface& s, std::span<const Diagonal> diagonals) {
-  Union_find classes(s.vertex_count());
+  Union_find_of<Vertex_id> classes(s.vertex_count());
   std::vector<bool> gone(s.quad_count(), false);
   for (const Diagonal& d : diagonals) {
     const Quad& q = s.quads()[d.quad];
-    if (!classes.unite(q[static_cast<std::size_t>(d.corner)].index(),
-                       q[static_cast<std::size_t>(d.corner + 2)].index()))
+    if (!classes.unite(q[static_cast<std::size_t>(d.corner)], q[static_cast<std::size_t>(d.corner + 2)]))
       return std::nullopt;
     gone[d.quad] = true;
   }
   Chord_collapse out;
   out.rep.resize(s.vertex_count());
-  for (Vertex_id v : s.vertices()) out.rep[v] = Vertex_id(classes.find(v.index()));
+  for (Vertex_id v : s.vertices()) out.rep[v] = classes.find(v);
   for (std::size_t q = 0; q < s.quad_count(); ++q) {
     if (gone[q]) continue;
     Quad m = s.quads()[q];

@@ -16,7 +16,7 @@ Boundary_first boundary_first(const Hex_mesh& mesh) {
       if (on_boundary[v] == (pass == 0)) id[v] = Vertex_id(next++);
   const std::size_t boundary_vertices =
       static_cast<std::size_t>(std::count(on_boundary.begin(), on_boundary.end(), true));
-  std::vector<Hex> hexes = mesh.hexes();
+  std::vector<Hex> hexes = mesh.hexes().values();
   for (Hex& h : hexes)
     for (Vertex_id& v : h) v = id[v];
   Vertex_map<Point> points(mesh.points().size());

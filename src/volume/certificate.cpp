@@ -44,42 +44,47 @@ using Face_use = Hex_mesh::Face_use;
 class Cells {
  public:
   explicit Cells(const Hex_mesh& mesh) : mesh_(mesh), proper_(mesh.hex_count(), false) {
-    const std::vector<Hex>& hexes = mesh.hexes();
-    for (std::size_t h = 0; h < hexes.size(); ++h) {
+    const Hex_map<Hex>& hexes = mesh.hexes();
+    for (Hex_index h : mesh.hex_indices()) {
       const Hex s = detail::sorted(hexes[h]);
       proper_[h] = std::adjacent_find(s.begin(), s.end()) == s.end();
       proper_hexes += proper_[h];
     }
     // vertex -> 8h + c, increasing, by a counting sort.
     vertex_start_.assign(mesh.vertex_count() + 1, 0);
-    for (std::size_t h = 0; h < hexes.size(); ++h)
+    for (Hex_index h : mesh.hex_indices())
       if (proper_[h])
         for (Vertex_id v : hexes[h]) ++vertex_start_[v.index() + 1];
     for (std::size_t v = 0; v < mesh.vertex_count(); ++v) vertex_start_[v + 1] += vertex_start_[v];
     corners_.resize(vertex_start_.back());
     std::vector<std::uint32_t> next(vertex_start_.begin(), vertex_start_.end() - 1);
-    for (std::size_t h = 0; h < hexes.size(); ++h)
+    for (Hex_index h : mesh.hex_indices())
       if (proper_[h])
-        for (std::size_t c = 0; c < 8; ++c)
-          corners_[next[hexes[h][c].index()]++] = static_cast<std::uint32_t>(8 * h + c);
+        for (std::size_t c = 0; c < 8; ++c) corners_[next[hexes[h][c].index()]++] = corner_use(h, c);
     for (std::uint32_t i = 0; i < mesh.face_clash_count(); ++i)
       for (Face_use u : mesh.face_clash(i)) clash_of_.emplace_back(u, i);
     std::sort(clash_of_.begin(), clash_of_.end());
   }
 
-  bool proper(std::size_t h) const { return proper_[h]; }
+  bool proper(Hex_index h) const { return proper_[h]; }
   std::size_t proper_hexes = 0;
+
+  // A hex corner 8h + c; corner_use, hex_of_corner and corner_of are the
+  // only places that number them.
+  static std::uint32_t corner_use(Hex_index h, std::size_t c) { return static_cast<std::uint32_t>(8 * h.index() + c); }
+  static Hex_index hex_of_corner(std::uint32_t use) { return Hex_index(use / 8); }
+  static int corner_of(std::uint32_t use) { return static_cast<int>(use % 8); }
 
   // The corners 8h + c at vertex v, h increasing.
   std::size_t corner_count(Vertex_id v) const { return vertex_start_[v.index() + 1] - vertex_start_[v.index()]; }
   const std::uint32_t* corners_begin(Vertex_id v) const { return corners_.data() + vertex_start_[v.index()]; }
   const std::uint32_t* corners_end(Vertex_id v) const { return corners_.data() + vertex_start_[v.index() + 1]; }
   // The index in v's corners of hex h's corner, or absent.
-  std::uint32_t corner_index(Vertex_id v, std::size_t h) const {
+  std::uint32_t corner_index(Vertex_id v, Hex_index h) const {
     const std::uint32_t* b = corners_begin(v);
     const std::uint32_t* e = corners_end(v);
-    const std::uint32_t* it = std::lower_bound(b, e, static_cast<std::uint32_t>(8 * h));
-    return it != e && *it / 8 == h ? static_cast<std::uint32_t>(it - b) : absent;
+    const std::uint32_t* it = std::lower_bound(b, e, corner_use(h, 0));
+    return it != e && hex_of_corner(*it) == h ? static_cast<std::uint32_t>(it - b) : absent;
   }
 
   // The face of a proper hex's face use u: how many proper hexes hold it
@@ -113,10 +118,10 @@ class Cells {
   // increasing.
   std::vector<Face_use> boundary_faces() const {
     std::vector<Face_use> out;
-    for (std::size_t h = 0; h < proper_.size(); ++h)
+    for (Hex_index h : proper_.keys())
       if (proper_[h])
-        for (Face_use u = Hex_mesh::face_use(h, 0); u < Hex_mesh::face_use(h + 1, 0); ++u)
-          if (face(u).uses == 1) out.push_back(u);
+        for (int f = 0; f < 6; ++f)
+          if (const Face_use u = Hex_mesh::face_use(h, f); face(u).uses == 1) out.push_back(u);
     return out;
   }
 
@@ -136,7 +141,7 @@ class Cells {
   }
 
   const Hex_mesh& mesh_;
-  std::vector<bool> proper_;
+  Hex_map<bool> proper_;
   std::vector<std::uint32_t> vertex_start_;
   std::vector<std::uint32_t> corners_;
   std::vector<std::pair<Face_use, std::uint32_t>> clash_of_;  // face use -> its clash, sorted
@@ -159,7 +164,7 @@ class Checker {
   }
 
  private:
-  void report(Hex_rule rule, std::vector<std::size_t> hexes, std::vector<Vertex_id> vertices, std::string detail) {
+  void report(Hex_rule rule, std::vector<Hex_index> hexes, std::vector<Vertex_id> vertices, std::string detail) {
     ++cert_.violation_count;
     if (cert_.violations.size() < cap_)
       cert_.violations.push_back({rule, std::move(hexes), std::move(vertices), std::move(detail)});
@@ -167,9 +172,9 @@ class Checker {
 
   template <typename F>
   void for_each_proper_face(F&& f) const {
-    for (std::size_t h = 0; h < hexes_.size(); ++h)
+    for (Hex_index h : mesh_.hex_indices())
       if (cx_.proper(h))
-        for (Face_use u = Hex_mesh::face_use(h, 0); u < Hex_mesh::face_use(h + 1, 0); ++u) f(u);
+        for (int i = 0; i < 6; ++i) f(Hex_mesh::face_use(h, i));
   }
   Quad face_quad(Face_use u) const { return mesh_.face(Hex_mesh::hex_of_use(u), Hex_mesh::face_of_use(u)); }
   std::uint32_t boundary_index(Face_use u) const {
@@ -178,7 +183,7 @@ class Checker {
   }
 
   void hex_structure() {
-    for (std::size_t h = 0; h < hexes_.size(); ++h) {
+    for (Hex_index h : mesh_.hex_indices()) {
       if (cx_.proper(h)) continue;
       Hex s = detail::sorted(hexes_[h]);
       std::vector<Vertex_id> repeated;
@@ -195,7 +200,7 @@ class Checker {
       const Cells::Face f = cx_.face(u);
       if (f.smallest != u) return;
       if (f.uses >= 3) {
-        std::vector<std::size_t> hs;
+        std::vector<Hex_index> hs;
         for (Face_use w : cx_.face_uses(u)) hs.push_back(Hex_mesh::hex_of_use(w));
         const Quad key = detail::sorted(face_quad(u));
         report(Hex_rule::face_multiplicity, hs, {key.begin(), key.end()},
@@ -223,13 +228,14 @@ class Checker {
     for (Vertex_id v : quad)
       if (cx_.corner_count(v) < cx_.corner_count(least)) least = v;
     for (const std::uint32_t* c = cx_.corners_begin(least); c != cx_.corners_end(least); ++c) {
-      const Hex& hex = hexes_[*c / 8];
+      const Hex& hex = hexes_[Cells::hex_of_corner(*c)];
       unsigned mask = 0;
       for (Vertex_id v : quad)
         for (int i = 0; i < 8; ++i)
           if (hex[static_cast<std::size_t>(i)] == v) mask |= 1u << i;
       if (std::popcount(mask) != 4) continue;
-      if (const int f = tab::face_with_corners[mask]; f >= 0) out.push_back(Hex_mesh::face_use(*c / 8, f));
+      if (const int f = tab::face_with_corners[mask]; f >= 0)
+        out.push_back(Hex_mesh::face_use(Cells::hex_of_corner(*c), f));
     }
     return out;
   }
@@ -297,11 +303,10 @@ class Checker {
   // its busiest vertex.  That keeps the pass linear when one vertex is in
   // very many hexes (the apex of the construction's cone is in 2n).
   void intersections() {
-    const std::size_t n = hexes_.size();
     // Per hex met: the corners of a and of it at the shared vertices.
-    std::vector<std::uint8_t> mask_a(n, 0), mask_b(n, 0);
-    std::vector<std::uint32_t> met;
-    for (std::size_t a = 0; a < n; ++a) {
+    Hex_map<std::uint8_t> mask_a(hexes_.size(), 0), mask_b(hexes_.size(), 0);
+    std::vector<Hex_index> met;
+    for (Hex_index a : mesh_.hex_indices()) {
       if (!cx_.proper(a)) continue;
       const Hex& ha = hexes_[a];
       int busiest = 0;
@@ -313,14 +318,14 @@ class Checker {
         if (i == busiest) continue;
         const Vertex_id v = ha[static_cast<std::size_t>(i)];
         for (const std::uint32_t* u = cx_.corners_begin(v); u != cx_.corners_end(v); ++u) {
-          const std::uint32_t b = *u / 8;
+          const Hex_index b = Cells::hex_of_corner(*u);
           if (b <= a) continue;
           if (mask_a[b] == 0) met.push_back(b);
           mask_a[b] = static_cast<std::uint8_t>(mask_a[b] | 1u << i);
-          mask_b[b] = static_cast<std::uint8_t>(mask_b[b] | 1u << (*u % 8));
+          mask_b[b] = static_cast<std::uint8_t>(mask_b[b] | 1u << Cells::corner_of(*u));
         }
       }
-      for (std::uint32_t b : met) {
+      for (Hex_index b : met) {
         const Hex& hb = hexes_[b];
         unsigned ma = mask_a[b], mb = mask_b[b];
         for (int j = 0; j < 8; ++j)
@@ -334,7 +339,7 @@ class Checker {
     }
   }
 
-  void check_pair(std::size_t a, std::size_t b, unsigned mask_a, unsigned mask_b) {
+  void check_pair(Hex_index a, Hex_index b, unsigned mask_a, unsigned mask_b) {
     const int m = std::popcount(mask_a);
     if (m == 2) {
       const int ia = std::countr_zero(mask_a), ja = 31 - std::countl_zero(mask_a);
@@ -371,7 +376,7 @@ class Checker {
   void links() {
     struct Edge_use {
       Vertex_id to;
-      std::uint32_t hex;
+      Hex_index hex;
       std::uint32_t corner;  // index among the vertex's corners
       int edge;
       std::array<int, 2> slots;  // the edge's faces among the corner's faces_at_corner
@@ -381,7 +386,7 @@ class Checker {
       std::uint32_t first_use;  // 12h + e: edges are reported in this order
       Vertex_id u, v;
       std::size_t fans;
-      std::vector<std::size_t> hexes;
+      std::vector<Hex_index> hexes;
     };
     std::vector<Broken_edge> broken_edges;
     std::vector<Hex_violation> broken_links;
@@ -403,8 +408,8 @@ class Checker {
       bool fin = false;
       long le = 0;
       for (std::uint32_t t = 0; t < k; ++t) {
-        const std::uint32_t h = use[t] / 8;
-        const int c = static_cast<int>(use[t] % 8);
+        const Hex_index h = Cells::hex_of_corner(use[t]);
+        const int c = Cells::corner_of(use[t]);
         const Hex& hex = hexes_[h];
         for (int nb : tab::neighbours[static_cast<std::size_t>(c)]) {
           const Vertex_id to = hex[static_cast<std::size_t>(nb)];
@@ -450,8 +455,8 @@ class Checker {
         }
       }
       if (problem.empty()) continue;
-      std::vector<std::size_t> hs;
-      for (std::size_t t = 0; t < k; ++t) hs.push_back(use[t] / 8);
+      std::vector<Hex_index> hs;
+      for (std::size_t t = 0; t < k; ++t) hs.push_back(Cells::hex_of_corner(use[t]));
       broken_links.push_back({Hex_rule::vertex_link, hs, {v}, fmt::format("vertex {}: {}", v, problem)});
     }
     std::sort(broken_edges.begin(), broken_edges.end(),
@@ -493,7 +498,7 @@ class Checker {
             else
               boundary_pieces_.unite(b, rim);
           } else {
-            const std::uint32_t other_hex = Hex_mesh::hex_of_use(face.other);
+            const Hex_index other_hex = Hex_mesh::hex_of_use(face.other);
             const Edge_use* s = std::lower_bound(use, use + k, Edge_use{use[t].to, other_hex, 0, 0, {}});
             if (s == use + k || s->hex != other_hex) continue;
             const auto& fo = tab::faces_of_edge[static_cast<std::size_t>(s->edge)];
@@ -506,7 +511,7 @@ class Checker {
       if (!fin && comp.count() != 1) {
         Broken_edge e{Cells::absent, u, use[0].to, comp.count(), {}};
         for (std::size_t t = 0; t < k; ++t) {
-          e.first_use = std::min(e.first_use, 12 * use[t].hex + static_cast<std::uint32_t>(use[t].edge));
+          e.first_use = std::min(e.first_use, 12 * use[t].hex.index() + static_cast<std::uint32_t>(use[t].edge));
           e.hexes.push_back(use[t].hex);
         }
         broken.push_back(std::move(e));
@@ -529,7 +534,7 @@ class Checker {
       boundary_vertices += on_boundary_vertex[v];
     }
     // A ball with a toroidal cavity has both numbers right: count pieces too.
-    Union_find hex_pieces(hexes_.size());
+    Union_find_of<Hex_index> hex_pieces(hexes_.size());
     for_each_proper_face([&](Face_use u) {
       const Cells::Face f = cx_.face(u);
       if (f.smallest != u) return;
@@ -550,7 +555,7 @@ class Checker {
              fmt::format("the boundary has Euler characteristic {} - {} + {} = {}, not 2 (a sphere)",
                          boundary_vertices, boundary_edges, boundary_faces, chi_b));
     std::size_t pieces = 0;
-    for (std::uint32_t h = 0; h < hexes_.size(); ++h) pieces += cx_.proper(h) && hex_pieces.find(h) == h;
+    for (Hex_index h : mesh_.hex_indices()) pieces += cx_.proper(h) && hex_pieces.find(h) == h;
     const std::size_t shells = boundary_pieces_.count();
     if (pieces != 1)
       report(Hex_rule::euler, {}, {}, fmt::format("the hexes form {} face-connected pieces, not 1", pieces));
@@ -559,7 +564,7 @@ class Checker {
   }
 
   const Hex_mesh& mesh_;
-  const std::vector<Hex>& hexes_;
+  const Hex_map<Hex>& hexes_;
   const Quad_soup* boundary_;
   std::size_t cap_;
   Cells cx_;

@@ -1,5 +1,7 @@
 #include "hexcomb/volume/complex_columns.hpp"
 
+#include "hexcomb/kernel/handle_format.hpp"
+
 #include "hexcomb/kernel/gmap_isomorphism.hpp"
 #include "hexcomb/volume/hex_chords.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
@@ -51,10 +53,10 @@ std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart 
   const Gmap<3>& g = complex.map();
   if (!g.is_dart(start) || !g.is_free(start, 3)) return refuse("the start dart is not on the boundary");
   const std::size_t n = complex.hex_count();
-  std::vector<bool> in_column(n, false);
+  Hex_map<bool> in_column(n, false);
   std::vector<Column_sides> column;
   for (Dart s = start;;) {
-    const std::size_t h = Hex_mesh::hex_of(s);
+    const Hex_index h = Hex_mesh::hex_of(s);
     if (in_column[h]) return refuse(fmt::format("the column passes hex {} twice", h));
     in_column[h] = true;
     column.push_back(sides_from(g, s));
@@ -70,12 +72,12 @@ std::optional<Column_collapse> collapse_column(const Hex_complex& complex, Dart 
         return refuse(fmt::format("a side face of column hex {} is glued to the column", Hex_mesh::hex_of(d)));
     }
 
-  std::vector<std::size_t> index(n, 0);
+  Hex_map<Hex_index> index(n, no_hex);
   Column_collapse out;
-  for (std::size_t h = 0; h < n; ++h)
+  for (Hex_index h : complex.hex_indices())
     if (!in_column[h]) index[h] = out.complex.add_hex();
   const auto renamed = [&](Dart d) { return Hex_complex::dart(index[Hex_mesh::hex_of(d)], Hex_mesh::local_dart(d)); };
-  for (std::size_t h = 0; h < n; ++h) {
+  for (Hex_index h : complex.hex_indices()) {
     if (in_column[h]) continue;
     for (int k = 0; k < ref::darts; k += 8) {
       const Dart d = Hex_complex::dart(h, k), e = g.alpha(d, 3);
@@ -118,10 +120,10 @@ std::optional<Hex_complex> insert_column(const Hex_complex& complex, const Ladde
     out.unglue(s.ab);
     out.unglue(s.da);
   }
-  std::vector<std::size_t> hexes;
+  std::vector<Hex_index> hexes;
   for (std::size_t i = 0; i < m; ++i) hexes.push_back(out.add_hex());
   for (std::size_t i = 0; i < m; ++i) {
-    const std::size_t h = hexes[i];
+    const Hex_index h = hexes[i];
     const Split& s = splits[i];
     if (!out.glue(Hex_complex::dart(h, side_ab), s.ab) || !out.glue(Hex_complex::dart(h, side_cb), s.cb) ||
         !out.glue(Hex_complex::dart(h, side_da), s.da) || !out.glue(Hex_complex::dart(h, side_cd), s.cd))

@@ -21,8 +21,8 @@ std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Shee
   const Gmap<3>& g = complex.map();
   const std::size_t n = complex.hex_count();
   constexpr int kept = -1;
-  std::vector<int> flattened(n, kept);  // per hex: the sheet's direction in it, or kept
-  for (std::size_t h = 0; h < n; ++h)
+  Hex_map<int> flattened(n, kept);  // per hex: the sheet's direction in it, or kept
+  for (Hex_index h : complex.hex_indices())
     for (int k = 0; k < ref::darts; k += 8) {
       const Dart d = Hex_complex::dart(h, k);
       for (Dart e : {d, g.alpha(d, 1)}) {
@@ -49,12 +49,12 @@ std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Shee
     return p;
   };
 
-  std::vector<std::size_t> new_index(n, 0);
+  Hex_map<Hex_index> new_index(n, no_hex);
   Hex_complex result;
-  for (std::size_t h = 0; h < n; ++h)
+  for (Hex_index h : complex.hex_indices())
     if (flattened[h] == kept) new_index[h] = result.add_hex();
   auto renamed = [&](Dart d) { return Hex_complex::dart(new_index[Hex_mesh::hex_of(d)], Hex_mesh::local_dart(d)); };
-  for (std::size_t h = 0; h < n; ++h) {
+  for (Hex_index h : complex.hex_indices()) {
     if (flattened[h] != kept) continue;
     for (int k = 0; k < ref::darts; ++k) {
       const Dart d = Hex_complex::dart(h, k);
@@ -253,7 +253,7 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
     if (above != x) result.unglue(x);
     Dart below = x;
     for (std::size_t c = 0; c < layer.copies[i]; ++c) {
-      const std::size_t h = result.add_hex();
+      const Hex_index h = result.add_hex();
       out.new_hexes.push_back(h);
       if (!result.glue(below, Hex_complex::dart(h, bottom))) {
         out.reason = fmt::format("face of dart {} cannot take a hex", x.index());
@@ -291,15 +291,15 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
   return out;
 }
 
-Layer_insertion pillow_hexes(const Hex_complex& complex, std::span<const std::size_t> hexes) {
+Layer_insertion pillow_hexes(const Hex_complex& complex, std::span<const Hex_index> hexes) {
   const Gmap<3>& g = complex.map();
-  std::vector<bool> inside(complex.hex_count(), false);
-  for (std::size_t h : hexes)
-    if (h < inside.size()) inside[h] = true;
+  Hex_map<bool> inside(complex.hex_count(), false);
+  for (Hex_index h : hexes)
+    if (inside.contains(h)) inside[h] = true;
   // The faces of the set's boundary, each by its dart on the set's side.
   std::vector<Dart> faces;
-  for (std::size_t h : hexes)
-    if (h < inside.size())
+  for (Hex_index h : hexes)
+    if (inside.contains(h))
       for (int f = 0; f < 6; ++f) {
         const Dart d = Hex_complex::dart(h, 8 * f);
         if (g.is_free(d, 3) || !inside[Hex_mesh::hex_of(g.alpha(d, 3))]) faces.push_back(d);

@@ -19,7 +19,7 @@ Defects defects(const Hex_mesh& mesh) {
 
   // Two faces of one hex sharing two edges, by vertex pairs: only a hex with
   // repeated vertices can have them.
-  for (std::size_t h = 0; h < hexes.size(); ++h) {
+  for (Hex_index h : mesh.hex_indices()) {
     if (cx.proper[h]) continue;
     std::array<std::array<std::array<Vertex_id, 2>, 4>, 6> sides{};
     for (int f = 0; f < 6; ++f) {
@@ -39,12 +39,12 @@ Defects defects(const Hex_mesh& mesh) {
   }
 
   // The dual face graph: one edge per pair of hexes on an interior face.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> dual_edges;
+  std::vector<std::pair<Hex_index, Hex_index>> dual_edges;
   for (std::uint32_t f = 0; f < cx.faces.size(); ++f) {
     const std::uint32_t* use = cx.face_uses.begin(f);
     for (std::size_t i = 0; i < cx.uses_of_face(f); ++i)
       for (std::size_t j = i + 1; j < cx.uses_of_face(f); ++j) {
-        const std::uint32_t a = use[i] / 6, b = use[j] / 6;
+        const Hex_index a = Hex_mesh::hex_of_use(use[i]), b = Hex_mesh::hex_of_use(use[j]);
         if (a == b) out.self_adjacent_hexes.push_back(a);
         else dual_edges.emplace_back(std::min(a, b), std::max(a, b));
       }

@@ -20,7 +20,7 @@ Hex_chord_analysis hex_chords(const Gmap<3>& g) {
   out.chords.resize(count);
   // Reference faces 0-1, 2-4 and 3-5 are opposite: one axis each.
   constexpr std::array<int, 3> axis_face{0, 2, 3};
-  for (std::size_t h = 0; h < hex_count; ++h) {
+  for (Hex_index h : hex_indices(hex_count)) {
     std::array<std::uint32_t, 3> c{};
     for (std::size_t a = 0; a < 3; ++a) {
       c[a] = out.chord_of_dart[Hex_mesh::dart(h, 8 * axis_face[a])];

@@ -25,8 +25,8 @@ constexpr Alpha_set alphas(std::initializer_list<int> is) {
 
 Dart Hex_complex::opposite(Dart d) { return dart(Hex_mesh::hex_of(d), ref::opposite(Hex_mesh::local_dart(d))); }
 
-std::size_t Hex_complex::add_hex() {
-  const std::size_t h = hex_count();
+Hex_index Hex_complex::add_hex() {
+  const Hex_index h = hex_at(hex_count());
   map_.create_darts(ref::darts);
   for (int k = 0; k < ref::darts; ++k)
     for (int i = 0; i < 3; ++i) {
@@ -112,18 +112,18 @@ std::optional<std::string> Hex_complex::manifold_problem() const {
 }
 
 std::optional<Hex_mesh> Hex_complex::to_hex_mesh(Mesh_problem* problem) const {
-  auto fail = [&](std::size_t hex, std::size_t across, const char* why) -> std::optional<Hex_mesh> {
+  auto fail = [&](Hex_index hex, Hex_index across, const char* why) -> std::optional<Hex_mesh> {
     if (problem) *problem = {hex, across, why};
     return std::nullopt;
   };
   // A mesh's hexes are oriented alike; a complex may hold mirror images.
   const auto colour = map_.orientation();
-  if (!colour) return fail(0, 0, "the complex is not orientable");
+  if (!colour) return fail(Hex_index(0), Hex_index(0), "the complex is not orientable");
   const auto [vertex, vertices] = map_.orbit_labels(cell_alphas<3>(0));
-  std::vector<Hex> hexes(hex_count());
-  std::vector<bool> flip(hex_count(), false);
-  for (std::size_t h = 0; h < hexes.size(); ++h) {
-    flip[h] = (*colour)[dart(h, 0)] != (*colour)[dart(0, 0)];
+  Hex_map<Hex> hexes(hex_count());
+  Hex_map<bool> flip(hex_count(), false);
+  for (Hex_index h : hex_indices()) {
+    flip[h] = (*colour)[dart(h, 0)] != (*colour)[dart(Hex_index(0), 0)];
     for (int k = 0; k < ref::darts; ++k)
       hexes[h][static_cast<std::size_t>(ref::corner_of(k))] = Vertex_id(vertex[dart(h, k)]);
     if (flip[h]) hexes[h] = inverted(hexes[h]);
@@ -133,11 +133,11 @@ std::optional<Hex_mesh> Hex_complex::to_hex_mesh(Mesh_problem* problem) const {
   }
   // The mesh's dart for each of the complex's darts.
   auto in_mesh = [&](Dart d) {
-    const std::size_t h = Hex_mesh::hex_of(d);
+    const Hex_index h = Hex_mesh::hex_of(d);
     const int k = Hex_mesh::local_dart(d);
     return dart(h, flip[h] ? ref::mirrored(k) : k);
   };
-  Hex_mesh mesh = Hex_mesh::from_hexes(std::move(hexes), vertices);
+  Hex_mesh mesh = Hex_mesh::from_hexes(std::move(hexes).values(), vertices);
   for (Dart d : map_.darts())
     if (mesh.map().alpha(in_mesh(d), 3) != in_mesh(map_.alpha(d, 3)))
       return fail(Hex_mesh::hex_of(d), Hex_mesh::hex_of(map_.alpha(d, 3)), "a face is glued otherwise than its vertices say");
@@ -145,7 +145,7 @@ std::optional<Hex_mesh> Hex_complex::to_hex_mesh(Mesh_problem* problem) const {
 }
 
 std::optional<Dart> Hex_complex::face_glued_to_own_hex() const {
-  for (std::size_t h = 0; h < hex_count(); ++h)
+  for (Hex_index h : hex_indices())
     for (int f = 0; f < 6; ++f) {  // one dart per hex face
       const Dart d = dart(h, 8 * f);
       if (map_.alpha(d, 3) != d && Hex_mesh::hex_of(map_.alpha(d, 3)) == h) return d;
@@ -203,7 +203,7 @@ std::optional<Hex_mesh> Hex_complex::to_hex_mesh_bounded_by(const Quad_surface& 
     mirrored = q[(at + 1) % 4] != f[1];
     break;
   }
-  std::vector<Hex> hexes = mesh->hexes();
+  std::vector<Hex> hexes = mesh->hexes().values();
   for (Hex& h : hexes) {
     for (Vertex_id& v : h) v = id[v];
     if (mirrored) h = inverted(h);

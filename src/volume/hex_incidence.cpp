@@ -38,7 +38,7 @@ int same_cycle(const Quad& a, const Quad& b) {
   return 0;
 }
 
-Hex_incidence::Hex_incidence(const std::vector<Hex>& hexes, std::size_t vertex_count) {
+Hex_incidence::Hex_incidence(const Hex_map<Hex>& hexes, std::size_t vertex_count) {
   const std::size_t n = hexes.size();
   proper.assign(n, false);
   face_id.assign(6 * n, absent);
@@ -46,7 +46,7 @@ Hex_incidence::Hex_incidence(const std::vector<Hex>& hexes, std::size_t vertex_c
   std::vector<std::uint32_t> vertex_of(8 * n, absent);
   Tuple_index<4> face_index(3 * n + 16);
   Tuple_index<2> edge_index(3 * n + 16);
-  for (std::size_t h = 0; h < n; ++h) {
+  for (Hex_index h : hexes.keys()) {
     const Hex& hex = hexes[h];
     const Hex s = sorted(hex);
     if (std::adjacent_find(s.begin(), s.end()) != s.end()) continue;
@@ -54,13 +54,14 @@ Hex_incidence::Hex_incidence(const std::vector<Hex>& hexes, std::size_t vertex_c
     ++proper_hexes;
     for (std::size_t f = 0; f < 6; ++f) {
       const auto& c = ref::faces[f];
-      face_id[6 * h + f] = face_index.insert(sorted(Quad{hex[c[0]], hex[c[1]], hex[c[2]], hex[c[3]]}));
+      face_id[Hex_mesh::face_use(h, static_cast<int>(f))] =
+          face_index.insert(sorted(Quad{hex[c[0]], hex[c[1]], hex[c[2]], hex[c[3]]}));
     }
     for (std::size_t e = 0; e < 12; ++e) {
       const auto& c = ref::edges[e];
-      edge_id[12 * h + e] = edge_index.insert(sorted(std::array<Vertex_id, 2>{hex[c[0]], hex[c[1]]}));
+      edge_id[12 * h.index() + e] = edge_index.insert(sorted(std::array<Vertex_id, 2>{hex[c[0]], hex[c[1]]}));
     }
-    for (std::size_t c = 0; c < 8; ++c) vertex_of[8 * h + c] = hex[c].index();
+    for (std::size_t c = 0; c < 8; ++c) vertex_of[8 * h.index() + c] = hex[c].index();
   }
   faces.resize(face_index.size());
   for (std::uint32_t f = 0; f < faces.size(); ++f) faces[f] = face_index.key(f);

@@ -25,7 +25,7 @@ struct Hex_incidence {
 
   // Hexes with 8 distinct vertices take part; the others are left out
   // (face_id and edge_id absent) and reported by certify().
-  std::vector<bool> proper;
+  Hex_map<bool> proper;
   std::vector<std::uint32_t> face_id;            // 6h + f -> face
   std::vector<std::uint32_t> edge_id;            // 12h + e -> edge
   std::vector<std::array<Vertex_id, 4>> faces;   // sorted vertex set of each face
@@ -35,7 +35,7 @@ struct Hex_incidence {
   Incidence vertex_uses;                         // vertex -> 8h + c
   std::size_t proper_hexes = 0;
 
-  explicit Hex_incidence(const std::vector<Hex>& hexes, std::size_t vertex_count);
+  explicit Hex_incidence(const Hex_map<Hex>& hexes, std::size_t vertex_count);
   std::size_t uses_of_face(std::uint32_t f) const { return face_uses.size(f); }
 };
 

@@ -26,7 +26,7 @@ using Face_use = Hex_mesh::Face_use;
 // j = i +- 1: dart 2i when j = i + 1, dart 2(i - 1) + 1 when j = i - 1.
 int face_dart(int f, int i, int j) { return 8 * f + ((j == (i + 1) % 4) ? 2 * i : 2 * ((i + 3) % 4) + 1); }
 
-Quad quad_of_use(const std::vector<Hex>& hexes, Face_use u) {
+Quad quad_of_use(const Hex_map<Hex>& hexes, Face_use u) {
   const Hex& hex = hexes[Hex_mesh::hex_of_use(u)];
   const auto& c = ref::faces[static_cast<std::size_t>(Hex_mesh::face_of_use(u))];
   return {hex[c[0]], hex[c[1]], hex[c[2]], hex[c[3]]};
@@ -69,7 +69,7 @@ Vertex_id Hex_mesh::vertex(Dart d) const {
   return hexes_[hex_of(d)][static_cast<std::size_t>(ref::corner_of(local_dart(d)))];
 }
 
-Quad Hex_mesh::face(std::size_t h, int f) const { return quad_of_use(hexes_, face_use(h, f)); }
+Quad Hex_mesh::face(Hex_index h, int f) const { return quad_of_use(hexes_, face_use(h, f)); }
 
 void Hex_mesh::set_points(Vertex_map<Point> points) {
   if (!points.empty() && points.size() != vertex_count_)
@@ -84,13 +84,13 @@ std::size_t Hex_mesh::memory_bytes() const {
 Hex_mesh Hex_mesh::from_hexes(std::vector<Hex> hexes, std::size_t vertex_count, Vertex_map<Point> points) {
   if (hexes.size() > (null_dart.index() - 1) / ref::darts)
     throw std::invalid_argument("Hex_mesh: too many hexes for 32-bit darts");
-  for (std::size_t h = 0; h < hexes.size(); ++h)
-    for (Vertex_id v : hexes[h])
+  Hex_mesh m;
+  m.hexes_ = Hex_map<Hex>(std::move(hexes));
+  for (Hex_index h : m.hex_indices())
+    for (Vertex_id v : m.hexes_[h])
       if (v.index() >= vertex_count)
         throw std::invalid_argument(
             fmt::format("Hex_mesh: hex {} uses vertex {}, but there are {} vertices", h, v, vertex_count));
-  Hex_mesh m;
-  m.hexes_ = std::move(hexes);
   m.vertex_count_ = vertex_count;
   m.set_points(std::move(points));
   m.map_ = std::make_shared<Map_cache>();
@@ -99,7 +99,7 @@ Hex_mesh Hex_mesh::from_hexes(std::vector<Hex> hexes, std::size_t vertex_count, 
   // bucket sorted by the other three: linear in the faces for bounded
   // vertex degrees, and a few flat arrays.  Degenerate faces (a repeated
   // vertex) take no part.
-  const std::vector<Hex>& hx = m.hexes_;
+  const Hex_map<Hex>& hx = m.hexes_;
   const std::size_t uses = ref::faces.size() * hx.size();
   auto degenerate = [](const Quad& k) { return k[0] == k[1] || k[1] == k[2] || k[2] == k[3]; };
   std::vector<std::uint32_t> start(vertex_count + 1, 0);
@@ -151,9 +151,8 @@ Hex_mesh Hex_mesh::from_hexes(std::vector<Hex> hexes, std::size_t vertex_count, 
 const Gmap<3>& Hex_mesh::map() const {
   std::call_once(map_->built, [this] {
     Gmap<3>& g = map_->map;
-    const std::size_t n = hexes_.size();
-    g.create_darts(ref::darts * n);
-    for (std::size_t h = 0; h < n; ++h)
+    g.create_darts(ref::darts * hexes_.size());
+    for (Hex_index h : hex_indices())
       for (int k = 0; k < ref::darts; ++k)
         for (int i = 0; i < 3; ++i) {
           const int l = ref::local_alpha[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
@@ -163,7 +162,7 @@ const Gmap<3>& Hex_mesh::map() const {
     for (Face_use u = 0; u < glued_.size(); ++u) {
       const Face_use w = glued_[u];
       if (w == no_face || w < u) continue;
-      const std::size_t h = hex_of_use(u), h2 = hex_of_use(w);
+      const Hex_index h = hex_of_use(u), h2 = hex_of_use(w);
       const int f = face_of_use(u), f2 = face_of_use(w);
       const Quad q = face(h, f), q2 = face(h2, f2);
       std::array<int, 4> at{};  // position in q2 of each corner of q
@@ -187,7 +186,7 @@ Quad_soup Hex_mesh::boundary() const {
   Quad_soup soup;
   soup.vertex_count = vertex_count_;
   soup.points = points_;
-  for (std::size_t h = 0; h < hexes_.size(); ++h)
+  for (Hex_index h : hex_indices())
     for (int f = 0; f < 6; ++f)
       if (is_boundary_face(h, f)) soup.quads.push_back(face(h, f));
   return soup;

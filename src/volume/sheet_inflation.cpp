@@ -16,8 +16,6 @@ namespace ref = reference_hex;
 
 namespace {
 
-constexpr std::uint32_t no_hex = static_cast<std::uint32_t>(-1);
-
 int corner_of_vertex(const Hex& h, Vertex_id v) {
   for (int k = 0; k < 8; ++k)
     if (h[static_cast<std::size_t>(k)] == v) return k;
@@ -42,40 +40,40 @@ std::array<Vertex_id, 4> sorted_key(Quad q) {
 Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
   const std::size_t n = mesh.hex_count();
   neighbour_.assign(6 * n, no_hex);
-  face_index_.assign(6 * n, no_hex);
+  face_index_.assign(6 * n, no_boundary_face);
   stars_.resize(mesh.vertex_count());
   vertex_edges_.resize(mesh.vertex_count());
   vertex_faces_.resize(mesh.vertex_count());
-  for (std::size_t h = 0; h < n; ++h)
+  for (Hex_index h : mesh.hex_indices())
     for (int f = 0; f < 6; ++f) {
       const Dart d = Hex_mesh::dart(h, 8 * f);
       const Dart e = mesh.map().alpha(d, 3);
       if (e != d) {
-        neighbour_[6 * h + static_cast<std::size_t>(f)] = static_cast<std::uint32_t>(Hex_mesh::hex_of(e));
+        neighbour_[Hex_mesh::face_use(h, f)] = Hex_mesh::hex_of(e);
         continue;
       }
       const auto b = static_cast<std::uint32_t>(boundary_faces_.size());
-      face_index_[6 * h + static_cast<std::size_t>(f)] = b;
-      boundary_faces_.push_back({static_cast<std::uint32_t>(h), f});
+      face_index_[Hex_mesh::face_use(h, f)] = b;
+      boundary_faces_.push_back({h, f});
       for (Vertex_id v : mesh.face(h, f)) vertex_faces_[v].push_back(b);
     }
-  for (std::size_t h = 0; h < n; ++h)
+  for (Hex_index h : mesh.hex_indices())
     for (Vertex_id v : mesh.hexes()[h])
-      if (stars_[v].empty() || stars_[v].back() != h) stars_[v].push_back(static_cast<std::uint32_t>(h));
+      if (stars_[v].empty() || stars_[v].back() != h) stars_[v].push_back(h);
 
   // Edges: the ring around (a, b) walks from hex to hex through the faces
   // holding the edge; it is closed when it comes back, else it is walked
   // from both boundary ends.
   std::map<std::pair<Vertex_id, Vertex_id>, std::uint32_t> edge_id;
   hex_edges_.assign(12 * n, 0);
-  for (std::size_t h = 0; h < n; ++h) {
+  for (Hex_index h : mesh.hex_indices()) {
     const Hex& hex = mesh.hexes()[h];
     for (int le = 0; le < 12; ++le) {
       Vertex_id a = hex[static_cast<std::size_t>(ref::edges[le][0])];
       Vertex_id b = hex[static_cast<std::size_t>(ref::edges[le][1])];
       if (a > b) std::swap(a, b);
       auto [it, fresh] = edge_id.try_emplace({a, b}, static_cast<std::uint32_t>(edges_.size()));
-      hex_edges_[12 * h + static_cast<std::size_t>(le)] = it->second;
+      hex_edges_[12 * h.index() + static_cast<std::size_t>(le)] = it->second;
       if (!fresh) continue;
       Edge e;
       e.a = a;
@@ -84,16 +82,16 @@ Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
       // off the boundary; returns the hexes met after h, and the boundary
       // quad the walk stops at.
       struct Walk {
-        std::vector<std::uint32_t> path;
+        std::vector<Hex_index> path;
         bool closed = false;
-        std::uint32_t end = no_hex;
+        std::uint32_t end = no_boundary_face;
       };
       const auto walk = [&](int exit_face) {
         Walk w;
-        std::size_t cur = h;
+        Hex_index cur = h;
         int face = exit_face;
         for (std::size_t guard = 0; guard <= n; ++guard) {
-          const std::uint32_t next = neighbour_[6 * cur + static_cast<std::size_t>(face)];
+          const Hex_index next = neighbour(cur, face);
           if (next == no_hex) {
             w.end = boundary_face_at(cur, face);
             return w;
@@ -108,7 +106,7 @@ Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
           if (nle < 0) return w;
           // Leave next through its other face at the edge (not the one shared with cur).
           const auto faces = ref::faces_of_edge(nle);
-          const int entry = neighbour_[6 * next + static_cast<std::size_t>(faces[0])] == cur ? 0 : 1;
+          const int entry = neighbour(next, faces[0]) == cur ? 0 : 1;
           w.path.push_back(next);
           cur = next;
           face = faces[static_cast<std::size_t>(1 - entry)];
@@ -118,13 +116,13 @@ Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
       const auto faces = ref::faces_of_edge(le);
       const Walk forward = walk(faces[1]);
       if (forward.closed) {
-        e.ring.push_back(static_cast<std::uint32_t>(h));
+        e.ring.push_back(h);
         e.ring.insert(e.ring.end(), forward.path.begin(), forward.path.end());
         e.closed = true;
       } else {
         const Walk backward = walk(faces[0]);
         e.ring.assign(backward.path.rbegin(), backward.path.rend());
-        e.ring.push_back(static_cast<std::uint32_t>(h));
+        e.ring.push_back(h);
         e.ring.insert(e.ring.end(), forward.path.begin(), forward.path.end());
         e.ends = {backward.end, forward.end};
       }
@@ -137,23 +135,23 @@ Sheet_cut::Sheet_cut(const Hex_mesh& mesh) : mesh_(&mesh) {
 
 std::int8_t Sheet_cut::face_side(std::size_t b, std::span<const std::int8_t> side) const {
   const std::size_t n = mesh_->hex_count();
-  return side.size() > n ? side[n + b] : side[boundary_faces_[b].first];
+  return side.size() > n ? side[n + b] : side_of(side, boundary_faces_[b].first);
 }
 
 int Sheet_cut::inner_changes(std::size_t e, std::span<const std::int8_t> side) const {
   const auto& r = edges_[e].ring;
   int c = 0;
-  for (std::size_t i = 0; i + 1 < r.size(); ++i) c += side[r[i]] != side[r[i + 1]];
-  if (edges_[e].closed && r.size() > 1) c += side[r.back()] != side[r.front()];
+  for (std::size_t i = 0; i + 1 < r.size(); ++i) c += side_of(side, r[i]) != side_of(side, r[i + 1]);
+  if (edges_[e].closed && r.size() > 1) c += side_of(side, r.back()) != side_of(side, r.front());
   return c;
 }
 
 int Sheet_cut::changes(std::size_t e, std::span<const std::int8_t> side) const {
   const Edge& edge = edges_[e];
   int c = inner_changes(e, side);
-  if (!edge.closed && edge.ends[0] != no_hex && edge.ends[1] != no_hex) {
-    c += face_side(edge.ends[0], side) != side[edge.ring.front()];
-    c += face_side(edge.ends[1], side) != side[edge.ring.back()];
+  if (!edge.closed && edge.ends[0] != no_boundary_face && edge.ends[1] != no_boundary_face) {
+    c += face_side(edge.ends[0], side) != side_of(side, edge.ring.front());
+    c += face_side(edge.ends[1], side) != side_of(side, edge.ring.back());
   }
   return c;
 }
@@ -161,7 +159,7 @@ int Sheet_cut::changes(std::size_t e, std::span<const std::int8_t> side) const {
 std::optional<std::string> Sheet_cut::edge_problem(std::size_t e, std::span<const std::int8_t> side) const {
   const Edge& edge = edges_[e];
   if (!edge.closed) {
-    if (edge.ends[0] == no_hex || edge.ends[1] == no_hex)
+    if (edge.ends[0] == no_boundary_face || edge.ends[1] == no_boundary_face)
       return fmt::format("the hexes around boundary edge ({},{}) do not close up", edge.a, edge.b);
     if (inner_changes(e, side) > 1 || changes(e, side) > 2)
       return fmt::format("the surface folds onto the boundary along edge ({},{})", edge.a, edge.b);
@@ -172,7 +170,7 @@ std::optional<std::string> Sheet_cut::edge_problem(std::size_t e, std::span<cons
   return fmt::format("{} parts of the surface meet at edge ({},{}) of degree {}", c, edge.a, edge.b, edge.ring.size());
 }
 
-std::size_t Sheet_cut::star_index(Vertex_id v, std::uint32_t h) const {
+std::size_t Sheet_cut::star_index(Vertex_id v, Hex_index h) const {
   const auto& s = stars_[v];
   return static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), h) - s.begin());
 }
@@ -190,27 +188,28 @@ std::vector<std::uint32_t> Sheet_cut::regions(Vertex_id v, std::span<const std::
   };
   for (std::size_t i = 0; i < s.size(); ++i)
     for (int f : ref::faces_at_corner(corner_of_vertex(mesh_->hexes()[s[i]], v))) {
-      const std::uint32_t nb = neighbour_[6 * s[i] + static_cast<std::size_t>(f)];
+      const Hex_index nb = neighbour(s[i], f);
       if (nb == no_hex) {
         // Through its boundary quad to the outside there.
         const std::uint32_t b = boundary_face_at(s[i], f);
-        if (face_side(b, side) == side[s[i]]) join(i, face_node(v, b));
+        if (face_side(b, side) == side_of(side, s[i])) join(i, face_node(v, b));
         continue;
       }
-      if (side[nb] == side[s[i]]) join(i, star_index(v, nb));
+      if (side_of(side, nb) == side_of(side, s[i])) join(i, star_index(v, nb));
     }
   // Outside, boundary quads meet across the boundary edges at v.
   for (std::uint32_t e : vertex_edges_[v]) {
     const Edge& edge = edges_[e];
-    if (edge.closed || edge.ends[0] == no_hex || edge.ends[1] == no_hex) continue;
+    if (edge.closed || edge.ends[0] == no_boundary_face || edge.ends[1] == no_boundary_face) continue;
     if (face_side(edge.ends[0], side) == face_side(edge.ends[1], side))
       join(face_node(v, edge.ends[0]), face_node(v, edge.ends[1]));
   }
-  std::vector<std::uint32_t> label(nodes.size(), no_hex), out(nodes.size());
+  constexpr std::uint32_t unset = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> label(nodes.size(), unset), out(nodes.size());
   std::size_t next = 0;
   for (std::uint32_t i = 0; i < nodes.size(); ++i) {
     const std::uint32_t r = nodes.find(i);
-    if (label[r] == no_hex) label[r] = static_cast<std::uint32_t>(next++);
+    if (label[r] == unset) label[r] = static_cast<std::uint32_t>(next++);
     out[i] = label[r];
   }
   *count = next;
@@ -246,7 +245,7 @@ struct Sheet_inflator {
   Vertex_map<std::vector<Vertex_id>> copy_of_region;   // per vertex, per region
   std::map<std::array<Vertex_id, 4>, Quad> faces;      // faces of new hexes, outward
 
-  Vertex_id copy(std::uint32_t hex, Vertex_id v) const { return copy_of_region[v][region_of[v][cut.star_index(v, hex)]]; }
+  Vertex_id copy(Hex_index hex, Vertex_id v) const { return copy_of_region[v][region_of[v][cut.star_index(v, hex)]]; }
 
   // The copy of v outside boundary quad b.
   Vertex_id outside_copy(std::uint32_t b, Vertex_id v) const { return copy_of_region[v][region_of[v][cut.face_node(v, b)]]; }
@@ -293,22 +292,22 @@ struct Sheet_inflator {
     }
     out.vertex_count = out.original.size();
     if (mesh.has_points()) place_copies();
-    for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
+    for (Hex_index h : mesh.hex_indices()) {
       Hex g{};
-      for (std::size_t k = 0; k < 8; ++k) g[k] = copy(static_cast<std::uint32_t>(h), mesh.hexes()[h][k]);
+      for (std::size_t k = 0; k < 8; ++k) g[k] = copy(h, mesh.hexes()[h][k]);
       out.hexes.push_back(g);
     }
     // One hex per quad of Σ, from the side-0 hex's copies (bottom, listed
     // outward from it, so pointing into the new hex) to the side-1 hex's.
-    for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
-      if (side[h] != 0) continue;
+    for (Hex_index h : mesh.hex_indices()) {
+      if (Sheet_cut::side_of(side, h) != 0) continue;
       for (int f = 0; f < 6; ++f) {
-        const std::uint32_t nb = cut.neighbour(h, f);
-        if (nb == no_hex || side[nb] != 1) continue;
+        const Hex_index nb = cut.neighbour(h, f);
+        if (nb == no_hex || Sheet_cut::side_of(side, nb) != 1) continue;
         const Quad q = mesh.face(h, f);
         Hex g{};
         for (std::size_t k = 0; k < 4; ++k) {
-          g[k] = copy(static_cast<std::uint32_t>(h), q[k]);
+          g[k] = copy(h, q[k]);
           g[k + 4] = copy(nb, q[k]);
         }
         out.hexes.push_back(g);
@@ -320,7 +319,7 @@ struct Sheet_inflator {
     // copies outside it.
     for (std::uint32_t b = 0; b < cut.boundary_face_count(); ++b) {
       const auto [h, f] = cut.boundary_face(b);
-      if (cut.face_side(b, side) == side[h]) continue;
+      if (cut.face_side(b, side) == Sheet_cut::side_of(side, h)) continue;
       const Quad q = mesh.face(h, f);
       Hex g{};
       for (std::size_t k = 0; k < 4; ++k) {
@@ -406,8 +405,8 @@ struct Sheet_inflator {
     std::array<std::array<bool, 8>, 8> adj{};
     for (std::size_t i = 0; i < s.size(); ++i)
       for (int f : ref::faces_at_corner(corner_of_vertex(mesh.hexes()[s[i]], v))) {
-        const std::uint32_t nb = cut.neighbour(s[i], f);
-        if (nb == no_hex || side[nb] == side[s[i]]) continue;
+        const Hex_index nb = cut.neighbour(s[i], f);
+        if (nb == no_hex || Sheet_cut::side_of(side, nb) == Sheet_cut::side_of(side, s[i])) continue;
         const std::size_t j = cut.star_index(v, nb);
         adj[region_of[v][i]][region_of[v][j]] = adj[region_of[v][j]][region_of[v][i]] = true;
       }
@@ -471,7 +470,7 @@ std::vector<std::uint32_t> inflated_sheets(const Sheet_analysis& analysis, std::
   int vertical = 0;  // a dart on edge 0-4: the sheet hex's bottom and top are the two sides of Σ
   while (ref::edge_of(vertical) != 8) ++vertical;
   std::vector<std::uint32_t> out;
-  for (std::size_t h = old_hexes; h < old_hexes + sheet_hexes; ++h)
+  for (Hex_index h : Handle_range(hex_at(old_hexes), hex_at(old_hexes + sheet_hexes)))
     out.push_back(analysis.sheet_of_dart[Hex_mesh::dart(h, vertical)]);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -481,16 +480,16 @@ std::vector<std::uint32_t> inflated_sheets(const Sheet_analysis& analysis, std::
 std::optional<Collapsed_sheet> collapse_sheet(const Hex_mesh& mesh, std::size_t sheet) {
   const Sheet_analysis analysis = sheets(mesh);
   if (sheet >= analysis.sheets.size()) return std::nullopt;
-  Union_find classes(mesh.vertex_count());
+  Union_find_of<Vertex_id> classes(mesh.vertex_count());
   const Gmap<3>& g = mesh.map();
   for (Dart d : g.darts())
-    if (analysis.sheet_of_dart[d] == sheet) classes.unite(mesh.vertex(d).index(), mesh.vertex(g.alpha(d, 0)).index());
+    if (analysis.sheet_of_dart[d] == sheet) classes.unite(mesh.vertex(d), mesh.vertex(g.alpha(d, 0)));
   Collapsed_sheet out;
   out.vertex_count = mesh.vertex_count();
   out.representative.resize(mesh.vertex_count());
-  for (Vertex_id v : mesh.vertices()) out.representative[v] = Vertex_id(classes.find(v.index()));
+  for (Vertex_id v : mesh.vertices()) out.representative[v] = classes.find(v);
   const auto& gone = analysis.sheets[sheet].hexes;
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
+  for (Hex_index h : mesh.hex_indices()) {
     if (std::binary_search(gone.begin(), gone.end(), h)) continue;
     Hex t = mesh.hexes()[h];
     for (Vertex_id& v : t) v = out.representative[v];

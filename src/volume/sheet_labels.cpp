@@ -20,9 +20,9 @@ int direction_between(int a, int b) {
 
 }  // namespace
 
-std::vector<std::vector<std::size_t>> Sheet_labels::hexes_of_sheets() const {
-  std::vector<std::vector<std::size_t>> out(count);
-  for (std::size_t h = 0; h < of_hex.size(); ++h)
+std::vector<std::vector<Hex_index>> Sheet_labels::hexes_of_sheets() const {
+  std::vector<std::vector<Hex_index>> out(count);
+  for (Hex_index h : of_hex.keys())
     for (std::uint32_t s : of_hex[h])
       if (out[s].empty() || out[s].back() != h) out[s].push_back(h);
   return out;
@@ -33,11 +33,11 @@ Sheet_labels sheet_labels(const Hex_mesh& mesh) {
   // (opposite edges of a face, the two faces at an edge).  A glued face
   // carries the sheets of its two edge directions into the other hex, along
   // the edges with the same end vertices.
-  const std::vector<Hex>& hexes = mesh.hexes();
+  const Hex_map<Hex>& hexes = mesh.hexes();
   const std::size_t n = hexes.size();
   Union_find sheet(3 * n);
-  const auto at = [](std::size_t h, int direction) {
-    return static_cast<std::uint32_t>(3 * h + static_cast<std::size_t>(direction));
+  const auto at = [](Hex_index h, int direction) {
+    return static_cast<std::uint32_t>(3 * h.index() + static_cast<std::size_t>(direction));
   };
   // The corner of face use w at vertex v (within the face: a broken hex may
   // repeat v elsewhere).
@@ -46,11 +46,11 @@ Sheet_labels sheet_labels(const Hex_mesh& mesh) {
       if (hexes[Hex_mesh::hex_of_use(w)][static_cast<std::size_t>(c)] == v) return c;
     return -1;
   };
-  for (std::size_t h = 0; h < n; ++h)
+  for (Hex_index h : mesh.hex_indices())
     for (int f = 0; f < 6; ++f) {
       const Hex_mesh::Face_use w = mesh.glued_face(h, f);
       if (w == Hex_mesh::no_face || w < Hex_mesh::face_use(h, f)) continue;
-      const std::size_t h2 = Hex_mesh::hex_of_use(w);
+      const Hex_index h2 = Hex_mesh::hex_of_use(w);
       const auto& fc = ref::faces[static_cast<std::size_t>(f)];
       for (int side = 0; side < 2; ++side) {
         const int a = fc[static_cast<std::size_t>(side)], b = fc[static_cast<std::size_t>(side + 1)];
@@ -70,7 +70,7 @@ Sheet_labels sheet_labels(const Hex_mesh& mesh) {
   std::vector<std::uint32_t> label(3 * n, unset);
   Sheet_labels out;
   out.of_hex.resize(n);
-  for (std::size_t h = 0; h < n; ++h)
+  for (Hex_index h : mesh.hex_indices())
     for (int d : by_first_dart) {
       const std::uint32_t r = sheet.find(at(h, d));
       if (label[r] == unset) label[r] = static_cast<std::uint32_t>(out.count++);

@@ -75,7 +75,7 @@ Sheet_analysis sheets(const Gmap<3>& g) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> vertices, sides, chords;
   vertices.reserve(darts / 4);
   sides.reserve(darts / 4);
-  for (std::size_t h = 0; h < darts / reference_hex::darts; ++h)
+  for (Hex_index h : hex_indices(darts / reference_hex::darts))
     for (int k = 0; k < reference_hex::darts; k += 2) {  // every orbit here holds an even dart (a0 pairs 2i with 2i+1)
       const Dart d = Hex_mesh::dart(h, k);
       vertices.emplace_back(sheet_of[d], edge_of[d]);
@@ -91,7 +91,7 @@ Sheet_analysis sheets(const Gmap<3>& g) {
   // Quads, hexes and self-intersections, one representative dart per (hex, direction).
   const auto& representative = ref::first_dart_in_direction;
   const Hex_chord_analysis columns = hex_chords(g);
-  for (std::size_t h = 0; h < hex_count; ++h) {
+  for (Hex_index h : hex_indices(hex_count)) {
     std::array<std::uint32_t, 3> s{};
     for (int dir = 0; dir < 3; ++dir) s[static_cast<std::size_t>(dir)] = sheet_of[Hex_mesh::dart(h, representative[static_cast<std::size_t>(dir)])];
     for (int dir = 0; dir < 3; ++dir) {

@@ -80,16 +80,17 @@ void sample_cuts(const Hex_mesh& grid, unsigned seeds, std::size_t per_restart, 
       return ++found >= per_restart;
     }
     const int first = static_cast<int>(rng() & 1u);
+    const Hex_index h = hex_at(i);
     for (int c = 0; c < 2; ++c) {
       side[i] = static_cast<std::int8_t>((first + c) & 1);
       bool ok = true;
-      for (std::uint32_t e : cut.edges_of(i))
+      for (std::uint32_t e : cut.edges_of(h))
         if (--edge_left[e] == 0 && ok && cut.edge_problem(e, side)) ok = false;
-      for (Vertex_id v : grid.hexes()[i])
+      for (Vertex_id v : grid.hexes()[h])
         if (--vertex_left[v] == 0 && ok && cut.vertex_problem(v, side)) ok = false;
       const bool stop = ok && descend(i + 1);
-      for (std::uint32_t e : cut.edges_of(i)) ++edge_left[e];
-      for (Vertex_id v : grid.hexes()[i]) ++vertex_left[v];
+      for (std::uint32_t e : cut.edges_of(h)) ++edge_left[e];
+      for (Vertex_id v : grid.hexes()[h]) ++vertex_left[v];
       side[i] = -1;
       if (stop) return true;
     }

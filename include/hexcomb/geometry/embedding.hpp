@@ -67,7 +67,7 @@ struct Placement_report {
 // Moves every vertex with fixed[v] false; points holds one point per vertex
 // id.  Works in a frame where the fixed points span [-1, 1]^3, so the result
 // does not depend on the units (the fixed points come back bit for bit).
-Placement_report place_interior_vertices(const std::vector<Hex>& hexes, Vertex_map<Point>& points,
+Placement_report place_interior_vertices(const Hex_map<Hex>& hexes, Vertex_map<Point>& points,
                                          const Vertex_map<bool>& fixed, const Placement_options& options = {});
 
 // The boundary vertices are those of mesh.boundary(); their points are kept

@@ -3,10 +3,11 @@
 // for a whole mesh or for a subset of its hexes such as one sheet.
 #pragma once
 
+#include "hexcomb/volume/hex_index.hpp"
+
 #include <array>
 #include <cstddef>
 #include <span>
-#include <vector>
 
 namespace hexcomb::geometry {
 
@@ -24,8 +25,8 @@ struct Quality_summary {
   double positive_fraction() const { return hexes == 0 ? 1.0 : double(hexes - inverted) / double(hexes); }
 };
 
-Quality_summary summarize_quality(std::span<const double> scaled_jacobians);
+Quality_summary summarize_quality(const Hex_map<double>& scaled_jacobians);
 // Over the listed hexes only.
-Quality_summary summarize_quality(std::span<const double> scaled_jacobians, std::span<const std::size_t> hexes);
+Quality_summary summarize_quality(const Hex_map<double>& scaled_jacobians, std::span<const Hex_index> hexes);
 
 }  // namespace hexcomb::geometry

@@ -35,7 +35,7 @@ struct Render_options {
 // What each hex is coloured by: values.size() == mesh.hex_count().
 struct Hex_colors {
   Render_coloring coloring = Render_coloring::quality;
-  std::vector<double> values;  // group index (negative: in no group, grey), or scaled Jacobian
+  Hex_map<double> values;  // group index (negative: in no group, grey), or scaled Jacobian
 };
 
 struct Image {

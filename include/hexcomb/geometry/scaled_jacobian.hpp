@@ -22,6 +22,6 @@ Hex_points hex_points(const Hex& hex, const Vertex_map<Point>& points);
 double scaled_jacobian(const Hex_points& p);
 
 // One value per hex; points holds one point per vertex id.
-std::vector<double> scaled_jacobians(const std::vector<Hex>& hexes, const Vertex_map<Point>& points);
+Hex_map<double> scaled_jacobians(const Hex_map<Hex>& hexes, const Vertex_map<Point>& points);
 
 }  // namespace hexcomb::geometry

@@ -36,10 +36,10 @@ struct Untangle_report {
 
 // fixed[v] is true for the vertices that must not move; points holds one
 // point per vertex id.
-Untangle_report untangle(const std::vector<Hex>& hexes, Vertex_map<Point>& points, const Vertex_map<bool>& fixed,
+Untangle_report untangle(const Hex_map<Hex>& hexes, Vertex_map<Point>& points, const Vertex_map<bool>& fixed,
                          const Untangle_options& options = {});
 
-Untangle_report maximize_min_scaled_jacobian(const std::vector<Hex>& hexes, Vertex_map<Point>& points,
+Untangle_report maximize_min_scaled_jacobian(const Hex_map<Hex>& hexes, Vertex_map<Point>& points,
                                              const Vertex_map<bool>& fixed, const Untangle_options& options = {});
 
 }  // namespace hexcomb::geometry

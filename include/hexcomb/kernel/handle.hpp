@@ -73,6 +73,8 @@ class Handle_range {
   constexpr iterator begin() const { return iterator(first_); }
   constexpr iterator end() const { return iterator(end_); }
   constexpr std::size_t size() const { return end_ - first_; }
+  // The elements as a list, for calls that take a set of them.
+  std::vector<H> to_vector() const { return {begin(), end()}; }
 
  private:
   std::uint32_t first_, end_;
@@ -124,8 +126,10 @@ class Handle_map {
   auto end() { return values_.end(); }
   auto begin() const { return values_.begin(); }
   auto end() const { return values_.end(); }
-  // The values as a vector, for code that stores or writes them in order.
-  const Storage& values() const { return values_; }
+  // The values as a vector, for code that stores or writes them in order
+  // (moved out of a map that is done with).
+  const Storage& values() const& { return values_; }
+  Storage values() && { return std::move(values_); }
 
   friend bool operator==(const Handle_map&, const Handle_map&) = default;
 

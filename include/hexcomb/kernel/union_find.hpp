@@ -11,21 +11,25 @@
 // Leeuwen 1984), and the callers' classes are short.
 #pragma once
 
+#include "hexcomb/kernel/handle.hpp"
+
 #include <cstddef>
 #include <cstdint>
-#include <numeric>
 #include <vector>
 
 namespace hexcomb {
 
-class Union_find {
+// Element is std::uint32_t or a Handle (vertex ids, hexes), so that classes
+// of typed elements are found without converting at every call.
+template <typename Element>
+class Union_find_of {
  public:
-  explicit Union_find(std::size_t n = 0) { reset(n); }
+  explicit Union_find_of(std::size_t n = 0) { reset(n); }
 
   // n singletons again (reuses the storage).
   void reset(std::size_t n) {
     parent_.resize(n);
-    std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = element(i);
     classes_ = n;
   }
 
@@ -33,27 +37,37 @@ class Union_find {
   // The number of classes.
   std::size_t count() const { return classes_; }
 
-  // The smallest index of x's class.
-  std::uint32_t find(std::uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+  // The smallest element of x's class.
+  Element find(Element x) {
+    while (parent(x) != x) x = parent(x) = parent(parent(x));
     return x;
   }
   // Joins the classes of a and b; false when they were one already.
-  bool unite(std::uint32_t a, std::uint32_t b) {
+  bool unite(Element a, Element b) {
     a = find(a);
     b = find(b);
     if (a == b) return false;
     if (a < b)
-      parent_[b] = a;
+      parent(b) = a;
     else
-      parent_[a] = b;
+      parent(a) = b;
     --classes_;
     return true;
   }
 
  private:
-  std::vector<std::uint32_t> parent_;
+  static std::size_t index(std::uint32_t x) { return x; }
+  template <typename Tag>
+  static std::size_t index(Handle<Tag> x) {
+    return x.index();
+  }
+  static Element element(std::size_t i) { return Element(static_cast<std::uint32_t>(i)); }
+  Element& parent(Element x) { return parent_[index(x)]; }
+
+  std::vector<Element> parent_;
   std::size_t classes_ = 0;
 };
+
+using Union_find = Union_find_of<std::uint32_t>;
 
 }  // namespace hexcomb

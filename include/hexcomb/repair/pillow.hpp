@@ -23,22 +23,22 @@ namespace hexcomb {
 // A quad of dS: the face `face` (0..5, as in reference_hex::faces) of hex
 // `hex` of S, with its vertex ids oriented outward from that hex.
 struct Shrink_face {
-  std::size_t hex;
+  Hex_index hex;
   int face;
   Quad vertices;
 };
 
 // The faces of the hexes of S not glued (alpha_3) to another hex of S: a face
 // glued to a hex outside S, or free (on the domain boundary), is on dS.
-std::vector<Shrink_face> shrink_boundary(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set);
+std::vector<Shrink_face> shrink_boundary(const Hex_mesh& mesh, std::span<const Hex_index> shrink_set);
 
 // Why S cannot be pillowed, or nothing when it can: S empty or with an index
 // out of range or repeated; a hex of S without 8 distinct vertices; a face in
 // three or more hexes of S; dS not a closed 2-manifold (an edge of dS not in
 // exactly two of its quads, or a pinched vertex whose dS quads form several
 // fans).
-std::optional<std::string> pillow_problem(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set);
-inline bool is_pillowable(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set) {
+std::optional<std::string> pillow_problem(const Hex_mesh& mesh, std::span<const Hex_index> shrink_set);
+inline bool is_pillowable(const Hex_mesh& mesh, std::span<const Hex_index> shrink_set) {
   return !pillow_problem(mesh, shrink_set).has_value();
 }
 
@@ -48,6 +48,6 @@ inline bool is_pillowable(const Hex_mesh& mesh, std::span<const std::size_t> shr
 // each copy lies halfway between its vertex and the centre of the hexes of S
 // around it.  Throws std::invalid_argument with pillow_problem() when S is not
 // pillowable.
-Hex_mesh pillow(const Hex_mesh& mesh, std::span<const std::size_t> shrink_set);
+Hex_mesh pillow(const Hex_mesh& mesh, std::span<const Hex_index> shrink_set);
 
 }  // namespace hexcomb

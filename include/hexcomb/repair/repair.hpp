@@ -45,7 +45,7 @@ enum class Repair_status {
 const char* to_string(Repair_status status);
 
 struct Pillow_step {
-  std::vector<std::size_t> shrink_set;  // hex indices in the mesh before this step
+  std::vector<Hex_index> shrink_set;    // hexes of the mesh before this step
   std::size_t hexes_added = 0;          // = quads of the shrink set's boundary
   std::size_t violations_before = 0;
   std::size_t violations_after = 0;

@@ -96,7 +96,7 @@ Buffer_template pillowed(const Buffer_template& t);
 
 // The hexes whose vertices on the boundary (a closed quad surface) are not
 // exactly the vertices of one boundary vertex, edge or quad.
-std::vector<std::size_t> hexes_touching_boundary_badly(const std::vector<Hex>& hexes, const std::vector<Quad>& boundary);
+std::vector<Hex_index> hexes_touching_boundary_badly(const std::vector<Hex>& hexes, const std::vector<Quad>& boundary);
 
 // The colour-preserving symmetries of a quad (a, b, c, d) with a, c black:
 // corner i of a template cell goes to corner corners[i] of the actual cell.

@@ -24,7 +24,7 @@ const char* to_string(Hex_rule rule);
 
 struct Hex_violation {
   Hex_rule rule;
-  std::vector<std::size_t> hexes;     // 0-based hex indices involved
+  std::vector<Hex_index> hexes;       // 0-based hex indices involved
   std::vector<Vertex_id> vertices;    // vertex ids involved
   std::string detail;
 };

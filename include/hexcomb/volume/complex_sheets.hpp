@@ -48,7 +48,7 @@ std::optional<Hex_complex> collapse_sheet(const Hex_complex& complex, const Shee
 enum class Layer { sheet, pillow };
 struct Layer_insertion {
   std::optional<Hex_complex> complex;
-  std::vector<std::size_t> new_hexes;  // per face, in the order given: 1 (sheet) or 2 (pillow, bottom first)
+  std::vector<Hex_index> new_hexes;    // per face, in the order given: 1 (sheet) or 2 (pillow, bottom first)
   std::string reason;                  // why the faces are not such a surface
 };
 Layer_insertion insert_layer(const Hex_complex& complex, std::span<const Dart> faces, Layer kind = Layer::sheet);
@@ -81,6 +81,6 @@ Layer_insertion insert_folded(const Hex_complex& complex, const Folded_layer& la
 
 // Pillowing a set of hexes: a sheet along the boundary of the set, its
 // faces on the domain boundary included (repair/pillow.hpp on meshes).
-Layer_insertion pillow_hexes(const Hex_complex& complex, std::span<const std::size_t> hexes);
+Layer_insertion pillow_hexes(const Hex_complex& complex, std::span<const Hex_index> hexes);
 
 }  // namespace hexcomb

@@ -15,12 +15,12 @@
 namespace hexcomb {
 
 struct Hex_pair_defect {
-  std::size_t first, second;    // hex indices, first < second
+  Hex_index first, second;  // first < second
   std::size_t shared_faces;
 };
 
 struct Face_pair_defect {
-  std::size_t hex;
+  Hex_index hex;
   int first_face, second_face;  // reference faces of the hex
   std::size_t shared_edges;
 };
@@ -28,7 +28,7 @@ struct Face_pair_defect {
 struct Defects {
   std::vector<Face_pair_defect> faces_sharing_two_edges;
   std::vector<Hex_pair_defect> hexes_sharing_faces;    // pairs sharing two or more faces
-  std::vector<std::size_t> self_adjacent_hexes;        // a face shared with itself
+  std::vector<Hex_index> self_adjacent_hexes;          // a face shared with itself
   bool dual_graph_simple() const { return hexes_sharing_faces.empty() && self_adjacent_hexes.empty(); }
 
   // Edges as vertex pairs: valence -> number of edges, interior and boundary

@@ -13,11 +13,11 @@
 namespace hexcomb {
 
 struct Hex_chord {
-  std::vector<std::size_t> hexes;                   // hexes it goes through, increasing
+  std::vector<Hex_index> hexes;                     // hexes it goes through, increasing
   std::size_t length = 0;                           // hex crossings (a hex crossed twice counts twice)
   bool closed = true;                               // a cycle of hexes, no end on the boundary
-  std::vector<std::pair<std::size_t, int>> ends;    // (hex, reference face) of its boundary faces
-  std::vector<std::size_t> self_intersection_hexes; // hexes it crosses in two or three directions
+  std::vector<std::pair<Hex_index, int>> ends;      // (hex, reference face) of its boundary faces
+  std::vector<Hex_index> self_intersection_hexes;   // hexes it crosses in two or three directions
 };
 
 struct Hex_chord_analysis {

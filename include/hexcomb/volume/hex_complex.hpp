@@ -28,13 +28,14 @@ class Hex_complex {
 
   const Gmap<3>& map() const { return map_; }
   std::size_t hex_count() const { return map_.number_of_darts() / reference_hex::darts; }
-  static Dart dart(std::size_t h, int k) { return Hex_mesh::dart(h, k); }
+  Handle_range<Hex_index> hex_indices() const { return hexcomb::hex_indices(hex_count()); }
+  static Dart dart(Hex_index h, int k) { return Hex_mesh::dart(h, k); }
   // The dart of the opposite face above d in d's hex (reference_hex::opposite):
   // the step of a column through a hex.
   static Dart opposite(Dart d);
 
   // A new hex, glued to nothing; returns its index.
-  std::size_t add_hex();
+  Hex_index add_hex();
   // Glues the free faces of darts a and b, dart a onto dart b (the rest of
   // the two faces follows); false, and nothing changed, when they cannot be.
   bool glue(Dart a, Dart b);
@@ -72,8 +73,8 @@ class Hex_complex {
   // complex's alpha_3; otherwise `problem`, when given, names the first hex
   // that fails.
   struct Mesh_problem {
-    std::size_t hex = 0;
-    std::size_t across = 0;  // the hex glued to it at the face in question (hex itself when none)
+    Hex_index hex{};
+    Hex_index across{};  // the hex glued to it at the face in question (hex itself when none)
     std::string reason;
   };
   std::optional<Hex_mesh> to_hex_mesh(Mesh_problem* problem = nullptr) const;

@@ -15,6 +15,7 @@
 
 #include "hexcomb/kernel/gmap.hpp"
 #include "hexcomb/surface/quad_soup.hpp"
+#include "hexcomb/volume/hex_index.hpp"
 #include "hexcomb/volume/reference_hex.hpp"
 
 #include <array>
@@ -44,10 +45,10 @@ class Hex_mesh {
   // that number them.
   using Face_use = std::uint32_t;
   static constexpr Face_use no_face = 0xFFFFFFFFu;
-  static Face_use face_use(std::size_t h, int f) {
-    return static_cast<Face_use>(reference_hex::faces.size() * h + static_cast<std::size_t>(f));
+  static Face_use face_use(Hex_index h, int f) {
+    return static_cast<Face_use>(reference_hex::faces.size() * h.index() + static_cast<std::size_t>(f));
   }
-  static std::uint32_t hex_of_use(Face_use u) { return u / static_cast<Face_use>(reference_hex::faces.size()); }
+  static Hex_index hex_of_use(Face_use u) { return Hex_index(u / static_cast<Face_use>(reference_hex::faces.size())); }
   static int face_of_use(Face_use u) { return static_cast<int>(u % reference_hex::faces.size()); }
 
   // Finds the face adjacency in linear time.  Never throws for topologically
@@ -59,8 +60,9 @@ class Hex_mesh {
 
   // The 3-G-map, built on the first call (about 1 KB a hex) and kept.
   const Gmap<3>& map() const;
-  const std::vector<Hex>& hexes() const { return hexes_; }
+  const Hex_map<Hex>& hexes() const { return hexes_; }
   std::size_t hex_count() const { return hexes_.size(); }
+  Handle_range<Hex_index> hex_indices() const { return hexes_.keys(); }
   std::size_t vertex_count() const { return vertex_count_; }
   Handle_range<Vertex_id> vertices() const { return hexcomb::vertices(vertex_count_); }
   const Vertex_map<Point>& points() const { return points_; }
@@ -68,8 +70,8 @@ class Hex_mesh {
   void set_points(Vertex_map<Point> points);
 
   // The face glued to face f of hex h (alpha_3 on whole faces), or no_face.
-  Face_use glued_face(std::size_t h, int f) const { return glued_[face_use(h, f)]; }
-  bool is_boundary_face(std::size_t h, int f) const { return glued_face(h, f) == no_face; }
+  Face_use glued_face(Hex_index h, int f) const { return glued_[face_use(h, f)]; }
+  bool is_boundary_face(Hex_index h, int f) const { return glued_face(h, f) == no_face; }
   // Every set of two or more faces with one vertex set that is not exactly a
   // glued pair (a face in three hexes, a twisted pair, ...), each group's
   // faces increasing; empty for a valid mesh.
@@ -83,16 +85,16 @@ class Hex_mesh {
 
   // Dart navigation: hex h owns darts 48h..48h+47 (reference_hex::darts a
   // hex), numbered as in reference_hex.hpp.
-  static Dart dart(std::size_t h, int k) {
-    return Dart(static_cast<std::uint32_t>(reference_hex::darts * h + static_cast<std::size_t>(k)));
+  static Dart dart(Hex_index h, int k) {
+    return Dart(static_cast<std::uint32_t>(reference_hex::darts * h.index() + static_cast<std::size_t>(k)));
   }
-  static std::size_t hex_of(Dart d) { return d.index() / reference_hex::darts; }
+  static Hex_index hex_of(Dart d) { return Hex_index(static_cast<std::uint32_t>(d.index() / reference_hex::darts)); }
   static int local_dart(Dart d) { return static_cast<int>(d.index() % reference_hex::darts); }
   Vertex_id vertex(Dart d) const;
   // The hex face (0..5 in reference_hex::faces) of a dart, and its vertices
   // in the outward cyclic order of that face.
   static int face_of(Dart d) { return local_dart(d) / 8; }
-  Quad face(std::size_t h, int f) const;
+  Quad face(Hex_index h, int f) const;
 
   // The boundary quads (unglued faces), oriented outward, as a soup that
   // keeps this mesh's vertex ids (vertices not on the boundary are unused).
@@ -101,7 +103,7 @@ class Hex_mesh {
  private:
   struct Map_cache;
   Hex_mesh() = default;
-  std::vector<Hex> hexes_;
+  Hex_map<Hex> hexes_;
   std::size_t vertex_count_ = 0;
   Vertex_map<Point> points_;
   std::vector<Face_use> glued_;  // by face use: the glued face or no_face

@@ -63,19 +63,23 @@ class Sheet_cut {
   std::size_t edge_count() const { return edges_.size(); }
   // Edges and vertices of a hex (12 and 8 ids), so that a search knows when
   // all hexes around one of them have a side.
-  std::span<const std::uint32_t> edges_of(std::size_t hex) const { return {hex_edges_.data() + 12 * hex, 12}; }
+  std::span<const std::uint32_t> edges_of(Hex_index hex) const { return {hex_edges_.data() + 12 * hex.index(), 12}; }
   // The hexes around edge e: in cyclic order for an interior edge, from one
   // boundary quad to the other for a boundary edge.
-  std::span<const std::uint32_t> ring(std::size_t e) const { return edges_[e].ring; }
+  std::span<const Hex_index> ring(std::size_t e) const { return edges_[e].ring; }
   bool is_boundary_edge(std::size_t e) const { return !edges_[e].closed; }
-  std::span<const std::uint32_t> star(Vertex_id v) const { return stars_[v]; }
-  // The face neighbour of hex h across its face f, or -1 (max) on the boundary.
-  std::uint32_t neighbour(std::size_t h, int f) const { return neighbour_[6 * h + static_cast<std::size_t>(f)]; }
+  std::span<const Hex_index> star(Vertex_id v) const { return stars_[v]; }
+  // The face neighbour of hex h across its face f, or no_hex on the boundary.
+  Hex_index neighbour(Hex_index h, int f) const { return neighbour_[Hex_mesh::face_use(h, f)]; }
   // Boundary quads, as (hex, face of the hex), in increasing order.
   std::size_t boundary_face_count() const { return boundary_faces_.size(); }
-  std::pair<std::uint32_t, int> boundary_face(std::size_t b) const { return boundary_faces_[b]; }
-  // The boundary quad on face f of hex h, or -1 (max) when that face is inside.
-  std::uint32_t boundary_face_at(std::size_t h, int f) const { return face_index_[6 * h + static_cast<std::size_t>(f)]; }
+  std::pair<Hex_index, int> boundary_face(std::size_t b) const { return boundary_faces_[b]; }
+  // The boundary quad on face f of hex h, or no_boundary_face when that face
+  // is inside.
+  static constexpr std::uint32_t no_boundary_face = 0xFFFFFFFFu;
+  std::uint32_t boundary_face_at(Hex_index h, int f) const { return face_index_[Hex_mesh::face_use(h, f)]; }
+  // The side of hex h in a span of sides.
+  static std::int8_t side_of(std::span<const std::int8_t> side, Hex_index h) { return side[h.index()]; }
 
   // Side changes around edge e, the boundary quads at its ends included
   // (every hex of its ring must have a side).
@@ -87,14 +91,14 @@ class Sheet_cut {
  private:
   struct Edge {
     Vertex_id a{0}, b{0};
-    std::vector<std::uint32_t> ring;
+    std::vector<Hex_index> ring;
     bool closed = false;
     std::array<std::uint32_t, 2> ends{};  // boundary quads before ring.front() and after ring.back()
   };
   std::int8_t face_side(std::size_t b, std::span<const std::int8_t> side) const;
   // The position of hex h in star(v), and of boundary quad b after the star
   // hexes in v's regions.
-  std::size_t star_index(Vertex_id v, std::uint32_t h) const;
+  std::size_t star_index(Vertex_id v, Hex_index h) const;
   std::size_t face_node(Vertex_id v, std::uint32_t b) const;
   int inner_changes(std::size_t e, std::span<const std::int8_t> side) const;
   // Regions around v: the region of each star hex (same order as star(v)),
@@ -105,12 +109,12 @@ class Sheet_cut {
 
   friend struct Sheet_inflator;
   const Hex_mesh* mesh_;
-  std::vector<std::uint32_t> neighbour_;
-  std::vector<std::pair<std::uint32_t, int>> boundary_faces_;
-  std::vector<std::uint32_t> face_index_;  // per (hex, face): its boundary quad, or -1
+  std::vector<Hex_index> neighbour_;  // per face use: the hex across, or no_hex
+  std::vector<std::pair<Hex_index, int>> boundary_faces_;
+  std::vector<std::uint32_t> face_index_;  // per face use: its boundary quad, or no_boundary_face
   std::vector<Edge> edges_;
   std::vector<std::uint32_t> hex_edges_;
-  Vertex_map<std::vector<std::uint32_t>> stars_;
+  Vertex_map<std::vector<Hex_index>> stars_;
   Vertex_map<std::vector<std::uint32_t>> vertex_edges_;
   Vertex_map<std::vector<std::uint32_t>> vertex_faces_;
 };

@@ -17,10 +17,10 @@ struct Sheet_labels {
   // Per hex, per direction (reference_hex::edge_direction: the edges
   // parallel to 0-1, 1-2, 0-4), the sheet crossing it; sheets are numbered
   // as sheets() numbers them.
-  std::vector<std::array<std::uint32_t, 3>> of_hex;
+  Hex_map<std::array<std::uint32_t, 3>> of_hex;
   std::size_t count = 0;
   // The hexes each sheet crosses, increasing.
-  std::vector<std::vector<std::size_t>> hexes_of_sheets() const;
+  std::vector<std::vector<Hex_index>> hexes_of_sheets() const;
 };
 
 Sheet_labels sheet_labels(const Hex_mesh& mesh);

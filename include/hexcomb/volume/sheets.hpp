@@ -15,7 +15,7 @@
 namespace hexcomb {
 
 struct Sheet {
-  std::vector<std::size_t> hexes;              // hexes it crosses, increasing
+  std::vector<Hex_index> hexes;                // hexes it crosses, increasing
   std::size_t quads = 0;                       // (hex, direction) crossings; > hexes when self-intersecting
   std::size_t edges = 0;                       // mesh edges of the sheet (its vertices as a surface)
   long euler_characteristic = 0;
@@ -24,7 +24,7 @@ struct Sheet {
   std::vector<std::size_t> boundary_chords;    // ids of the boundary chords bounding it
   // Hexes crossed in two or three directions, and the hex chords (columns)
   // along which the sheet meets itself there.
-  std::vector<std::size_t> self_intersection_hexes;
+  std::vector<Hex_index> self_intersection_hexes;
   std::vector<std::size_t> self_intersection_chords;
   bool self_intersecting() const { return !self_intersection_hexes.empty(); }
   // A disk: orientable, Euler characteristic 1, bounded by one chord.
