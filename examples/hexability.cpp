@@ -7,6 +7,7 @@
 // Exit 0 when hexable, 4 when not (the codes of `hexcomb info`), 3 when the
 // file is malformed.
 #include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/kernel/handle_format.hpp"
 #include "hexcomb/surface/chord_analysis.hpp"
 #include "hexcomb/surface/quad_surface.hpp"
 

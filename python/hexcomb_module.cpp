@@ -354,7 +354,7 @@ py::dict pairing_dict(const Self_intersection_pairing& p) {
   d["pairs"] = pairs;
   d["pieces"] = p.pieces;
   d["rounds"] = p.rounds;
-  d["unpaired"] = p.unpaired ? py::object(py::int_(*p.unpaired)) : py::object(py::none());
+  d["unpaired"] = p.unpaired ? py::cast(*p.unpaired) : py::object(py::none());
   return d;
 }
 
@@ -397,7 +397,7 @@ py::dict chords_dict(const Quad_surface& s, std::optional<std::size_t> window, i
   if (max_decompositions) options.decomposition.max_decompositions = *max_decompositions;
   const Chord_analysis a = [&] {
     py::gil_scoped_release unlocked;
-    return analyze_chords(s, window, corner, options);
+    return analyze_chords(s, window ? std::optional<Quad_index>(quad_at(*window)) : std::nullopt, corner, options);
   }();
   py::list chords;
   for (std::size_t c = 0; c < a.chords.size(); ++c) {

@@ -34,7 +34,7 @@ void for_each_valid_submesh(const Hex_mesh& mesh, std::size_t seeds, F&& f) {
       for (std::size_t i = 0; i < k; ++i) {
         Hex h = mesh.hexes()[order[i]];
         for (Vertex_id& v : h) {
-          if (id[v] == no_vertex) id[v] = Vertex_id(n++);
+          if (id[v] == no_vertex) id[v] = vertex_at(n++);
           v = id[v];
         }
         hexes.push_back(h);

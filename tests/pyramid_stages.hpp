@@ -34,7 +34,7 @@ inline Quad_surface pyramid() {
 // edges (compact ids, smaller first) where the disk meets the boundary.
 struct Without_8_chord {
   Quad_surface surface;
-  std::vector<std::size_t> pyramid_quad;                 // per quad of surface
+  std::vector<Quad_index> pyramid_quad;                  // per quad of surface
   std::vector<std::pair<Vertex_id, Vertex_id>> loop;     // sorted
 };
 inline Without_8_chord pyramid_without_8_chord() {

@@ -268,7 +268,7 @@ void check_insertion(std::size_t nx, std::size_t ny, std::size_t nz, const std::
   const Boundary_first inner = boundary_first(grid);
   const Quad_surface inner_boundary = Quad_surface::from_soup(inner.boundary);
   std::vector<std::int8_t> quad_side;
-  for (std::size_t q = 0; q < inner_boundary.quad_count(); ++q) {
+  for (Quad_index q : inner_boundary.quad_indices()) {
     Quad k = inner_boundary.quads()[q];
     std::sort(k.begin(), k.end());
     for (Hex_index h : inner.mesh.hex_indices())

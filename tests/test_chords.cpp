@@ -157,7 +157,8 @@ TEST_CASE("window orders: region at infinity 0, crossing patterns, agreement wit
     for (const Quad_soup& soup : io::read_surfaces(corpus(file))) {
       const Quad_surface s = Quad_surface::from_soup(soup);
       const Chords chords(s);
-      for (std::size_t q = 0; q < s.quad_count(); ++q) check_window(s, chords, Window_orders(s, chords, q, static_cast<int>(q % 4)));
+      for (Quad_index q : s.quad_indices())
+        check_window(s, chords, Window_orders(s, chords, q, static_cast<int>(q.index() % 4)));
     }
   const Quad_surface big = load("gmsh/sphere_q1k.txt");
   const Chords chords(big);
@@ -167,10 +168,10 @@ TEST_CASE("window orders: region at infinity 0, crossing patterns, agreement wit
 TEST_CASE("window orders need a sphere") {
   const Quad_surface torus = load("gmsh/torus_q100.txt");
   const Chords chords(torus);
-  CHECK_THROWS_AS(Window_orders(torus, chords, 0), Surface_error);
+  CHECK_THROWS_AS(Window_orders(torus, chords, Quad_index(0)), Surface_error);
   const Quad_surface cube = load("named/cube.txt");
   const Chords cube_chords(cube);
-  CHECK_THROWS_AS(Window_orders(cube, cube_chords, 6), std::out_of_range);
+  CHECK_THROWS_AS(Window_orders(cube, cube_chords, Quad_index(6)), std::out_of_range);
 }
 
 TEST_CASE("point types do not depend on the window: all q3c surfaces up to 14 quads") {

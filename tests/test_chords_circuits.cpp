@@ -27,7 +27,7 @@ void check_circuit(const Closed_curve& curve, const Circuit& c) {
   REQUIRE(c.visits.size() >= 2);
   CHECK(curve.quads[c.visits.front()] == c.base);
   CHECK(curve.quads[c.visits.back()] == c.base);
-  std::set<std::size_t> inner;
+  std::set<Quad_index> inner;
   for (std::size_t i = 1; i + 1 < c.visits.size(); ++i) CHECK(inner.insert(curve.quads[c.visits[i]]).second);
 }
 
@@ -54,7 +54,7 @@ TEST_CASE("Schneiders' pyramid: the 24-chord has triple-circuits with base point
   // triple-circuit whose middle is itself a circuit, the other six points
   // being crossings between the three circuits, as in the paper's Fig. 31.
   std::size_t identical = 0;
-  std::set<std::set<std::size_t>> identical_pairs;
+  std::set<std::set<Quad_index>> identical_pairs;
   for (const Triple_circuit& t : r.circuits.triple_circuits) {
     CHECK(t.middle_is_circuit);
     CHECK(t.crossings.size() == 6);
@@ -72,8 +72,8 @@ TEST_CASE("Schneiders' pyramid: the 24-chord has triple-circuits with base point
   // vertex 13) or two opposite side quads at the apex (vertex 4): the
   // pyramid's symmetry.
   for (const auto& pair : identical_pairs) {
-    std::vector<std::size_t> q(pair.begin(), pair.end());
-    const auto has = [&](std::size_t quad, Vertex_id v) {
+    std::vector<Quad_index> q(pair.begin(), pair.end());
+    const auto has = [&](Quad_index quad, Vertex_id v) {
       const Quad& x = s.quads()[quad];
       return std::find(x.begin(), x.end(), v) != x.end();
     };
@@ -139,7 +139,7 @@ TEST_CASE("every listed circuit and decomposition is well formed") {
       decompositions += r.circuits.decompositions.size();
       for (const Circuit& c : r.circuits.circuits) check_circuit(r.circuits.curve, c);
       for (const Decomposition& d : r.circuits.decompositions) {
-        std::set<std::size_t> used(d.unpaired.begin(), d.unpaired.end());
+        std::set<Quad_index> used(d.unpaired.begin(), d.unpaired.end());
         for (const Triple_circuit& t : d.triples) {
           CHECK(used.insert(t.p).second);
           CHECK(used.insert(t.q).second);
@@ -172,7 +172,7 @@ TEST_CASE("connected cycles of two chords (§4.2): all their points, window-inde
       if (!cr.pair_type) continue;
       ++two_point;
       // The same pair through every other window: same orientation, same type.
-      for (std::size_t q = 0; q < s.quad_count(); ++q) {
+      for (Quad_index q : s.quad_indices()) {
         const Window_orders w(s, a.chords, q, 0);
         bool found = false;
         for (const Connected_cycle& other : connected_cycles(s, a.chords, w, cc.first, cc.second)) {
@@ -194,11 +194,11 @@ TEST_CASE("the window picture: a planar Tutte drawing, and an SVG with every cho
   for (int f = 6; f <= 12; f += 2)
     for (const Quad_soup& soup : io::read_surfaces(corpus(fmt::format("quadrangulations/q3c_F{:02}.txt", f)))) {
       const Quad_surface s = Quad_surface::from_soup(soup);
-      for (std::size_t w = 0; w < s.quad_count(); ++w) {
+      for (Quad_index w : s.quad_indices()) {
         const auto xy = io::window_layout(s, w);
         // Tutte: on a 3-connected sphere every inner face is a convex,
         // counter-clockwise polygon.
-        for (std::size_t q = 0; q < s.quad_count(); ++q) {
+        for (Quad_index q : s.quad_indices()) {
           if (q == w) continue;
           const Quad& x = s.quads()[q];
           for (std::size_t k = 0; k < 4; ++k) {

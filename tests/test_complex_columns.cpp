@@ -40,16 +40,16 @@ Boundary_surface surface_of(const Hex_mesh& m) {
 }
 
 // The quad of s with the given corners, and where corner v is in it.
-std::pair<std::size_t, int> find_quad(const Quad_surface& s, Quad corners, Vertex_id v) {
+std::pair<Quad_index, int> find_quad(const Quad_surface& s, Quad corners, Vertex_id v) {
   std::sort(corners.begin(), corners.end());
-  for (std::size_t i = 0; i < s.quad_count(); ++i) {
+  for (Quad_index i : s.quad_indices()) {
     Quad t = s.quads()[i];
     const auto at = static_cast<int>(std::find(t.begin(), t.end(), v) - t.begin());
     std::sort(t.begin(), t.end());
     if (t == corners) return {i, at};
   }
   FAIL("no such quad");
-  return {0, 0};
+  return {Quad_index(0), 0};
 }
 
 // Turning around a rung from a fin face on side 0 until the boundary: the
@@ -371,7 +371,7 @@ TEST_CASE("smoothing the pyramid's 24-chord at a pair of base points cuts its lo
   // The 8-chord, and the 24-chord split at its two base points.
   CHECK(best >= 3);
   // A corner glued to itself is refused.
-  const Diagonal twice[2] = {{0, 0}, {0, 0}};
+  const Diagonal twice[2] = {{Quad_index(0), 0}, {Quad_index(0), 0}};
   CHECK_FALSE(collapse_diagonals(pyr, twice));
 }
 

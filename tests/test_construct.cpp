@@ -29,7 +29,7 @@ std::vector<Quad_surface> load_all(const std::string& relative) {
 Quad_soup soup_of(const std::vector<Quad>& quads, std::size_t vertex_count) {
   Quad_soup b;
   b.vertex_count = vertex_count;
-  b.quads = quads;
+  b.quads = Quad_map<Quad>(quads);
   return b;
 }
 
@@ -102,10 +102,10 @@ TEST_CASE("core: 8n hexes, boundary R with 6n quads, each hex meeting R in nothi
       const std::size_t n = s.quad_count();
       CHECK(core.hexes.size() == 8 * n);
       std::vector<Quad> r_boundary;
-      for (std::size_t q = 0; q < n; ++q)
+      for (Quad_index q : s.quad_indices())
         for (const Quad& r : core.boundary_quads(s, q)) r_boundary.push_back(r);
       // The black corners of every quad are opposite, so every diagonal joins two blacks.
-      for (std::size_t q = 0; q < n; ++q) {
+      for (Quad_index q : s.quad_indices()) {
         CHECK(core.colour[core.corner(s, q, 0)] == 0);
         CHECK(core.colour[core.corner(s, q, 1)] == 1);
         CHECK(core.colour[core.corner(s, q, 2)] == 0);
@@ -148,7 +148,8 @@ TEST_CASE("buffer cells: 16 and 18 quads, even 3-connected spheres; walls are fu
     std::vector<Quad> renumbered = cell;
     for (Quad& q : renumbered)
       for (Vertex_id& v : q) v = dense.try_emplace(v, vertex_at(dense.size())).first->second;
-    const Quad_surface s = Quad_surface::from_quads(renumbered, "cell");  // throws unless closed, manifold, oriented
+    const Quad_surface s =
+        Quad_surface::from_quads(Quad_map<Quad>(renumbered), "cell");  // throws unless closed, manifold, oriented
     CHECK(s.euler_characteristic() == 2);
     CHECK(hexability_problems(s).empty());
   }
@@ -176,7 +177,7 @@ TEST_CASE("parity T-join: every quad has an odd number of three-quad walls, so e
       const Dart_map<std::uint32_t> edge_of_dart = s.edge_labels();
       const std::vector<std::uint8_t> walls = construct::three_quad_walls(s, edge_of_dart);
       REQUIRE(walls.size() == s.edge_count());
-      for (std::size_t q = 0; q < s.quad_count(); ++q) {
+      for (Quad_index q : s.quad_indices()) {
         int three = 0;
         for (int k = 0; k < 4; ++k) three += walls[edge_of_dart[Quad_surface::dart(q, 2 * k)]];
         CHECK((three == 1 || three == 3));
@@ -251,7 +252,7 @@ namespace {
 // hex count (0 when it failed).
 std::size_t certified_construction(const Quad_surface& s, construct::Templates t = construct::Templates::pillowed) {
   const construct::Construction c = construct::construct_hexes(s, t);
-  const Quad_soup boundary = soup_of(s.quads(), s.vertex_count());
+  const Quad_soup boundary = soup_of(s.quads().values(), s.vertex_count());
   const Certificate cert = certify(Hex_mesh::from_hexes(c.hexes, c.vertex_count), &boundary, 3);
   // The pillowed and the fitted templates always fit; the bare ones only on
   // some inputs.
@@ -265,8 +266,8 @@ std::size_t certified_construction(const Quad_surface& s, construct::Templates t
   CHECK(c.cell_begin.back() == c.hexes.size());
   const std::size_t a16 = construct::template_a16().hexes.size(), b18 = construct::template_b18().hexes.size();
   std::size_t pillowed = 0;
-  for (std::size_t q = 0; q < s.quad_count(); ++q) {
-    const std::size_t n = c.cell_begin[q + 1] - c.cell_begin[q];
+  for (Quad_index q : s.quad_indices()) {
+    const std::size_t n = c.cell_begin[q.index() + 1] - c.cell_begin[q.index()];
     CHECK((n == a16 || n == b18 || n == a16 + 16 || n == b18 + 18));
     pillowed += n == a16 + 16 || n == b18 + 18;
   }

@@ -85,7 +85,7 @@ TEST_CASE("peeling gives the structured mesh of an L-shaped prism and of a box w
     std::uint32_t next = 0;
     for (Hex& h : kept)
       for (Vertex_id& v : h) {
-        if (id[v] == no_vertex) id[v] = Vertex_id(next++);
+        if (id[v] == no_vertex) id[v] = vertex_at(next++);
         v = id[v];
       }
     return Hex_mesh::from_hexes(std::move(kept), next);

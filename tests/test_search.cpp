@@ -62,7 +62,7 @@ enum Pyramid_vertex : std::uint32_t { B0 = 0, B1, B2, B3, A, M01, M12, M23, M30,
 
 TEST_CASE("six move types: first moves on Schneiders' pyramid (research-algorithms §3.2)") {
   const Quad_surface p = load("named/schneiders_pyramid.txt");
-  Cavity c(p.quads(), p.vertex_count());
+  Cavity c(p.quads().values(), p.vertex_count());
   std::vector<Move> moves;
   c.moves(moves);
   auto n = count_by_type(moves);
@@ -87,7 +87,7 @@ TEST_CASE("six move types: first moves on Schneiders' pyramid (research-algorith
 TEST_CASE("pyramid reduces to the spindle's boundary with 4 hexes (research-algorithms §2.3)") {
   const Quad_surface p = load("named/schneiders_pyramid.txt");
   const Quad_surface spindle = load("named/tetragonal_trapezohedron.txt");
-  Cavity c(p.quads(), p.vertex_count());
+  Cavity c(p.quads().values(), p.vertex_count());
   const std::uint32_t n = 18;  // the one new interior vertex
   // The four hexes of §2.3 in cube numbering; the first move creates n.
   const std::vector<std::pair<Move_type, Hex>> steps{
@@ -364,7 +364,7 @@ TEST_CASE("search with the built-in database meshes the octagonal spindle and Sc
   // them as its source.
   const io::Hex_mesh_file recipe = io::read_hex_mesh(test::corpus("arrangement/schneiders_pyramid_recipe_38.vtk"));
   auto known = std::make_shared<Mesh_database>();
-  known->insert(recipe.mesh.boundary().quads, recipe.mesh.hexes().values(), recipe.mesh.vertex_count());
+  known->insert(recipe.mesh.boundary().quads.values(), recipe.mesh.hexes().values(), recipe.mesh.vertex_count());
   o.known_meshes = known;
   const Search_result stored = search_hexes(pyramid, o);
   REQUIRE(stored.status == Search_result::Status::solved);

@@ -27,10 +27,10 @@ using namespace hexcomb;
 namespace {
 
 // The pieces each self-intersecting point's two visits lie on.
-std::map<std::size_t, std::pair<std::size_t, std::size_t>> pieces_of(const Closed_curve& curve,
-                                                                     const Self_intersection_pairing& r) {
-  std::map<std::size_t, std::pair<std::size_t, std::size_t>> out;
-  std::map<std::size_t, std::size_t> first;
+std::map<Quad_index, std::pair<std::size_t, std::size_t>> pieces_of(const Closed_curve& curve,
+                                                                    const Self_intersection_pairing& r) {
+  std::map<Quad_index, std::pair<std::size_t, std::size_t>> out;
+  std::map<Quad_index, std::size_t> first;
   for (std::size_t i = 0; i < curve.quads.size(); ++i) {
     const auto [it, fresh] = first.try_emplace(curve.quads[i], i);
     if (!fresh) out[curve.quads[i]] = {r.piece[it->second], r.piece[i]};
@@ -47,7 +47,7 @@ std::size_t check_chord(const Quad_surface& s, const Chords& chords, std::size_t
   REQUIRE(r.piece.size() == curve.quads.size());
 
   // Paired exactly once; one left exactly when odd.
-  std::multiset<std::size_t> seen;
+  std::multiset<Quad_index> seen;
   for (const Point_pair& p : r.pairs) {
     CHECK(p.p != p.q);
     seen.insert(p.p);
@@ -59,7 +59,7 @@ std::size_t check_chord(const Quad_surface& s, const Chords& chords, std::size_t
   for (const auto& [quad, order] : curve.minimum_order) CHECK(seen.count(quad) == 1);
 
   // Pieces cut off were innermost loops: no quad twice on one.
-  std::map<std::size_t, std::set<std::size_t>> on_piece;
+  std::map<std::size_t, std::set<Quad_index>> on_piece;
   for (std::size_t i = 0; i < curve.quads.size(); ++i) {
     if (r.piece[i] == 0) continue;
     CHECK(r.piece[i] < r.pieces);
@@ -68,7 +68,7 @@ std::size_t check_chord(const Quad_surface& s, const Chords& chords, std::size_t
 
   // Crossings of two pieces come in even numbers, and pairs lie on them.
   const auto where = pieces_of(curve, r);
-  std::set<std::size_t> base_or_left;
+  std::set<Quad_index> base_or_left;
   for (const Point_pair& p : r.pairs)
     if (p.kind != Point_pair::Kind::crossing) base_or_left.insert({p.p, p.q});
   if (r.unpaired) base_or_left.insert(*r.unpaired);
@@ -87,7 +87,7 @@ std::size_t check_chord(const Quad_surface& s, const Chords& chords, std::size_t
   for (const Point_pair& p : r.pairs) {
     CHECK(p.type == point_type(curve.minimum_order.at(p.p), curve.minimum_order.at(p.q)));
     if (p.kind != Point_pair::Kind::crossing) continue;
-    for (std::size_t quad : {p.p, p.q}) {
+    for (Quad_index quad : {p.p, p.q}) {
       const auto [a, b] = where.at(quad);
       CHECK(std::min(a, b) == p.piece_a);
       CHECK(std::max(a, b) == p.piece_b);
@@ -95,7 +95,7 @@ std::size_t check_chord(const Quad_surface& s, const Chords& chords, std::size_t
   }
 
   // Another window, infinity at another corner: same pairs, same types.
-  const std::size_t other = (window.window_quad() + s.quad_count() / 2) % s.quad_count();
+  const Quad_index other = quad_at((window.window_quad().index() + s.quad_count() / 2) % s.quad_count());
   const Window_orders moved(s, chords, other, 3);
   const Self_intersection_pairing m = pair_self_intersections(chord_curve(chords, moved, c));
   REQUIRE(m.pairs.size() == r.pairs.size());

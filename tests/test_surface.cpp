@@ -16,6 +16,7 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <type_traits>
 
 using namespace hexcomb;
 using test::corpus;
@@ -103,6 +104,27 @@ TEST_CASE("a vertex id is a handle of its own: no integer or dart passes for one
   for (Vertex_id v : cube.vertices()) count += cube.degree(v) == 3;
   CHECK(count == 8);
   CHECK(fmt::format("vertex {}", Vertex_id{7}) == "vertex 7");
+}
+
+TEST_CASE("a quad index is a handle of its own: no integer, vertex id, hex or dart passes for one") {
+  static_assert(test::is_own_handle<Quad_index, Quad_map<int>>);
+  static_assert(!std::is_constructible_v<Quad_index, Vertex_id> && !std::is_constructible_v<Quad_index, Dart> &&
+                !std::is_convertible_v<Quad_index, Vertex_id> && !std::is_convertible_v<Quad_index, Dart>);
+  static_assert(!test::indexable_by<Quad_map<int>, Vertex_id> && !test::indexable_by<Quad_map<int>, Dart> &&
+                !test::indexable_by<Vertex_map<int>, Quad_index>);
+  static_assert(std::numeric_limits<Quad_index>::max() == no_quad);
+
+  // A surface hands out its quads as indices; darts lead back to them, and
+  // the quads around a vertex are indices too.
+  const Quad_surface cube = Quad_surface::from_soup(io::read_surface(test::corpus("named/cube.txt")));
+  CHECK(cube.quad_indices().size() == 6);
+  for (Quad_index q : cube.quad_indices())
+    for (int k = 0; k < 8; ++k) CHECK(Quad_surface::quad_of(Quad_surface::dart(q, k)) == q);
+  for (Quad_index q : cube.quads_around(Vertex_id{0})) CHECK(cube.quads().contains(q));
+  CHECK(cube.quads_around(Vertex_id{0}).size() == 3);
+  CHECK_FALSE(cube.quads().contains(quad_at(6)));
+  // A message names a quad by its number.
+  CHECK(fmt::format("quad {}", quad_at(5)) == "quad 5");
 }
 
 TEST_CASE("the cube as a 2-G-map: 48 darts, V=8 E=12 F=6, chi=2") {

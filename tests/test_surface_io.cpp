@@ -36,7 +36,7 @@ TEST_CASE("every surface format reads the unit cube with the same quads and vert
                            "io/cube_negative.obj"}) {
     INFO(std::string(file));
     const Quad_soup soup = io::read_surface(corpus(file));
-    CHECK(soup.quads == cube_quads);
+    CHECK(soup.quads.values() == cube_quads);
     CHECK(soup.vertex_count == 8);
     if (soup.has_points()) {
       CHECK(soup.points.size() == 8);
@@ -70,7 +70,7 @@ TEST_CASE("a multi-mesh corpus file yields one soup per block, with names and li
   const auto all = io::read_surfaces(corpus("quadrangulations/q3c_F10.txt"));
   REQUIRE(all.size() == 3);
   CHECK(all[0].name == "plantri-q-F10-000001");
-  CHECK(all[1].quad_line.front() == 14);  // header, 10 quads, blank line, header, then this quad
+  CHECK(all[1].quad_line[Quad_index(0)] == 14);  // header, 10 quads, blank line, header, then this quad
 }
 
 TEST_CASE("written surfaces read back identically (corpus text, OBJ, OFF)") {

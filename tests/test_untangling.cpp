@@ -26,7 +26,7 @@ namespace {
 std::size_t self_crossings(const Quad_surface& s) {
   const Chords c(s);
   std::size_t n = 0;
-  for (std::size_t q = 0; q < s.quad_count(); ++q) n += c.is_self_intersection(q) ? 1 : 0;
+  for (Quad_index q : s.quad_indices()) n += c.is_self_intersection(q) ? 1 : 0;
   return n;
 }
 

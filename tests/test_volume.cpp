@@ -226,7 +226,7 @@ TEST_CASE("two hexes sharing a diagonal through a vertex in many hexes: intersec
   std::uint32_t next = 14;
   for (int k = 0; k < 20; ++k) {
     Hex h{};
-    for (std::size_t c = 1; c < 8; ++c) h[c] = Vertex_id(next++);
+    for (std::size_t c = 1; c < 8; ++c) h[c] = vertex_at(next++);
     hexes.push_back(h);
   }
   const Certificate c = certify(Hex_mesh::from_hexes(hexes, next));

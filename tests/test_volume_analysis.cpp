@@ -157,13 +157,14 @@ TEST_CASE("one chord numbering: a surface in any quad order and the boundary cho
   const Quad_soup soup = io::read_surface(std::string(HEXCOMB_CORPUS_DIR) + "/named/cube_3x3x3.txt");
   Quad_soup shuffled = soup;
   std::reverse(shuffled.quads.begin(), shuffled.quads.end());
-  for (std::size_t q = 0; q < shuffled.quads.size(); ++q)
-    std::rotate(shuffled.quads[q].begin(), shuffled.quads[q].begin() + static_cast<long>(q % 4), shuffled.quads[q].end());
+  for (Quad_index q : shuffled.quads.keys())
+    std::rotate(shuffled.quads[q].begin(), shuffled.quads[q].begin() + static_cast<long>(q.index() % 4),
+                shuffled.quads[q].end());
   using Edge = std::pair<Vertex_id, Vertex_id>;
   const auto chord_of_edge = [](const Quad_surface& s) {
     const Chords chords(s);
     std::map<Edge, std::size_t> out;
-    for (std::size_t q = 0; q < s.quad_count(); ++q)
+    for (Quad_index q : s.quad_indices())
       for (int side = 0; side < 4; ++side) {
         const Dart d = Quad_surface::dart(q, 2 * side);
         const Vertex_id u = s.vertex(d), v = s.vertex(s.map().alpha(d, 0));

@@ -21,7 +21,7 @@ inline Window_sweep sweep_windows(const Quad_surface& s) {
   const Chords chords(s);
   std::vector<std::optional<Point_type>> type(chords.size());
   Window_sweep out;
-  for (std::size_t q = 0; q < s.quad_count(); ++q)
+  for (Quad_index q : s.quad_indices())
     for (int corner = 0; corner < 4; ++corner) {
       const Window_orders w(s, chords, q, corner);
       for (std::size_t c = 0; c < chords.size(); ++c) {

@@ -85,7 +85,8 @@ nlohmann::json pairing_json(const Self_intersection_pairing& p) {
 nlohmann::json analysis_json(const Quad_surface& s, const Chord_analysis& a) {
   nlohmann::json chords = nlohmann::json::array();
   for (std::size_t c = 0; c < a.chords.size(); ++c) {
-    std::vector<std::size_t> quads, edges;
+    std::vector<Quad_index> quads;
+    std::vector<std::size_t> edges;
     for (std::size_t k = 0; k < a.chords.length(c); ++k) {
       quads.push_back(a.chords.quad(c, k));
       edges.push_back(a.chords.entry_edge(c, k));
@@ -179,7 +180,8 @@ int run(const Chords_options& o) {
   const Quad_surface s = load_surface(o.path, o.mesh);
   if (o.window && *o.window >= s.quad_count())
     throw Failure{exit_usage, fmt::format("--window {}: the surface has quads 0..{}", *o.window, s.quad_count() - 1)};
-  const Chord_analysis a = analyze_chords(s, o.window, o.corner, o.analysis);
+  const Chord_analysis a =
+      analyze_chords(s, o.window ? std::optional<Quad_index>(quad_at(*o.window)) : std::nullopt, o.corner, o.analysis);
   if (!o.svg.empty()) {
     if (!a.window) throw Failure{exit_no_mesh, "--svg: the window picture needs a sphere"};
     io::Chord_svg_options svg;

@@ -59,7 +59,7 @@ Found mesh_cell(const Wall_pattern& walls, const Mesh_database& db, const Templa
   so.time_limit_seconds = 1e9;
   so.node_limit = o.node_limit;
   if (!common().json) so.progress = print_progress;
-  const Search_result r = search_hexes(Quad_surface::from_quads(quads, "buffer cell"), so, db);
+  const Search_result r = search_hexes(Quad_surface::from_quads(Quad_map<Quad>(quads), "buffer cell"), so, db);
   if (r.status != Search_result::Status::solved)
     throw Failure{exit_limit, fmt::format("buffer cell not meshed: {}", r.limit_reason)};
   std::vector<Hex> hexes = r.hexes;
@@ -69,7 +69,7 @@ Found mesh_cell(const Wall_pattern& walls, const Mesh_database& db, const Templa
   const std::size_t vertex_count = slot_count + (r.vertex_count - slot_of.size());
   Quad_soup cell;
   cell.vertex_count = vertex_count;
-  cell.quads = boundary;
+  cell.quads = Quad_map<Quad>(boundary);
   const Hex_mesh mesh = Hex_mesh::from_hexes(hexes, vertex_count);
   if (!certify(mesh, &cell).valid()) throw Failure{exit_check_failed, "the search's cell mesh does not certify"};
   return {{walls, vertex_count, hexes}, hexes.size(), r.nodes_explored};

@@ -88,7 +88,7 @@ int run_known(const Known_cli_options& o) {
       return exit_check_failed;
     }
     const Quad_soup boundary = file.mesh.boundary();
-    db.insert(boundary.quads, file.mesh.hexes().values(), file.mesh.vertex_count());
+    db.insert(boundary.quads.values(), file.mesh.hexes().values(), file.mesh.vertex_count());
   }
   io::write_atomically(o.output, [&](std::ostream& out) { db.write(out); });
   fmt::print(stderr, "{}: {} meshes of {} boundaries\n", o.output, db.mesh_count(), db.boundary_count());

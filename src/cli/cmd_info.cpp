@@ -83,7 +83,7 @@ int run(const Info_options& o) {
       if (json) entry = summary_json(soup.name, sum);
       else print_text(soup.name, sum);
       if (single && !sum.hexable())
-        fmt::print(stderr, "hexcomb: {}: no hex mesh exists: {}\n", soup.where(static_cast<std::size_t>(-1)),
+        fmt::print(stderr, "hexcomb: {}: no hex mesh exists: {}\n", soup.where(no_quad),
                    sum.problems.front().message());
     } catch (const Surface_error& e) {
       // In a multi-mesh file one malformed mesh must not hide the others.

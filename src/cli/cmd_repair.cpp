@@ -5,17 +5,11 @@
 #include "report.hpp"
 
 #include "hexcomb/io/hex_io.hpp"
-#include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/surface_io.hpp"
-#include "hexcomb/kernel/handle_format.hpp"
 #include "hexcomb/repair/repair.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-
-
-#include <iostream>
-#include <unordered_map>
 
 namespace hexcomb::cli {
 namespace {
@@ -31,21 +25,9 @@ struct Repair_cli_options {
 // their nodes (NASTRAN, Gmsh, MEDIT) the surface's vertex ids are those node
 // ids, as in the paper's Table 1; for VTK they are the 0-based point indices.
 Quad_soup boundary_in_mesh_ids(const std::string& path, const io::Hex_mesh_file& file) {
-  Quad_soup soup = io::read_surface(path, 0);
-  if (file.format == "vtk" || file.format == "vtu") return soup;
-  std::unordered_map<std::int64_t, Vertex_id> vertex_of_node;
-  for (std::size_t v = 0; v < file.node_ids.size(); ++v) vertex_of_node[file.node_ids[v]] = vertex_at(v);
-  for (std::size_t q = 0; q < soup.quads.size(); ++q)
-    for (Vertex_id& v : soup.quads[q]) {
-      const auto it = vertex_of_node.find(static_cast<std::int64_t>(v.index()));
-      if (it == vertex_of_node.end())
-        throw io::Input_error(path, soup.quad_line.size() > q ? soup.quad_line[q] : 0, "unknown node",
-                              fmt::format("vertex {} is not a node id of the mesh", v));
-      v = it->second;
-    }
-  soup.vertex_count = file.mesh.vertex_count();
-  soup.points.clear();
-  return soup;
+  const bool numbered_nodes = file.format != "vtk" && file.format != "vtu";
+  return io::surface_in_mesh_ids(io::read_surface(path, 0), file,
+                                 numbered_nodes ? io::Surface_ids::node : io::Surface_ids::vertex);
 }
 
 int exit_code(Repair_status status) {

@@ -67,7 +67,7 @@ Hex_mesh compacted(std::vector<Hex> hexes, std::size_t vertex_count, const Verte
   Vertex_map<Point> kept;
   for (Vertex_id v : used.keys()) {
     if (!used[v]) continue;
-    id[v] = Vertex_id(next++);
+    id[v] = vertex_at(next++);
     if (!points.empty()) kept.push_back(points[v]);
   }
   for (Hex& h : hexes)
@@ -147,9 +147,9 @@ int run_collapse(const Sheet_cli_options& o) {
 }
 
 // Hex indices (0-based), separated by blanks or commas, '#' to the end of a line.
-std::vector<std::size_t> read_hex_set(const std::string& path, std::size_t hex_count) {
+std::vector<Hex_index> read_hex_set(const std::string& path, std::size_t hex_count) {
   io::Line_reader in(path);
-  std::vector<std::size_t> out;
+  std::vector<Hex_index> out;
   std::string line;
   while (in.next(line)) {
     const std::string_view text = std::string_view(line).substr(0, line.find('#'));
@@ -157,7 +157,7 @@ std::vector<std::size_t> read_hex_set(const std::string& path, std::size_t hex_c
       const std::int64_t h = io::to_integer(in, token, "a hex index");
       if (h < 0 || static_cast<std::size_t>(h) >= hex_count)
         in.fail("hex index", fmt::format("hex {} is not in the mesh ({} hexes)", h, hex_count));
-      out.push_back(static_cast<std::size_t>(h));
+      out.push_back(hex_at(static_cast<std::size_t>(h)));
     }
   }
   return out;
@@ -173,10 +173,10 @@ struct Insert_report {
 
 Insert_report insert_sheet(const Sheet_cli_options& o) {
   const io::Hex_mesh_file file = io::read_hex_mesh(o.mesh_path);
-  const std::vector<std::size_t> set = read_hex_set(o.hexes_path, file.mesh.hex_count());
+  const std::vector<Hex_index> set = read_hex_set(o.hexes_path, file.mesh.hex_count());
   const Sheet_cut cut(file.mesh);
   std::vector<std::int8_t> side(file.mesh.hex_count(), 0);
-  for (std::size_t h : set) side[h] = 1;
+  for (Hex_index h : set) side[h.index()] = 1;
   // Along the boundary the outside is on side 0, so the new sheet also runs
   // under the boundary quads of the set; else it ends on the boundary.
   if (o.along_boundary) side.resize(file.mesh.hex_count() + cut.boundary_face_count(), 0);

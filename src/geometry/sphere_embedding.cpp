@@ -42,7 +42,7 @@ Vertex_map<Point> sphere_embedding(const Quad_soup& surface) {
   }
   // The first quad is the outer face, on the unit square's corners.
   Vertex_map<bool> fixed(n, false);
-  const Quad& outer = surface.quads.front();
+  const Quad& outer = surface.quads[Quad_index(0)];
   for (int i = 0; i < 4; ++i) {
     fixed[outer[i]] = true;
     points[outer[i]] = {std::cos(i * M_PI / 2), std::sin(i * M_PI / 2), 0};

@@ -1,6 +1,7 @@
 #include "hexcomb/io/chord_svg.hpp"
 
 #include "hexcomb/io/atomic_file.hpp"
+#include "hexcomb/kernel/handle_format.hpp"
 
 #include <fmt/format.h>
 
@@ -22,7 +23,7 @@ Xy mid(Xy a, Xy b) { return 0.5 * (a + b); }
 
 }  // namespace
 
-Vertex_map<Xy> window_layout(const Quad_surface& surface, std::size_t window_quad) {
+Vertex_map<Xy> window_layout(const Quad_surface& surface, Quad_index window_quad) {
   const std::size_t n = surface.vertex_count();
   Vertex_map<std::vector<Vertex_id>> neighbours(n);
   for (Vertex_id v : vertices(n)) for_each_edge_at(surface, v, [&](Dart, Vertex_id w) { neighbours[v].push_back(w); });
@@ -86,18 +87,18 @@ struct Picture {
   const Quad_surface& s;
   const Chord_analysis& a;
   Vertex_map<Xy> xy;
-  std::size_t window;
+  Quad_index window;
   int corner;
 
-  Xy corner_xy(std::size_t q, int k) const { return xy[s.quads()[q][static_cast<std::size_t>(((k % 4) + 4) % 4)]]; }
-  Xy side_mid(std::size_t q, int side) const { return mid(corner_xy(q, side), corner_xy(q, side + 1)); }
-  Xy center(std::size_t q) const {
+  Xy corner_xy(Quad_index q, int k) const { return xy[s.quads()[q][static_cast<std::size_t>(((k % 4) + 4) % 4)]]; }
+  Xy side_mid(Quad_index q, int side) const { return mid(corner_xy(q, side), corner_xy(q, side + 1)); }
+  Xy center(Quad_index q) const {
     return 0.25 * (corner_xy(q, 0) + corner_xy(q, 1) + corner_xy(q, 2) + corner_xy(q, 3));
   }
   // Where the window's two segments cross, out beyond its corner opposite infinity.
   Xy window_crossing() const { return 1.3 * corner_xy(window, corner + 2); }
   // The points a chord passes in quad q, entering through side `entry`.
-  void step_points(std::size_t q, int entry, std::vector<Xy>& out) const {
+  void step_points(Quad_index q, int entry, std::vector<Xy>& out) const {
     out.push_back(side_mid(q, entry));
     if (q != window) {
       out.push_back(center(q));
@@ -116,7 +117,7 @@ struct Picture {
     out.push_back(1.3 * corner_xy(q, k2));
     out.push_back(1.2 * side_mid(q, exit));
   }
-  Xy point_xy(std::size_t q) const { return q == window ? window_crossing() : center(q); }
+  Xy point_xy(Quad_index q) const { return q == window ? window_crossing() : center(q); }
 };
 
 std::string escape(const std::string& text) {
@@ -156,7 +157,7 @@ void write_chord_svg(std::ostream& out, const Quad_surface& s, const Chord_analy
 
   // Quads (the window is the outer face: its boundary is drawn, not filled).
   out << "<g stroke=\"#9aa5b1\" stroke-width=\"1\" fill=\"#eef2f7\">\n";
-  for (std::size_t q = 0; q < s.quad_count(); ++q) {
+  for (Quad_index q : s.quad_indices()) {
     if (q == win.window_quad()) continue;
     std::string points;
     for (int k = 0; k < 4; ++k) {
@@ -198,7 +199,7 @@ void write_chord_svg(std::ostream& out, const Quad_surface& s, const Chord_analy
     const Chord_report& r = a.reports[c];
     std::optional<Point_type> pair;
     if (r.points.size() == 2) pair = point_type(r.points[0], r.points[1]);
-    std::size_t base_p = s.quad_count(), base_q = s.quad_count();
+    Quad_index base_p = no_quad, base_q = no_quad;
     if (r.circuits.decomposed && !r.circuits.decompositions.empty() && !r.circuits.decompositions[0].triples.empty()) {
       const Triple_circuit& t = r.circuits.decompositions[0].triples[0];
       base_p = t.p;

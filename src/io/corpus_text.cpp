@@ -80,9 +80,9 @@ std::vector<Quad_soup> read_corpus_text(const std::string& path, const Read_opti
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     Quad_soup& s = meshes[m];
     if (announced[m] != static_cast<std::size_t>(-1) && announced[m] != s.quads.size())
-      throw Input_error(path, s.quad_line.empty() ? 0 : s.quad_line.back(), "wrong quad count",
-                        fmt::format("header of mesh {} says F={}, but {} quads follow", quote_token(s.name), announced[m],
-                                    s.quads.size()));
+      throw Input_error(path, s.quad_line.empty() ? 0 : s.quad_line.values().back(), "wrong quad count",
+                        fmt::format("header of mesh {} says F={}, but {} quads follow", quote_token(s.name),
+                                    announced[m], s.quads.size()));
     if (derive_vertices[m])
       for (const Quad& q : s.quads)
         for (Vertex_id v : q) s.vertex_count = std::max<std::size_t>(s.vertex_count, v.index() + 1);

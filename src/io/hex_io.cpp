@@ -51,8 +51,8 @@ Hex_mesh_file read_hex_mesh(const std::string& path, const Read_options& options
 namespace {
 
 // The quads as sorted vertex sets, sorted: equal lists mean the same faces.
-std::vector<Quad> face_sets(const std::vector<Quad>& quads) {
-  std::vector<Quad> out(quads);
+std::vector<Quad> face_sets(const Quad_map<Quad>& quads) {
+  std::vector<Quad> out = quads.values();
   for (Quad& q : out) std::sort(q.begin(), q.end());
   std::sort(out.begin(), out.end());
   return out;
@@ -64,8 +64,8 @@ Quad_soup surface_in_mesh_ids(Quad_soup surface, const Hex_mesh_file& file, Surf
   std::unordered_map<std::int64_t, Vertex_id> vertex_of_node;
   for (std::size_t v = 0; v < file.node_ids.size(); ++v) vertex_of_node.emplace(file.node_ids[v], vertex_at(v));
   // Node ids mapped to vertex ids; false at the first unknown node.
-  auto through_nodes = [&](std::vector<Quad>& quads, bool strict) {
-    for (std::size_t q = 0; q < quads.size(); ++q)
+  auto through_nodes = [&](Quad_map<Quad>& quads, bool strict) {
+    for (Quad_index q : quads.keys())
       for (Vertex_id& v : quads[q]) {
         const auto it = vertex_of_node.find(static_cast<std::int64_t>(v.index()));
         if (it != vertex_of_node.end()) {
@@ -73,7 +73,7 @@ Quad_soup surface_in_mesh_ids(Quad_soup surface, const Hex_mesh_file& file, Surf
           continue;
         }
         if (!strict) return false;
-        throw Input_error(surface.source, q < surface.quad_line.size() ? surface.quad_line[q] : 0, "unknown node",
+        throw Input_error(surface.source, surface.quad_line.contains(q) ? surface.quad_line[q] : 0, "unknown node",
                           fmt::format("quad {} uses node {}, which is no node of the mesh", q, v));
       }
     return true;
@@ -82,7 +82,7 @@ Quad_soup surface_in_mesh_ids(Quad_soup surface, const Hex_mesh_file& file, Surf
   if (ids == Surface_ids::automatic) {
     choice = Surface_ids::vertex;
     const std::vector<Quad> boundary = face_sets(file.mesh.boundary().quads);
-    std::vector<Quad> mapped = surface.quads;
+    Quad_map<Quad> mapped = surface.quads;
     if (face_sets(surface.quads) != boundary && through_nodes(mapped, false) && face_sets(mapped) == boundary)
       choice = Surface_ids::node;
   }

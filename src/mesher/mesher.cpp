@@ -178,7 +178,7 @@ struct Shell {
     for (Hex h : hexes) {
       if (std::none_of(h.begin(), h.end(), [&](Vertex_id v) { return local[v].index() < left.vertex_count; })) continue;
       for (Vertex_id& v : h) {
-        if (local[v] == none) local[v] = Vertex_id(next++);
+        if (local[v] == none) local[v] = vertex_at(next++);
         v = local[v];
       }
       out.push_back(h);

@@ -107,7 +107,7 @@ Hex_mesh pillow(const Hex_mesh& mesh, std::span<const Hex_index> shrink_set) {
   Vertex_map<Vertex_id> copy(mesh.vertex_count(), no_copy);
   auto vertex_count = static_cast<std::uint32_t>(mesh.vertex_count());
   for (Vertex_id v : mesh.vertices())
-    if (on_faces[v]) copy[v] = Vertex_id(vertex_count++);
+    if (on_faces[v]) copy[v] = vertex_at(vertex_count++);
 
   Hex_map<Hex> hexes = mesh.hexes();
   hexes.reserve(hexes.size() + faces.size());

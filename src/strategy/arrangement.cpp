@@ -40,21 +40,21 @@ struct Out_of_budget {
 // smaller surface itself comes from collapse_chord.)
 struct Collapse {
   Vertex_map<Vertex_id> merge;
-  std::vector<std::size_t> layer;  // quads of the larger surface on the collapsed side
+  std::vector<Quad_index> layer;  // quads of the larger surface on the collapsed side
 };
 
 // Collapses simple chord c towards its left side (keep_left) or its right
 // side; nothing when the rails touch (the collapse would pinch the surface).
 std::optional<Collapse> collapse(const Quad_surface& s, const Chords& chords, std::size_t c, bool keep_left) {
   const std::size_t n = s.quad_count();
-  std::vector<bool> strip(n, false);
+  Quad_map<bool> strip(n, false);
   Collapse out;
   out.merge = identity_map<Vertex_id>(s.vertex_count());
   Vertex_map<int> rail(s.vertex_count(), 0);   // +1 kept rail, -1 collapsed rail
-  std::size_t seed = n;                        // a quad across the collapsed rail
+  Quad_index seed = no_quad;                   // a quad across the collapsed rail
   for (std::size_t k = 0; k < chords.length(c); ++k) {
     const Dart d = chords.darts(c)[k];
-    const std::size_t q = Quad_surface::quad_of(d);
+    const Quad_index q = Quad_surface::quad_of(d);
     const int e = Quad_surface::side_of(d);
     strip[q] = true;
     const Quad& quad = s.quads()[q];
@@ -70,19 +70,19 @@ std::optional<Collapse> collapse(const Quad_surface& s, const Chords& chords, st
       rail[gone] = -1;
       out.merge[gone] = kept;
     }
-    if (seed == n) {
+    if (seed == no_quad) {
       const int collapsed_side = keep_left ? (e + 1) % 4 : (e + 3) % 4;
       seed = Quad_surface::quad_of(s.map().alpha(Quad_surface::dart(q, 2 * collapsed_side), 2));
     }
   }
-  if (seed == n || strip[seed]) return std::nullopt;
+  if (seed == no_quad || strip[seed]) return std::nullopt;
   // The collapsed side: the quads reached from seed without crossing the strip.
-  std::vector<bool> seen(n, false);
-  std::vector<std::size_t> queue{seed};
+  Quad_map<bool> seen(n, false);
+  std::vector<Quad_index> queue{seed};
   seen[seed] = true;
   for (std::size_t i = 0; i < queue.size(); ++i)
     for (int side = 0; side < 4; ++side) {
-      const std::size_t r = Quad_surface::quad_of(s.map().alpha(Quad_surface::dart(queue[i], 2 * side), 2));
+      const Quad_index r = Quad_surface::quad_of(s.map().alpha(Quad_surface::dart(queue[i], 2 * side), 2));
       if (!strip[r] && !seen[r]) {
         seen[r] = true;
         queue.push_back(r);
@@ -271,11 +271,11 @@ class Eliminator {
     // interior vertices (the chambers the new surface cuts off).
     auto next = static_cast<std::uint32_t>(s.vertex_count());
     Vertex_map<Vertex_id> id(inner.vertex_count);
-    for (Vertex_id v : vertices(inner.vertex_count)) id[v] = kept_id.contains(v) ? kept_id[v] : Vertex_id(next++);
+    for (Vertex_id v : vertices(inner.vertex_count)) id[v] = kept_id.contains(v) ? kept_id[v] : vertex_at(next++);
     Vertex_map<Vertex_id> inner_copy(s.vertex_count(), none);
-    for (std::size_t q : col.layer)
+    for (Quad_index q : col.layer)
       for (Vertex_id v : s.quads()[q])
-        if (col.merge[v] == v && inner_copy[v] == none) inner_copy[v] = Vertex_id(next++);
+        if (col.merge[v] == v && inner_copy[v] == none) inner_copy[v] = vertex_at(next++);
     Level_mesh out;
     out.vertex_count = next;
     out.hexes.reserve(inner.hexes.size() + col.layer.size());
@@ -287,7 +287,7 @@ class Eliminator {
       }
       out.hexes.push_back(g);
     }
-    for (std::size_t q : col.layer) {
+    for (Quad_index q : col.layer) {
       const Quad& top = s.quads()[q];
       Hex g{};
       for (std::size_t k = 0; k < 4; ++k) {

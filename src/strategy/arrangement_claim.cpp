@@ -18,11 +18,11 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh) { return check_sheet_
 Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis& sa, const Hex_chord_analysis& columns) {
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   // Boundary quad of each free hex face, numbered as Hex_mesh::boundary() lists them.
-  std::vector<std::size_t> boundary_quad(reference_hex::faces.size() * mesh.hex_count(), none);
+  std::vector<Quad_index> boundary_quad(reference_hex::faces.size() * mesh.hex_count(), no_quad);
   std::size_t next = 0;
   for (Hex_index h : mesh.hex_indices())
     for (int f = 0; f < 6; ++f)
-      if (mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3)) boundary_quad[Hex_mesh::face_use(h, f)] = next++;
+      if (mesh.map().is_free(Hex_mesh::dart(h, 8 * f), 3)) boundary_quad[Hex_mesh::face_use(h, f)] = quad_at(next++);
   const Quad_soup soup = compacted(mesh.boundary());
   const Quad_surface surface = Quad_surface::from_soup(soup);
   const Chords chords(surface);
@@ -35,7 +35,7 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis&
     if (!mesh.map().is_free(d, 3)) continue;
     const std::size_t s = sa.sheet_of_dart[d];
     if (chord_of_sheet[s] != none) continue;
-    const std::size_t q = boundary_quad[Hex_mesh::face_use(Hex_mesh::hex_of(d), Hex_mesh::face_of(d))];
+    const Quad_index q = boundary_quad[Hex_mesh::face_use(Hex_mesh::hex_of(d), Hex_mesh::face_of(d))];
     const int side = (Hex_mesh::local_dart(d) % 8) / 2;
     chord_of_sheet[s] = chords.chord_of(Quad_surface::dart(q, 2 * side));
   }
@@ -48,7 +48,7 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis&
     const auto points = self_intersection_points(chords, window, chord_of_sheet[s]);
     if (points.size() >= 4 && points.size() % 2 == 0 && sheet.self_intersection_chords.size() == points.size() / 2) {
       // Every point the end of exactly one open column, pairing them all.
-      std::vector<std::size_t> point_at(chords.quad_count(), none);
+      Quad_map<std::size_t> point_at(chords.quad_count(), none);
       for (std::size_t i = 0; i < points.size(); ++i) point_at[points[i].quad] = i;
       std::vector<int> used(points.size(), 0);
       Sheet_pairs_case pc{s, 0, 0, sheet.orientable};
@@ -72,11 +72,11 @@ Sheet_claim_report check_sheet_claim(const Hex_mesh& mesh, const Sheet_analysis&
     if (sheet.self_intersection_chords.size() != 1) continue;
     const Hex_chord& column = columns.chords[sheet.self_intersection_chords.front()];
     if (column.closed || column.ends.size() != 2) continue;
-    std::array<std::size_t, 2> ends{};
+    std::array<Quad_index, 2> ends{};
     for (std::size_t k = 0; k < 2; ++k)
       ends[k] = boundary_quad[Hex_mesh::face_use(column.ends[k].first, column.ends[k].second)];
     std::sort(ends.begin(), ends.end());
-    std::array<std::size_t, 2> at{points[0].quad, points[1].quad};
+    std::array<Quad_index, 2> at{points[0].quad, points[1].quad};
     std::sort(at.begin(), at.end());
     if (ends != at) continue;  // the column does not join the two points
     Sheet_claim_case c;

@@ -138,26 +138,29 @@ std::vector<Interface_piece> buffer_cell_pieces(const Wall_pattern& walls) {
 
 std::vector<std::uint8_t> three_quad_walls(const Quad_surface& s, const Dart_map<std::uint32_t>& edge_of_dart) {
   const std::size_t n = s.quad_count();
-  std::vector<std::uint32_t> order, parent(n, 0), parent_edge(n, 0), subtree(n, 1);
-  std::vector<std::uint8_t> seen(n, 0), in_join(s.edge_count(), 0);
+  std::vector<Quad_index> order;
+  Quad_map<Quad_index> parent(n, Quad_index(0));
+  Quad_map<std::uint32_t> parent_edge(n, 0), subtree(n, 1);
+  Quad_map<std::uint8_t> seen(n, 0);
+  std::vector<std::uint8_t> in_join(s.edge_count(), 0);
   if (n == 0) return in_join;
   order.reserve(n);
-  order.push_back(0);
-  seen[0] = 1;
+  order.push_back(Quad_index(0));
+  seen[Quad_index(0)] = 1;
   for (std::size_t head = 0; head < order.size(); ++head) {
-    const std::size_t q = order[head];
+    const Quad_index q = order[head];
     for (int k = 0; k < 4; ++k) {
       const Dart d = Quad_surface::dart(q, 2 * k);
-      const std::size_t r = Quad_surface::quad_of(s.map().alpha(d, 2));
+      const Quad_index r = Quad_surface::quad_of(s.map().alpha(d, 2));
       if (seen[r]) continue;
       seen[r] = 1;
-      parent[r] = static_cast<std::uint32_t>(q);
+      parent[r] = q;
       parent_edge[r] = edge_of_dart[d];
-      order.push_back(static_cast<std::uint32_t>(r));
+      order.push_back(r);
     }
   }
   for (std::size_t i = order.size(); i-- > 1;) {
-    const std::size_t q = order[i];
+    const Quad_index q = order[i];
     if (subtree[q] % 2 == 1) in_join[parent_edge[q]] = 1;
     subtree[parent[q]] += subtree[q];
   }

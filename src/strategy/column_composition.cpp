@@ -30,7 +30,7 @@ Quad sorted(Quad q) {
 // base points of its triple-circuits first (identical type first, the
 // paper's orientable choice), then every other pair (identical type first).
 struct Base_pair {
-  std::size_t p = 0, q = 0;
+  Quad_index p{}, q{};
   Point_type type = Point_type::identical;
   bool triple_circuit = false;
 };
@@ -43,7 +43,7 @@ std::vector<Base_pair> base_pairs(const Chord_report& report) {
   const std::size_t triples = out.size();
   for (std::size_t i = 0; i < report.points.size(); ++i)
     for (std::size_t j = i + 1; j < report.points.size(); ++j) {
-      const std::size_t p = report.points[i].quad, q = report.points[j].quad;
+      const Quad_index p = report.points[i].quad, q = report.points[j].quad;
       if (std::none_of(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(triples), [&](const Base_pair& b) {
             return (b.p == p && b.q == q) || (b.p == q && b.q == p);
           }))
@@ -57,11 +57,11 @@ std::vector<Base_pair> base_pairs(const Chord_report& report) {
 struct Smoothing {
   Quad_surface surface;
   Vertex_map<Vertex_id> id;            // per input vertex, its id in S'
-  std::vector<std::size_t> kept;       // per quad of S', the input quad
-  std::map<Quad, std::size_t> quad_of;  // sorted corners of a quad of S' -> its index
+  Quad_map<Quad_index> kept;           // per quad of S', the input quad
+  std::map<Quad, Quad_index> quad_of;  // sorted corners of a quad of S' -> its index
 
   // The input quad a boundary face of a mesh of S' stands for.
-  std::optional<std::size_t> input_quad(const Hex_mesh& mesh, Dart d) const {
+  std::optional<Quad_index> input_quad(const Hex_mesh& mesh, Dart d) const {
     const auto it = quad_of.find(sorted(mesh.face(Hex_mesh::hex_of(d), Hex_mesh::face_of(d))));
     if (it == quad_of.end()) return std::nullopt;
     return kept[it->second];
@@ -79,8 +79,8 @@ std::optional<Smoothing> smooth(const Quad_surface& s, std::span<const Diagonal>
     return std::nullopt;
   }
   if (!hexability_problems(*smaller).empty()) return std::nullopt;
-  Smoothing out{std::move(*smaller), Vertex_map<Vertex_id>(s.vertex_count()), glued->kept, {}};
-  for (std::size_t k = 0; k < out.surface.quad_count(); ++k) out.quad_of[sorted(out.surface.quads()[k])] = k;
+  Smoothing out{std::move(*smaller), Vertex_map<Vertex_id>(s.vertex_count()), Quad_map<Quad_index>(glued->kept), {}};
+  for (Quad_index k : out.surface.quad_indices()) out.quad_of[sorted(out.surface.quads()[k])] = k;
   Vertex_map<Vertex_id> compact_of(s.vertex_count(), Vertex_id{0});
   for (Vertex_id k : c.original.keys()) compact_of[c.original[k]] = k;
   for (Vertex_id v : s.vertices()) out.id[v] = compact_of[glued->rep[v]];
@@ -108,7 +108,7 @@ std::optional<Ladder_ends> column_ends(const Hex_mesh& mesh, const Hex_complex::
         std::find(end_rungs.begin(), end_rungs.end(), edges.of_dart[d]) == end_rungs.end())
       end_rungs.push_back(edges.of_dart[d]);
     if (u != pv || (v != pb && v != pd)) continue;
-    const std::optional<std::size_t> at = sm.input_quad(mesh, d);
+    const std::optional<Quad_index> at = sm.input_quad(mesh, d);
     if (!at) return std::nullopt;
     const Quad& input = s.quads()[*at];
     if (std::find(input.begin(), input.end(), a) == input.end()) continue;
@@ -134,7 +134,7 @@ std::optional<Hex_complex::Anchor> anchor_of(const Hex_mesh& mesh, const Quad_su
     if (!g.is_free(d, 3)) continue;
     const Vertex_id v = mesh.vertex(d), u = mesh.vertex(g.alpha(d, 0));
     if (v == glued_p || v == glued_q || u == glued_p || u == glued_q) continue;
-    const std::optional<std::size_t> q = sm.input_quad(mesh, d);
+    const std::optional<Quad_index> q = sm.input_quad(mesh, d);
     if (!q) return std::nullopt;
     for (int k = 0; k < 8; ++k) {
       const Dart e = Quad_surface::dart(*q, k);

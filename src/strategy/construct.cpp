@@ -48,18 +48,18 @@ Placement placement_for(const Wall_pattern& walls, bool bare) {
 // unless one of its cells was flagged in this round already.  A violation
 // without a cell's hex pillows the cells holding its vertices.  Whether any
 // cell was newly flagged.
-bool flag_violating_cells(const Construction& c, const Certificate& cert, std::vector<std::uint8_t>& pillowed) {
+bool flag_violating_cells(const Construction& c, const Certificate& cert, Quad_map<std::uint8_t>& pillowed) {
   auto cell_of = [&](std::size_t h) {
-    return static_cast<std::size_t>(std::upper_bound(c.cell_begin.begin(), c.cell_begin.end(), h) -
-                                    c.cell_begin.begin()) -
-           1;
+    return quad_at(
+        static_cast<std::size_t>(std::upper_bound(c.cell_begin.begin(), c.cell_begin.end(), h) - c.cell_begin.begin()) -
+        1);
   };
-  const std::vector<std::uint8_t> before = pillowed;
+  const Quad_map<std::uint8_t> before = pillowed;
   bool flagged = false;
   Vertex_map<std::uint8_t> named(c.vertex_count, 0);
   bool any_named = false;
   for (const Hex_violation& v : cert.violations) {
-    std::vector<std::size_t> cells;
+    std::vector<Quad_index> cells;
     for (Hex_index h : v.hexes)
       if (h.index() >= c.core_hexes) cells.push_back(cell_of(h.index()));
     if (cells.empty()) {
@@ -67,15 +67,15 @@ bool flag_violating_cells(const Construction& c, const Certificate& cert, std::v
       any_named = any_named || !v.vertices.empty();
       continue;
     }
-    if (std::any_of(cells.begin(), cells.end(), [&](std::size_t q) { return pillowed[q] && !before[q]; })) continue;
-    const auto open = std::find_if(cells.rbegin(), cells.rend(), [&](std::size_t q) { return !pillowed[q]; });
+    if (std::any_of(cells.begin(), cells.end(), [&](Quad_index q) { return pillowed[q] && !before[q]; })) continue;
+    const auto open = std::find_if(cells.rbegin(), cells.rend(), [&](Quad_index q) { return !pillowed[q]; });
     if (open == cells.rend()) continue;
     pillowed[*open] = 1;
     flagged = true;
   }
   if (!any_named) return flagged;
-  for (std::size_t q = 0; q + 1 < c.cell_begin.size(); ++q)
-    for (std::size_t h = c.cell_begin[q]; h < c.cell_begin[q + 1] && !pillowed[q]; ++h)
+  for (Quad_index q : pillowed.keys())
+    for (std::size_t h = c.cell_begin[q.index()]; h < c.cell_begin[q.index() + 1] && !pillowed[q]; ++h)
       if (std::any_of(c.hexes[h].begin(), c.hexes[h].end(), [&](Vertex_id x) { return named[x] != 0; })) {
         pillowed[q] = 1;
         flagged = true;
@@ -87,7 +87,7 @@ Construction fitted(const Quad_surface& s) {
   Quad_soup boundary;
   boundary.vertex_count = s.vertex_count();
   boundary.quads = s.quads();
-  std::vector<std::uint8_t> pillowed(s.quad_count(), 0);
+  Quad_map<std::uint8_t> pillowed(s.quad_count(), 0);
   for (std::size_t round = 1;; ++round) {
     Construction c = construct_hexes(s, pillowed);
     c.fitting_rounds = round;
@@ -105,10 +105,10 @@ Construction fitted(const Quad_surface& s) {
 
 Construction construct_hexes(const Quad_surface& s, Templates templates) {
   if (templates == Templates::fitted) return fitted(s);
-  return construct_hexes(s, std::vector<std::uint8_t>(s.quad_count(), templates == Templates::pillowed));
+  return construct_hexes(s, Quad_map<std::uint8_t>(s.quad_count(), templates == Templates::pillowed));
 }
 
-Construction construct_hexes(const Quad_surface& s, const std::vector<std::uint8_t>& pillowed_cells) {
+Construction construct_hexes(const Quad_surface& s, const Quad_map<std::uint8_t>& pillowed_cells) {
   Core core = build_core(s);
   const std::vector<std::uint8_t> three = three_quad_walls(s, core.edge_of_dart);
   Construction out;
@@ -120,16 +120,16 @@ Construction construct_hexes(const Quad_surface& s, const std::vector<std::uint8
   Vertex_map<Vertex_id> vertical(s.vertex_count(), unused);
   std::vector<Vertex_id> wall(three.size(), unused);
   for (Vertex_id v : s.vertices())
-    if (core.colour[v] == 1) vertical[v] = Vertex_id(next++);
+    if (core.colour[v] == 1) vertical[v] = vertex_at(next++);
   for (std::size_t e = 0; e < three.size(); ++e)
-    if (three[e]) wall[e] = Vertex_id(next++);
+    if (three[e]) wall[e] = vertex_at(next++);
 
   // The wall patterns in use, bare or pillowed, map to at most sixteen
   // placements; cache them.
   std::array<std::optional<Placement>, 32> placements;
   Vertex_map<Vertex_id> id(slot_count);
   Vertex_map<Vertex_id> local;
-  for (std::size_t q = 0; q < s.quad_count(); ++q) {
+  for (Quad_index q : s.quad_indices()) {
     out.cell_begin.push_back(out.hexes.size());
     Wall_pattern walls{};
     const bool bare = pillowed_cells[q] == 0;
@@ -158,9 +158,9 @@ Construction construct_hexes(const Quad_surface& s, const std::vector<std::uint8
     id[vertex_of(slot_t1)] = core.centre(q, 0);
     id[vertex_of(slot_t2)] = core.centre(q, 1);
 
-    local.assign(p.cell->vertex_count, unused);
+    local.resize(p.cell->vertex_count);  // every entry is set below
     for (Vertex_id k : local.keys())
-      local[k] = k.index() < slot_count ? id[Vertex_id(p.slot[k.index()])] : Vertex_id(next++);
+      local[k] = k.index() < slot_count ? id[Vertex_id(p.slot[k.index()])] : vertex_at(next++);
     for (const Hex& h : p.cell->hexes) {
       Hex g;
       for (std::size_t c = 0; c < 8; ++c) g[c] = local[h[c]];

@@ -11,10 +11,11 @@ Vertex_map<std::uint8_t> two_colour(const Quad_surface& s) {
   for (const Quad& q : s.quads())
     for (Vertex_id v : q) ++start[v.index() + 1];
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  // Quad corners 4q + k, by vertex.
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1), corner_of(4 * s.quad_count());
-  for (std::size_t q = 0; q < s.quad_count(); ++q)
+  for (Quad_index q : s.quad_indices())
     for (std::size_t k = 0; k < 4; ++k)
-      corner_of[fill[s.quads()[q][k].index()]++] = static_cast<std::uint32_t>(4 * q + k);
+      corner_of[fill[s.quads()[q][k].index()]++] = static_cast<std::uint32_t>(4 * q.index() + k);
   Vertex_map<std::uint8_t> colour(n, 2);
   std::vector<Vertex_id> stack;
   for (Vertex_id root : vertices(n)) {
@@ -25,7 +26,7 @@ Vertex_map<std::uint8_t> two_colour(const Quad_surface& s) {
       const Vertex_id v = stack.back();
       stack.pop_back();
       for (std::uint32_t i = start[v.index()]; i < start[v.index() + 1]; ++i) {
-        const Quad& q = s.quads()[corner_of[i] / 4];
+        const Quad& q = s.quads()[Quad_index(corner_of[i] / 4)];
         const std::size_t k = corner_of[i] % 4;
         for (std::size_t j : {(k + 1) % 4, (k + 3) % 4}) {
           const Vertex_id w = q[j];
@@ -73,7 +74,7 @@ void append_cone_hexes(const Cone_triangle& t, Vertex_id apex, std::vector<Hex>&
 
 namespace hexcomb::construct {
 
-std::array<Quad, 6> Core::boundary_quads(const Quad_surface& s, std::size_t q) const {
+std::array<Quad, 6> Core::boundary_quads(const Quad_surface& s, Quad_index q) const {
   const Vertex_id a = copy(corner(s, q, 0)), b = copy(corner(s, q, 1)), c = copy(corner(s, q, 2)), d = copy(corner(s, q, 3));
   const Vertex_id ab = edge_mid(edge(q, 0)), bc = edge_mid(edge(q, 1)), cd = edge_mid(edge(q, 2)), da = edge_mid(edge(q, 3));
   const Vertex_id m = diagonal_mid(q), t1 = centre(q, 0), t2 = centre(q, 1);
@@ -86,7 +87,7 @@ Core build_core(const Quad_surface& s) {
   core.colour = two_colour(s);
   core.edge_of_dart = s.edge_labels();
   core.black_corner.resize(n);
-  for (std::size_t q = 0; q < n; ++q) core.black_corner[q] = core.colour[s.quads()[q][0]] == 0 ? 0 : 1;
+  for (Quad_index q : s.quad_indices()) core.black_corner[q] = core.colour[s.quads()[q][0]] == 0 ? 0 : 1;
   std::size_t next = V;
   auto block = [&next](std::size_t size) {
     const std::size_t first = next;
@@ -99,23 +100,23 @@ Core build_core(const Quad_surface& s) {
   const Vertex_id apex = block(1), ray0 = block(V), fan0 = block(E), diagonal_fan0 = block(n), tet0 = block(2 * n);
   core.vertex_count = next;
   core.hexes.reserve(8 * n);
-  for (std::size_t q = 0; q < n; ++q) {
+  for (Quad_index q : s.quad_indices()) {
     const Vertex_id a = core.corner(s, q, 0), b = core.corner(s, q, 1), c = core.corner(s, q, 2), d = core.corner(s, q, 3);
     const std::uint32_t ab = core.edge(q, 0), bc = core.edge(q, 1), cd = core.edge(q, 2), da = core.edge(q, 3);
-    const Vertex_id m = core.diagonal_mid(q), diagonal_fan = shifted(diagonal_fan0, q);
+    const Vertex_id m = core.diagonal_mid(q), diagonal_fan = shifted(diagonal_fan0, q.index());
     append_cone_hexes({{core.copy(a), core.copy(b), core.copy(c)},
                        {core.edge_mid(ab), core.edge_mid(bc), m},
                        core.centre(q, 0),
                        {shifted(ray0, a.index()), shifted(ray0, b.index()), shifted(ray0, c.index())},
                        {shifted(fan0, ab), shifted(fan0, bc), diagonal_fan},
-                       shifted(tet0, 2 * q)},
+                       shifted(tet0, 2 * q.index())},
                       apex, core.hexes);
     append_cone_hexes({{core.copy(a), core.copy(c), core.copy(d)},
                        {m, core.edge_mid(cd), core.edge_mid(da)},
                        core.centre(q, 1),
                        {shifted(ray0, a.index()), shifted(ray0, c.index()), shifted(ray0, d.index())},
                        {diagonal_fan, shifted(fan0, cd), shifted(fan0, da)},
-                       shifted(tet0, 2 * q + 1)},
+                       shifted(tet0, 2 * q.index() + 1)},
                       apex, core.hexes);
   }
   return core;

@@ -42,27 +42,27 @@ void append_cone_hexes(const Cone_triangle& t, Vertex_id apex, std::vector<Hex>&
 struct Core {
   std::vector<Hex> hexes;
   Vertex_map<std::uint8_t> colour;         // per input vertex: 0 black, 1 white
-  std::vector<std::uint8_t> black_corner;  // per quad: 0 or 1, the index of a black corner
+  Quad_map<std::uint8_t> black_corner;     // per quad: 0 or 1, the index of a black corner
   Dart_map<std::uint32_t> edge_of_dart;    // Quad_surface::edge_labels()
   Vertex_id copy0{0}, mid0{0}, quad0{0};
   std::size_t vertex_count = 0;           // ids used so far
 
   Vertex_id copy(Vertex_id v) const { return shifted(copy0, v.index()); }
   Vertex_id edge_mid(std::uint32_t e) const { return shifted(mid0, e); }
-  Vertex_id diagonal_mid(std::size_t q) const { return shifted(quad0, 3 * q); }
-  Vertex_id centre(std::size_t q, int triangle) const {
+  Vertex_id diagonal_mid(Quad_index q) const { return shifted(quad0, 3 * q.index()); }
+  Vertex_id centre(Quad_index q, int triangle) const {
     return shifted(diagonal_mid(q), 1 + static_cast<std::size_t>(triangle));
   }
   // Corner i of quad q counted from its black corner a (a, b, c, d), and the
   // edge from corner i to corner i + 1.
-  Vertex_id corner(const Quad_surface& s, std::size_t q, int i) const {
+  Vertex_id corner(const Quad_surface& s, Quad_index q, int i) const {
     return s.quads()[q][static_cast<std::size_t>((black_corner[q] + i) % 4)];
   }
-  std::uint32_t edge(std::size_t q, int i) const {
+  std::uint32_t edge(Quad_index q, int i) const {
     return edge_of_dart[Quad_surface::dart(q, 2 * ((black_corner[q] + i) % 4))];
   }
   // The six quads of R inside quad q, oriented like q.
-  std::array<Quad, 6> boundary_quads(const Quad_surface& s, std::size_t q) const;
+  std::array<Quad, 6> boundary_quads(const Quad_surface& s, Quad_index q) const;
 };
 
 // Builds the core in O(n); the surface must be an even 3-connected sphere.

@@ -25,22 +25,22 @@ int side_of(Side s) { return static_cast<int>(s % 4); }
 
 class Peeler {
  public:
-  Peeler(const Quad_surface& s, const Peeling_options& options) : options_(options), quad_(s.quads()) {
+  Peeler(const Quad_surface& s, const Peeling_options& options) : options_(options), quad_(s.quads().values()) {
     const std::size_t n = quad_.size();
     alive_.assign(n, 1);
     alive_count_ = n;
     next_.resize(4 * n);
     for (std::size_t q = 0; q < n; ++q)
       for (int k = 0; k < 4; ++k) {
-        const Dart d = s.map().alpha(Quad_surface::dart(q, 2 * k), 2);
-        next_[4 * q + static_cast<std::size_t>(k)] =
-            static_cast<Side>(4 * Quad_surface::quad_of(d) + static_cast<std::size_t>(Quad_surface::side_of(d)));
+        const Dart d = s.map().alpha(Quad_surface::dart(quad_at(q), 2 * k), 2);
+        next_[4 * q + static_cast<std::size_t>(k)] = static_cast<Side>(
+            4 * Quad_surface::quad_of(d).index() + static_cast<std::size_t>(Quad_surface::side_of(d)));
       }
     const Chords chords(s);
     const std::size_t c_count = chords.size();
     chord_.resize(2 * n);
     for (std::size_t q = 0; q < n; ++q) {
-      const auto [a, b] = chords.chords_of_quad(q);
+      const auto [a, b] = chords.chords_of_quad(quad_at(q));
       chord_[2 * q] = static_cast<std::uint32_t>(a);
       chord_[2 * q + 1] = static_cast<std::uint32_t>(b);
     }
@@ -51,7 +51,7 @@ class Peeler {
     count1_.assign(c_count, 0);
     for (std::size_t c = 0; c < c_count; ++c) {
       length_[c] = chords.length(c);
-      start_[c] = chords.quad(c, 0);
+      start_[c] = chords.quad(c, 0).index();
       if (chords.self_intersections(c).empty()) simple_[c / 64] |= std::uint64_t{1} << (c % 64);
     }
     vertex_count_ = s.vertex_count();
@@ -338,6 +338,8 @@ class Peeler {
   }
 
   const Peeling_options& options_;
+  // The quads, sides (4q + k) and chord segments (2q + s) by the surface's
+  // quad numbers as plain integers: the peeler's own arithmetic on them.
   std::vector<Quad> quad_;
   std::vector<char> alive_;
   std::size_t alive_count_ = 0;
@@ -362,7 +364,7 @@ class Peeler {
 
 std::optional<Hex> cube_hex(const Quad_surface& s) {
   if (s.quad_count() != 6 || s.vertex_count() != 8) return std::nullopt;
-  const Quad& b = s.quads()[0];
+  const Quad& b = s.quads()[Quad_index(0)];
   Hex h{};
   // Reference face 0 is (0,3,2,1) outward.
   h[0] = b[0];
@@ -373,7 +375,7 @@ std::optional<Hex> cube_hex(const Quad_surface& s) {
     // The corner above h[i]: its neighbour that is not on the bottom quad.
     const Vertex_id v = h[i];
     Vertex_id up = none;
-    for (std::size_t q : s.quads_around(v)) {
+    for (Quad_index q : s.quads_around(v)) {
       const Quad& quad = s.quads()[q];
       for (std::size_t k = 0; k < 4; ++k)
         if (quad[k] == v)

@@ -35,7 +35,7 @@ class Searcher {
       : options_(options),
         db_(db),
         known_(options.known_meshes.get()),
-        cavity_(surface.quads(), surface.vertex_count()),
+        cavity_(surface.quads().values(), surface.vertex_count()),
         start_(Clock::now()) {
     const Canonical_form root = canonical_form(cavity_.alive_faces(), true);
     // The root surface's automorphisms, from labelling 0 to each other one.

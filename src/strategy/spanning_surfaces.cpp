@@ -63,14 +63,14 @@ constexpr int vertical_dart = ref::first_dart_in_direction[2];
 
 // The collar hex under quad q: the collar numbers its hexes as the surface
 // numbers its quads.
-Hex_index collar_hex(std::size_t q) { return hex_at(q); }
+Hex_index collar_hex(Quad_index q) { return Hex_index(q.index()); }
 
 }  // namespace
 
 Hex_complex collar(const Quad_surface& surface) {
   Hex_complex c;
   const Gmap<2>& m = surface.map();
-  for (std::size_t q = 0; q < surface.quad_count(); ++q) c.add_hex();
+  for (std::size_t k = 0; k < surface.quad_count(); ++k) c.add_hex();  // hex collar_hex(q) under quad q
   // Surface dart 8q + j is dart j of the outer face of hex q (the same quad
   // numbering); across an edge the side faces above it are glued.
   auto above = [&](Dart d) {
@@ -121,9 +121,9 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
           for (std::size_t q = p + 1; q < f; ++q)
             for (int j = 0; j < 8; ++j) {
               Hex_complex g = c;
-              if (!g.map().is_free(Hex_complex::dart(collar_hex(p), 8 * inner_face), 3) ||
-                  !g.glue(Hex_complex::dart(collar_hex(p), 8 * inner_face),
-                          Hex_complex::dart(collar_hex(q), 8 * inner_face + j)))
+              if (!g.map().is_free(Hex_complex::dart(collar_hex(quad_at(p)), 8 * inner_face), 3) ||
+                  !g.glue(Hex_complex::dart(collar_hex(quad_at(p)), 8 * inner_face),
+                          Hex_complex::dart(collar_hex(quad_at(q)), 8 * inner_face + j)))
                 continue;
               bare.push_back({p, q});
               add_bare(g, p + 1, bare);

@@ -25,10 +25,10 @@ class Cut_search {
   // quad.
   bool set_boundary(const Quad_surface& collapsed, std::span<const std::int8_t> quad_side) {
     std::map<std::array<Vertex_id, 4>, std::int8_t> side_of_quad;
-    for (std::size_t q = 0; q < collapsed.quad_count(); ++q) {
+    for (Quad_index q : collapsed.quad_indices()) {
       Quad k = collapsed.quads()[q];
       std::sort(k.begin(), k.end());
-      side_of_quad[k] = quad_side[q];
+      side_of_quad[k] = quad_side[q.index()];
     }
     const std::size_t n = cut_.mesh().hex_count();
     side_.assign(n + cut_.boundary_face_count(), -1);
@@ -148,7 +148,7 @@ class Cut_search {
     id.resize(s.vertex_count, no_vertex);
     auto next = static_cast<std::uint32_t>(target_.vertex_count());
     for (Vertex_id& v : id)
-      if (v == no_vertex) v = Vertex_id(next++);
+      if (v == no_vertex) v = vertex_at(next++);
     const bool mirrored = form.labellings[0].mirrored != target_form_.labellings[0].mirrored;
     Inserted_surface out;
     out.vertex_count = next;

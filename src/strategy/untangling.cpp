@@ -432,7 +432,10 @@ class Untangler {
  public:
   Untangler(const Quad_soup& surface, const std::vector<Hex>& placed, std::size_t vertex_count,
             const Untangling_options& options)
-      : options_(options), cavity_(surface.quads, vertex_count, placed), sides_(cavity_), placed_(placed.size()) {}
+      : options_(options),
+        cavity_(surface.quads.values(), vertex_count, placed),
+        sides_(cavity_),
+        placed_(placed.size()) {}
 
   Untangling run();
 
@@ -1044,7 +1047,7 @@ Untangling Untangler::run() {
   r.vertex_count = cavity_.vertex_count();
   Quad_soup faces;
   faces.vertex_count = cavity_.vertex_count();
-  faces.quads = cavity_.alive_faces();
+  faces.quads = Quad_map<Quad>(cavity_.alive_faces());
   r.left = compacted(faces);
   // The labels compacted() keeps are the cavity's ids.
   for (std::size_t label : r.left.vertex_labels) r.left_ids.push_back(vertex_at(label));

@@ -19,7 +19,7 @@ Circuit_report report_circuits(Closed_curve curve, const Chord_analysis_options&
 
 namespace {
 
-std::vector<int> orders_of(const std::map<std::size_t, int>& minimum_order) {
+std::vector<int> orders_of(const std::map<Quad_index, int>& minimum_order) {
   std::vector<int> m;
   for (const auto& [quad, order] : minimum_order) m.push_back(order);
   return m;
@@ -27,7 +27,7 @@ std::vector<int> orders_of(const std::map<std::size_t, int>& minimum_order) {
 
 }  // namespace
 
-Chord_analysis analyze_chords(const Quad_surface& surface, std::optional<std::size_t> window, int corner,
+Chord_analysis analyze_chords(const Quad_surface& surface, std::optional<Quad_index> window, int corner,
                               const Chord_analysis_options& options) {
   Chord_analysis a{Chords(surface), std::nullopt, {}, {}};
   if (surface.euler_characteristic() != 2) return a;

@@ -8,11 +8,10 @@
 namespace hexcomb {
 
 std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords& chords, std::size_t c) {
-  const std::size_t n = s.quad_count();
-  std::vector<bool> strip(n, false);
+  Quad_map<bool> strip(s.quad_count(), false);
   Union_find_of<Vertex_id> classes(s.vertex_count());
   for (Dart d : chords.darts(c)) {
-    const std::size_t q = Quad_surface::quad_of(d);
+    const Quad_index q = Quad_surface::quad_of(d);
     const auto e = static_cast<std::size_t>(Quad_surface::side_of(d));
     strip[q] = true;
     const Quad& quad = s.quads()[q];
@@ -23,7 +22,7 @@ std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords
   Chord_collapse out;
   out.rep.resize(s.vertex_count());
   for (Vertex_id v : s.vertices()) out.rep[v] = classes.find(v);
-  for (std::size_t q = 0; q < n; ++q) {
+  for (Quad_index q : s.quad_indices()) {
     if (strip[q]) continue;
     out.kept.push_back(q);
     Quad m = s.quads()[q];
@@ -38,7 +37,7 @@ std::optional<Chord_collapse> collapse_chord(const Quad_surface& s, const Chords
   std::map<std::pair<Vertex_id, Vertex_id>, std::vector<std::pair<std::size_t, bool>>> at_edge;
   for (std::size_t k = 0; k < out.kept.size(); ++k)
     for (int side = 0; side < 4; ++side) {
-      const std::size_t q = out.kept[k];
+      const Quad_index q = out.kept[k];
       const bool on_loop = strip[Quad_surface::quad_of(s.map().alpha(Quad_surface::dart(q, 2 * side), 2))];
       Vertex_id a = out.quads[k][static_cast<std::size_t>(side)], b = out.quads[k][static_cast<std::size_t>((side + 1) % 4)];
       if (a > b) std::swap(a, b);

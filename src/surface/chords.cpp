@@ -22,7 +22,7 @@ Chords::Chords(const Quad_surface& surface) {
   // (which keeps its vertex ids, in any quad order) number chords alike.
   std::vector<std::tuple<Vertex_id, Vertex_id, Dart>> starts;
   starts.reserve(2 * quads);
-  for (std::size_t q = 0; q < quads; ++q)
+  for (Quad_index q : surface.quad_indices())
     for (int side = 0; side < 4; ++side) {
       const Dart d = Quad_surface::dart(q, 2 * side);
       const Vertex_id u = surface.vertex(d), v = surface.vertex(map.alpha(d, 0));
@@ -52,33 +52,33 @@ Chords::Chords(const Quad_surface& surface) {
   }
 }
 
-int Chords::crossing_sign(std::size_t q, int side, int from_corner) const {
+int Chords::crossing_sign(Quad_index q, int side, int from_corner) const {
   const Chord_step at = segment_[segment(q, side)];
   const int entry = Quad_surface::side_of(darts_[start_[at.chord] + at.step]);
   const int left = entry == side ? side : (side + 1) % 4;
   return from_corner == left ? -1 : +1;
 }
 
-std::vector<std::size_t> Chords::self_intersections(std::size_t c) const {
-  std::vector<std::size_t> out;
+std::vector<Quad_index> Chords::self_intersections(std::size_t c) const {
+  std::vector<Quad_index> out;
   for (std::size_t k = 0; k < length(c); ++k) {
-    const std::size_t q = quad(c, k);
+    const Quad_index q = quad(c, k);
     if (is_self_intersection(q) && steps_in(q)[0] == k) out.push_back(q);
   }
   return out;
 }
 
-std::array<std::size_t, 2> Chords::steps_in(std::size_t q) const {
-  const std::size_t a = segment_[2 * q].step, b = segment_[2 * q + 1].step;
+std::array<std::size_t, 2> Chords::steps_in(Quad_index q) const {
+  const std::size_t a = segment_[segment(q, 0)].step, b = segment_[segment(q, 1)].step;
   return {std::min(a, b), std::max(a, b)};
 }
 
-std::vector<std::size_t> Chords::crossings(std::size_t a, std::size_t b) const {
-  std::vector<std::size_t> out;
+std::vector<Quad_index> Chords::crossings(std::size_t a, std::size_t b) const {
+  std::vector<Quad_index> out;
   if (a == b) return out;
   const std::size_t walk = length(a) <= length(b) ? a : b, other = walk == a ? b : a;
   for (std::size_t k = 0; k < length(walk); ++k) {
-    const std::size_t q = quad(walk, k);
+    const Quad_index q = quad(walk, k);
     const auto cs = chords_of_quad(q);
     if ((cs[0] == walk && cs[1] == other) || (cs[1] == walk && cs[0] == other)) out.push_back(q);
   }
@@ -87,8 +87,8 @@ std::vector<std::size_t> Chords::crossings(std::size_t a, std::size_t b) const {
 }
 
 std::vector<Chord_crossing> Chords::pairwise_crossings() const {
-  std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> all;
-  for (std::size_t q = 0; q < quad_count(); ++q) {
+  std::vector<std::tuple<std::size_t, std::size_t, Quad_index>> all;
+  for (Quad_index q : quad_indices()) {
     const auto cs = chords_of_quad(q);
     if (cs[0] != cs[1]) all.emplace_back(std::min(cs[0], cs[1]), std::max(cs[0], cs[1]), q);
   }

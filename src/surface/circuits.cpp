@@ -21,11 +21,11 @@ struct Working_curve {
   const Closed_curve* curve;
   std::vector<std::size_t> positions;
 
-  std::size_t quad(std::size_t i) const { return curve->quads[positions[i]]; }
+  Quad_index quad(std::size_t i) const { return curve->quads[positions[i]]; }
   std::size_t size() const { return positions.size(); }
   // The indices (into positions) of each quad visited twice.
-  std::unordered_map<std::size_t, std::pair<std::size_t, std::size_t>> doubles() const {
-    std::unordered_map<std::size_t, std::pair<std::size_t, std::size_t>> first, both;
+  std::unordered_map<Quad_index, std::pair<std::size_t, std::size_t>> doubles() const {
+    std::unordered_map<Quad_index, std::pair<std::size_t, std::size_t>> first, both;
     for (std::size_t i = 0; i < size(); ++i) {
       auto [it, fresh] = first.try_emplace(quad(i), i, i);
       if (!fresh) both[quad(i)] = {it->second.first, i};
@@ -47,8 +47,8 @@ std::vector<std::size_t> arc(std::size_t i, std::size_t j, std::size_t n) {
 // The circuit on the arc from index i to index j (visits of its base), when
 // no quad strictly inside is visited twice; `twice` holds the curve's points.
 bool make_circuit(const Working_curve& w, std::size_t i, std::size_t j,
-                  const std::unordered_map<std::size_t, std::pair<std::size_t, std::size_t>>& twice, Circuit& out) {
-  std::set<std::size_t> inside;
+                  const std::unordered_map<Quad_index, std::pair<std::size_t, std::size_t>>& twice, Circuit& out) {
+  std::set<Quad_index> inside;
   out.visits.clear();
   out.crossings.clear();
   out.base = w.quad(i);
@@ -67,7 +67,7 @@ bool strictly_inside(std::size_t k, std::size_t i, std::size_t j) { return i < k
 // Every triple-circuit of the working curve.
 std::vector<Triple_circuit> triples_of(const Working_curve& w) {
   const auto twice = w.doubles();
-  std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> points(twice.begin(), twice.end());
+  std::vector<std::pair<Quad_index, std::pair<std::size_t, std::size_t>>> points(twice.begin(), twice.end());
   std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.second.first < b.second.first; });
   std::vector<Triple_circuit> out;
   const std::size_t n = w.size();
@@ -90,7 +90,7 @@ std::vector<Triple_circuit> triples_of(const Working_curve& w) {
       std::set<std::size_t> cut;
       for (std::size_t k : t.left.visits) cut.insert(k);
       for (std::size_t k : t.right.visits) cut.insert(k);
-      std::set<std::size_t> seen;
+      std::set<Quad_index> seen;
       t.middle_is_circuit = true;
       for (std::size_t k = 0; k < n; ++k) {
         const std::size_t pos = w.positions[k];
@@ -117,19 +117,19 @@ struct Search {
   const Closed_curve& curve;
   const Decomposition_options& options;
   std::size_t steps = 0;
-  std::set<std::set<std::pair<std::size_t, std::size_t>>> seen, visited;
+  std::set<std::set<std::pair<Quad_index, Quad_index>>> seen, visited;
   std::vector<Decomposition> found;
   std::vector<Triple_circuit> path;
 
-  std::set<std::pair<std::size_t, std::size_t>> pairs() const {
-    std::set<std::pair<std::size_t, std::size_t>> key;
+  std::set<std::pair<Quad_index, Quad_index>> pairs() const {
+    std::set<std::pair<Quad_index, Quad_index>> key;
     for (const auto& t : path) key.insert({std::min(t.p, t.q), std::max(t.p, t.q)});
     return key;
   }
 
   void record() {
     if (!seen.insert(pairs()).second) return;
-    std::set<std::size_t> used;
+    std::set<Quad_index> used;
     for (const auto& t : path) {
       used.insert(t.p);
       used.insert(t.q);
@@ -169,7 +169,7 @@ std::vector<Circuit> circuits(const Closed_curve& curve) {
   Working_curve w{&curve, {}};
   for (std::size_t i = 0; i < curve.quads.size(); ++i) w.positions.push_back(i);
   const auto twice = w.doubles();
-  std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> points(twice.begin(), twice.end());
+  std::vector<std::pair<Quad_index, std::pair<std::size_t, std::size_t>>> points(twice.begin(), twice.end());
   std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.second.first < b.second.first; });
   std::vector<Circuit> out;
   for (const auto& [quad, where] : points) {

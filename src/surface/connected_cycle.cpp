@@ -64,9 +64,9 @@ std::vector<Connected_cycle> connected_cycles(const Quad_surface& surface, const
     }
   }
 
-  std::vector<std::size_t> points = chords.self_intersections(a);
-  for (std::size_t q : chords.self_intersections(b)) points.push_back(q);
-  for (std::size_t q : chords.crossings(a, b)) points.push_back(q);
+  std::vector<Quad_index> points = chords.self_intersections(a);
+  for (Quad_index q : chords.self_intersections(b)) points.push_back(q);
+  for (Quad_index q : chords.crossings(a, b)) points.push_back(q);
 
   std::vector<Connected_cycle> out;
   for (int s : {+1, -1}) {
@@ -97,7 +97,7 @@ std::vector<Connected_cycle> connected_cycles(const Quad_surface& surface, const
     for (std::size_t i = 0; i < lb; ++i)
       cc.curve.quads.push_back(s == 1 ? chords.quad(b, (cc.second_step + i) % lb)
                                       : chords.quad(b, (cc.second_step + lb - 1 - i) % lb));
-    for (std::size_t q : points) {
+    for (Quad_index q : points) {
       int lowest = std::numeric_limits<int>::max();
       for (Vertex_id v : surface.quads()[q]) lowest = std::min(lowest, oa[v] + s * ob[v]);
       cc.curve.minimum_order[q] = lowest;

@@ -8,7 +8,7 @@ namespace hexcomb {
 
 std::optional<Chord_collapse> collapse_diagonals(const Quad_surface& s, std::span<const Diagonal> diagonals) {
   Union_find_of<Vertex_id> classes(s.vertex_count());
-  std::vector<bool> gone(s.quad_count(), false);
+  Quad_map<bool> gone(s.quad_count(), false);
   for (const Diagonal& d : diagonals) {
     const Quad& q = s.quads()[d.quad];
     if (!classes.unite(q[static_cast<std::size_t>(d.corner)], q[static_cast<std::size_t>(d.corner + 2)]))
@@ -18,7 +18,7 @@ std::optional<Chord_collapse> collapse_diagonals(const Quad_surface& s, std::spa
   Chord_collapse out;
   out.rep.resize(s.vertex_count());
   for (Vertex_id v : s.vertices()) out.rep[v] = classes.find(v);
-  for (std::size_t q = 0; q < s.quad_count(); ++q) {
+  for (Quad_index q : s.quad_indices()) {
     if (gone[q]) continue;
     Quad m = s.quads()[q];
     for (Vertex_id& v : m) v = out.rep[v];

@@ -7,7 +7,7 @@ namespace hexcomb {
 std::vector<Self_intersection_point> self_intersection_points(const Chords& chords, const Window_orders& window,
                                                               std::size_t c) {
   std::vector<Self_intersection_point> out;
-  for (std::size_t q : chords.self_intersections(c)) {
+  for (Quad_index q : chords.self_intersections(c)) {
     Self_intersection_point p;
     p.chord = c;
     p.quad = q;

@@ -1,5 +1,7 @@
 #include "hexcomb/surface/quad_surface.hpp"
 
+#include "hexcomb/kernel/handle_format.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -38,9 +40,9 @@ std::string Surface_problem::message() const {
   return m;
 }
 
-std::string Quad_soup::where(std::size_t q) const {
+std::string Quad_soup::where(Quad_index q) const {
   const std::string file = source.empty() ? std::string("<input>") : source;
-  if (q < quad_line.size() && quad_line[q] > 0) return fmt::format("{}:{}", file, quad_line[q]);
+  if (quad_line.contains(q) && quad_line[q] > 0) return fmt::format("{}:{}", file, quad_line[q]);
   return file;
 }
 
@@ -67,14 +69,14 @@ Quad_soup compacted(const Quad_soup& soup) {
 
 namespace {
 
-[[noreturn]] void fail(const Quad_soup& soup, Surface_rule rule, std::size_t quad, std::string detail) {
+[[noreturn]] void fail(const Quad_soup& soup, Surface_rule rule, Quad_index quad, std::string detail) {
   throw Surface_error(Surface_problem{rule, std::move(detail), soup.where(quad)});
 }
 
 // One side of one quad, keyed by its undirected edge.
 struct Side {
   std::uint64_t key;
-  std::uint32_t quad;
+  Quad_index quad;
   std::uint8_t side;
 };
 
@@ -87,7 +89,7 @@ std::array<Vertex_id, 4> rotated(const Quad& q) {
 
 }  // namespace
 
-Quad_surface Quad_surface::from_quads(std::vector<Quad> quads, std::string name) {
+Quad_surface Quad_surface::from_quads(Quad_map<Quad> quads, std::string name) {
   Quad_soup soup;
   soup.name = std::move(name);
   std::size_t top = 0;
@@ -101,7 +103,7 @@ Quad_surface Quad_surface::from_quads(std::vector<Quad> quads, std::string name)
 Quad_surface Quad_surface::from_soup(const Quad_soup& soup) {
   const std::size_t nq = soup.quads.size();
   const std::size_t nv = soup.vertex_count;
-  constexpr std::size_t nowhere = static_cast<std::size_t>(-1);
+  constexpr Quad_index nowhere = no_quad;
   if (nq == 0) fail(soup, Surface_rule::empty, nowhere, "no quads");
   if (nq > (std::size_t{1} << 28)) fail(soup, Surface_rule::parse, nowhere, "more than 2^28 quads");
   // Checked before the per-vertex tables are sized, so that an announced
@@ -112,7 +114,7 @@ Quad_surface Quad_surface::from_soup(const Quad_soup& soup) {
 
   // Per-quad rules.
   Vertex_map<std::uint32_t> uses(nv, 0);
-  for (std::size_t q = 0; q < nq; ++q) {
+  for (Quad_index q : soup.quads.keys()) {
     const Quad& quad = soup.quads[q];
     for (Vertex_id v : quad)
       if (v.index() >= nv)
@@ -132,8 +134,9 @@ Quad_surface Quad_surface::from_soup(const Quad_soup& soup) {
 
   // The same quad twice, in the same orientation.
   {
-    std::vector<std::pair<std::array<Vertex_id, 4>, std::uint32_t>> keys(nq);
-    for (std::size_t q = 0; q < nq; ++q) keys[q] = {rotated(soup.quads[q]), static_cast<std::uint32_t>(q)};
+    std::vector<std::pair<std::array<Vertex_id, 4>, Quad_index>> keys;
+    keys.reserve(nq);
+    for (Quad_index q : soup.quads.keys()) keys.emplace_back(rotated(soup.quads[q]), q);
     std::sort(keys.begin(), keys.end());
     for (std::size_t k = 1; k < nq; ++k)
       if (keys[k].first == keys[k - 1].first)
@@ -144,10 +147,9 @@ Quad_surface Quad_surface::from_soup(const Quad_soup& soup) {
   // Pair up the sides by undirected edge.
   std::vector<Side> sides;
   sides.reserve(4 * nq);
-  for (std::size_t q = 0; q < nq; ++q)
+  for (Quad_index q : soup.quads.keys())
     for (int i = 0; i < 4; ++i)
-      sides.push_back({undirected_key(soup.quads[q][i], soup.quads[q][(i + 1) % 4]), static_cast<std::uint32_t>(q),
-                       static_cast<std::uint8_t>(i)});
+      sides.push_back({undirected_key(soup.quads[q][i], soup.quads[q][(i + 1) % 4]), q, static_cast<std::uint8_t>(i)});
   std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) {
     return a.key != b.key ? a.key < b.key : a.quad < b.quad;
   });
@@ -159,7 +161,7 @@ Quad_surface Quad_surface::from_soup(const Quad_soup& soup) {
   s.labels_ = soup.vertex_labels;
   s.vertex_count_ = nv;
   s.map_.create_darts(8 * nq);
-  for (std::size_t q = 0; q < nq; ++q)
+  for (Quad_index q : soup.quads.keys())
     for (int i = 0; i < 4; ++i) {
       s.map_.link_alpha(dart(q, 2 * i), dart(q, 2 * i + 1), 0);
       s.map_.link_alpha(dart(q, 2 * i + 1), dart(q, (2 * i + 2) % 8), 1);
@@ -192,7 +194,7 @@ Quad_surface Quad_surface::from_soup(const Quad_soup& soup) {
   // Glue the two sides of every edge at matching vertices.
   bool consistent = true;
   std::uint64_t inconsistent_edge = 0;
-  std::uint32_t inconsistent_q1 = 0, inconsistent_q2 = 0;
+  Quad_index inconsistent_q1{}, inconsistent_q2{};
   for (auto [k, e] : groups) {
     const Side& a = sides[k];
     const Side& b = sides[k + 1];
@@ -244,8 +246,8 @@ Quad_surface Quad_surface::from_soup(const Quad_soup& soup) {
   return s;
 }
 
-std::vector<std::size_t> Quad_surface::quads_around(Vertex_id v) const {
-  std::vector<std::size_t> out;
+std::vector<Quad_index> Quad_surface::quads_around(Vertex_id v) const {
+  std::vector<Quad_index> out;
   const Dart start = vertex_dart_[v];
   Dart d = start;
   do {
@@ -261,18 +263,18 @@ namespace {
 
 // The first pair of quads sharing a pair of opposite corners, if any.
 struct Shared_diagonal {
-  std::size_t q1, q2;
+  Quad_index q1, q2;
   Vertex_id u, w;
 };
 
 std::optional<Shared_diagonal> find_shared_diagonal(const Quad_surface& s) {
-  std::unordered_map<std::uint64_t, std::uint32_t> owner;
+  std::unordered_map<std::uint64_t, Quad_index> owner;
   owner.reserve(4 * s.quad_count());
-  for (std::size_t q = 0; q < s.quad_count(); ++q) {
+  for (Quad_index q : s.quad_indices()) {
     const Quad& quad = s.quads()[q];
     for (int i = 0; i < 2; ++i) {
       const auto key = undirected_key(quad[i], quad[i + 2]);
-      auto [it, fresh] = owner.emplace(key, static_cast<std::uint32_t>(q));
+      auto [it, fresh] = owner.emplace(key, q);
       if (!fresh) return Shared_diagonal{it->second, q, std::min(quad[i], quad[i + 2]), std::max(quad[i], quad[i + 2])};
     }
   }

@@ -89,7 +89,7 @@ class Diagonal_set {
 // while it has no repeated pair the surface is 3-connected.
 class Growing_sphere {
  public:
-  explicit Growing_sphere(const Quad_soup& start) : quads_(start.quads), vertex_count_(start.vertex_count) {
+  explicit Growing_sphere(const Quad_soup& start) : quads_(start.quads.values()), vertex_count_(start.vertex_count) {
     degree_.assign(vertex_count_, 0);
     twin_.assign(4 * quads_.size(), 0);
     std::unordered_map<std::uint64_t, std::uint32_t> directed;
@@ -190,7 +190,7 @@ class Growing_sphere {
     Quad_soup soup;
     soup.name = std::move(name);
     soup.vertex_count = vertex_count_;
-    soup.quads = std::move(quads_);
+    soup.quads = Quad_map<Quad>(std::move(quads_));
     return soup;
   }
 
@@ -209,7 +209,7 @@ class Growing_sphere {
 
 // Splits quad q = (a, b, c, d) into (a, b, c, x) and (a, x, c, d) with a new
 // degree-2 vertex x.
-void split_quad_with_degree_two_vertex(Quad_soup& soup, std::size_t q) {
+void split_quad_with_degree_two_vertex(Quad_soup& soup, Quad_index q) {
   const Quad old = soup.quads[q];
   const Vertex_id x = vertex_at(soup.vertex_count++);
   soup.quads[q] = {old[0], old[1], old[2], x};
@@ -238,17 +238,17 @@ void grow_once(Growing_sphere& g, Rng& rng) {
 // Those two share the opposite corners a and c, a 2-vertex cut; every degree
 // stays >= 3 and the graph stays simple.  F = F1 + F2.
 Quad_soup two_sum(Quad_soup first, const Quad_soup& second, Rng& rng) {
-  const std::size_t q1 = rng.below(first.quads.size()), q2 = rng.below(second.quads.size());
+  const Quad_index q1 = quad_at(rng.below(first.quads.size())), q2 = quad_at(rng.below(second.quads.size()));
   const std::size_t r = rng.below(4);
   const Quad p = first.quads[q1];
   const auto corner = [&](std::size_t c) { return second.quads[q2][(r + c) % 4]; };
   Vertex_map<Vertex_id> id(second.vertex_count, no_vertex);
   auto next = static_cast<std::uint32_t>(first.vertex_count);
   for (Vertex_id v : vertices(second.vertex_count))
-    id[v] = v == corner(0) ? p[0] : v == corner(2) ? p[2] : Vertex_id(next++);
-  first.quads[q1] = first.quads.back();
+    id[v] = v == corner(0) ? p[0] : v == corner(2) ? p[2] : vertex_at(next++);
+  first.quads[q1] = first.quads[quad_at(first.quads.size() - 1)];
   first.quads.pop_back();
-  for (std::size_t q = 0; q < second.quads.size(); ++q)
+  for (Quad_index q : second.quads.keys())
     if (q != q2) first.quads.push_back({id[second.quads[q][0]], id[second.quads[q][1]], id[second.quads[q][2]], id[second.quads[q][3]]});
   first.quads.push_back({p[0], p[1], p[2], id[corner(3)]});
   first.quads.push_back({p[2], p[3], p[0], id[corner(1)]});
@@ -261,7 +261,8 @@ void shuffle(Quad_soup& soup, Rng& rng) {
   std::vector<Vertex_id> order(vertices(soup.vertex_count).begin(), vertices(soup.vertex_count).end());
   for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
   const Vertex_map<Vertex_id> id(std::move(order));
-  for (std::size_t i = soup.quads.size(); i > 1; --i) std::swap(soup.quads[i - 1], soup.quads[rng.below(i)]);
+  for (std::size_t i = soup.quads.size(); i > 1; --i)
+    std::swap(soup.quads[quad_at(i - 1)], soup.quads[quad_at(rng.below(i))]);
   for (Quad& q : soup.quads) {
     const std::size_t r = rng.below(4);
     Quad out;
@@ -339,7 +340,7 @@ Quad_soup random_quad_sphere(std::size_t quads, std::uint64_t seed, const Random
       // splits with degree-2 vertices.
       const std::size_t base = is_achievable_three_connected(n - 1) ? n - 1 : 6;
       soup = grow_three_connected(base, rng);
-      while (soup.quads.size() < n) split_quad_with_degree_two_vertex(soup, rng.below(soup.quads.size()));
+      while (soup.quads.size() < n) split_quad_with_degree_two_vertex(soup, quad_at(rng.below(soup.quads.size())));
     }
   }
   shuffle(soup, rng);

@@ -20,7 +20,7 @@ struct Loop {
 
 // The points of seq visited twice, by first visit: (first, second) indices.
 std::vector<Loop> doubles(const Closed_curve& curve, const std::vector<std::size_t>& seq) {
-  std::unordered_map<std::size_t, std::size_t> first;
+  std::unordered_map<Quad_index, std::size_t> first;
   std::vector<Loop> out;
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const auto [it, fresh] = first.try_emplace(curve.quads[seq[i]], i);
@@ -44,7 +44,7 @@ std::vector<Loop> innermost(const std::vector<Loop>& loops) {
   return out;  // by close, and so by first visit too: innermost loops do not nest
 }
 
-Point_type type_of(const Closed_curve& curve, std::size_t p, std::size_t q) {
+Point_type type_of(const Closed_curve& curve, Quad_index p, Quad_index q) {
   return point_type(curve.minimum_order.at(p), curve.minimum_order.at(q));
 }
 
@@ -84,7 +84,7 @@ Self_intersection_pairing pair_self_intersections(const Closed_curve& curve) {
         cut[i] = true;
       }
       if (k % 2 == 1) {
-        const std::size_t p = curve.quads[seq[kept[k - 1].first]], q = curve.quads[seq[kept[k].first]];
+        const Quad_index p = curve.quads[seq[kept[k - 1].first]], q = curve.quads[seq[kept[k].first]];
         out.pairs.push_back({Point_pair::Kind::triple_circuit, p, q, type_of(curve, p, q), piece - 1, piece});
       }
     }
@@ -96,18 +96,18 @@ Self_intersection_pairing pair_self_intersections(const Closed_curve& curve) {
   // What is left: interleaved points, in order of first visit.
   const std::vector<Loop> left = doubles(curve, seq);
   for (std::size_t k = 0; k + 1 < left.size(); k += 2) {
-    const std::size_t p = curve.quads[seq[left[k].first]], q = curve.quads[seq[left[k + 1].first]];
+    const Quad_index p = curve.quads[seq[left[k].first]], q = curve.quads[seq[left[k + 1].first]];
     out.pairs.push_back({Point_pair::Kind::interleaved, p, q, type_of(curve, p, q), 0, 0});
   }
   if (left.size() % 2 == 1) out.unpaired = curve.quads[seq[left.back().first]];
   // Every other point's two visits lie on two pieces: crossings of two
   // pieces, grouped by the pair of pieces, in curve order along the earlier
   // piece (the lower number's visits come first along it).
-  std::unordered_set<std::size_t> paired;
+  std::unordered_set<Quad_index> paired;
   for (const Point_pair& pair : out.pairs) paired.insert({pair.p, pair.q});
   if (out.unpaired) paired.insert(*out.unpaired);
-  std::unordered_map<std::size_t, std::size_t> first_visit;
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>> between;
+  std::unordered_map<Quad_index, std::size_t> first_visit;
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, Quad_index>>> between;
   for (std::size_t i = 0; i < curve.quads.size(); ++i) {
     const auto [it, fresh] = first_visit.try_emplace(curve.quads[i], i);
     if (fresh || paired.contains(curve.quads[i])) continue;
@@ -120,7 +120,7 @@ Self_intersection_pairing pair_self_intersections(const Closed_curve& curve) {
   for (auto& [pieces, crossings] : between) {
     std::sort(crossings.begin(), crossings.end());
     for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
-      const std::size_t p = crossings[k].second, q = crossings[k + 1].second;
+      const Quad_index p = crossings[k].second, q = crossings[k + 1].second;
       out.pairs.push_back({Point_pair::Kind::crossing, p, q, type_of(curve, p, q), pieces.first, pieces.second});
     }
     // Two closed curves on a sphere cross an even number of times (Jordan).

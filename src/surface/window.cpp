@@ -1,5 +1,6 @@
 #include "hexcomb/surface/window.hpp"
 
+#include "hexcomb/kernel/handle_format.hpp"
 #include "hexcomb/surface/surface_problem.hpp"
 
 #include <fmt/format.h>
@@ -8,10 +9,10 @@
 
 namespace hexcomb {
 
-std::size_t default_window_quad(const Chords& chords) {
-  for (std::size_t q = 0; q < chords.quad_count(); ++q)
+Quad_index default_window_quad(const Chords& chords) {
+  for (Quad_index q : chords.quad_indices())
     if (!chords.is_self_intersection(q)) return q;
-  return 0;
+  return Quad_index(0);
 }
 
 namespace {
@@ -23,14 +24,14 @@ int crossing_at(const Chords& chords, Dart e) {
 
 }  // namespace
 
-Window_orders::Window_orders(const Quad_surface& surface, const Chords& chords, std::size_t window_quad,
+Window_orders::Window_orders(const Quad_surface& surface, const Chords& chords, Quad_index window_quad,
                              int infinity_corner)
     : window_(window_quad), corner_(infinity_corner) {
   if (surface.euler_characteristic() != 2)
     throw Surface_error({Surface_rule::not_a_sphere,
                          fmt::format("window orders need a sphere; this surface has genus {}", surface.genus()),
                          surface.name()});
-  if (window_quad >= surface.quad_count())
+  if (!surface.quads().contains(window_quad))
     throw std::out_of_range(fmt::format("window quad {} is not a quad (the surface has {})", window_quad,
                                         surface.quad_count()));
   if (infinity_corner < 0 || infinity_corner > 3) throw std::out_of_range("window corner must be 0..3");
@@ -82,7 +83,7 @@ Window_orders::Window_orders(const Quad_surface& surface, const Chords& chords, 
   for (std::size_t c = 0; c < n_chords; ++c) {
     int left = anchor[c];
     for (std::size_t k = 0; k < chords.length(c); ++k) {
-      const std::size_t q = chords.quad(c, k);
+      const Quad_index q = chords.quad(c, k);
       const int s = chords.entry_side(c, k);
       std::array<int, 4> o{};
       o[static_cast<std::size_t>(s)] = left;

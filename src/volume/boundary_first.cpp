@@ -13,7 +13,7 @@ Boundary_first boundary_first(const Hex_mesh& mesh) {
   std::uint32_t next = 0;
   for (int pass = 0; pass < 2; ++pass)
     for (Vertex_id v : mesh.vertices())
-      if (on_boundary[v] == (pass == 0)) id[v] = Vertex_id(next++);
+      if (on_boundary[v] == (pass == 0)) id[v] = vertex_at(next++);
   const std::size_t boundary_vertices =
       static_cast<std::size_t>(std::count(on_boundary.begin(), on_boundary.end(), true));
   std::vector<Hex> hexes = mesh.hexes().values();

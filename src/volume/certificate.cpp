@@ -243,9 +243,9 @@ class Checker {
   void boundary_match() {
     const Quad_soup& s = *boundary_;
     std::vector<bool> matched(boundary_faces_.size(), false);
-    std::vector<std::size_t> reversed;
+    std::vector<Quad_index> reversed;
     std::size_t on_boundary = 0;
-    for (std::size_t q = 0; q < s.quads.size(); ++q) {
+    for (Quad_index q : s.quads.keys()) {
       const Quad& quad = s.quads[q];
       const std::vector<Face_use> uses = faces_with_vertices(quad);
       const std::vector<Vertex_id> vs(quad.begin(), quad.end());
@@ -289,7 +289,7 @@ class Checker {
       report(Hex_rule::orientation, {}, {},
              "every boundary face runs opposite to its surface quad: the hexes are oriented inward");
     else
-      for (std::size_t q : reversed)
+      for (Quad_index q : reversed)
         report(Hex_rule::orientation, {}, {s.quads[q].begin(), s.quads[q].end()},
                fmt::format("{}: quad {} ({}) runs opposite to its boundary face", s.where(q), q,
                            fmt::join(s.quads[q], " ")));

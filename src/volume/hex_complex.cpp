@@ -189,12 +189,12 @@ std::optional<Hex_mesh> Hex_complex::to_hex_mesh_bounded_by(const Quad_surface& 
   }
   auto next = static_cast<std::uint32_t>(surface.vertex_count());
   for (Vertex_id& v : id)
-    if (v == no_vertex) v = Vertex_id(next++);
+    if (v == no_vertex) v = vertex_at(next++);
   // The isomorphism may mirror: then the mesh's outward boundary runs
   // against the surface.
   const Quad_soup faces = mesh->boundary();
   if (faces.quads.empty()) return std::nullopt;
-  Quad f = faces.quads[0];
+  Quad f = faces.quads[Quad_index(0)];
   for (Vertex_id& v : f) v = id[v];
   bool mirrored = false;
   for (const Quad& q : surface.quads()) {

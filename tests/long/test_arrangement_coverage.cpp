@@ -8,6 +8,7 @@
 
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/surface_io.hpp"
+#include "hexcomb/kernel/handle_format.hpp"
 #include "hexcomb/mesher/mesher.hpp"
 #include "hexcomb/repair/repair.hpp"
 #include "hexcomb/strategy/arrangement.hpp"

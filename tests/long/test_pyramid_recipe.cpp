@@ -61,13 +61,13 @@ TEST_CASE("Schneiders' pyramid by the paper's recipe: sweep, cylinder, disk") {
   const Quad_surface pyr = test::pyramid();
   const Chord_analysis ca = analyze_chords(pyr);
   const std::size_t c24 = ca.chords.length(0) == 24 ? 0 : 1;
-  auto minimum_order = [&](std::size_t quad) {
+  auto minimum_order = [&](Quad_index quad) {
     for (const Self_intersection_point& p : ca.reports[c24].points)
       if (p.quad == quad) return p.minimum_order;
     FAIL("quad ", quad, " is no self-intersecting point of the 24-chord");
     return 0;
   };
-  const std::size_t p = w.pyramid_quad[sweep.bare_curves[0][0]], q = w.pyramid_quad[sweep.bare_curves[0][1]];
+  const Quad_index p = w.pyramid_quad[sweep.bare_curves[0][0]], q = w.pyramid_quad[sweep.bare_curves[0][1]];
   CHECK(point_type(minimum_order(p), minimum_order(q)) == Point_type::identical);
 
   // 2. The cylinder.

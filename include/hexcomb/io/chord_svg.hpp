@@ -21,7 +21,7 @@ namespace hexcomb::io {
 // vertex at the mean of its neighbours.  Non-window quads are counter-
 // clockwise (y up); for a 3-connected sphere the drawing is a convex planar
 // embedding (Tutte 1963).  Solved by over-relaxed Gauss-Seidel.
-Vertex_map<std::array<double, 2>> window_layout(const Quad_surface& surface, std::size_t window_quad);
+Vertex_map<std::array<double, 2>> window_layout(const Quad_surface& surface, Quad_index window_quad);
 
 struct Chord_svg_options {
   double size = 760;                       // picture width in pixels

@@ -116,8 +116,10 @@ class Handle_map {
   void assign(std::size_t n, T value) { values_.assign(n, value); }
   void reserve(std::size_t n) { values_.reserve(n); }
   void clear() { values_.clear(); }
-  // For the next element a numbering creates.
+  // For the next element a numbering creates, and for its last one taken
+  // back.
   void push_back(const T& value) { values_.push_back(value); }
+  void pop_back() { values_.pop_back(); }
   // The elements this map holds a value for.
   Handle_range<H> keys() const { return first_handles<H>(values_.size()); }
 

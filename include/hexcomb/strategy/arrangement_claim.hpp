@@ -22,7 +22,7 @@ namespace hexcomb {
 
 struct Sheet_claim_case {
   std::size_t sheet = 0;              // index in sheets(mesh)
-  std::size_t boundary_quads[2] = {0, 0};  // the two self-intersecting points, as boundary quad indices
+  Quad_index boundary_quads[2] = {};  // the two self-intersecting points, as boundary quads
   Point_type type = Point_type::identical;
   bool orientable = true;
   long euler_characteristic = 1;

@@ -32,6 +32,10 @@ struct Canonical_form {
 // faces: a closed oriented quad surface (every directed edge once, with its
 // reverse), any vertex ids.
 Canonical_form canonical_form(const std::vector<Quad>& faces, bool all_labellings);
+// A surface's quads, in their order.
+inline Canonical_form canonical_form(const Quad_map<Quad>& quads, bool all_labellings) {
+  return canonical_form(quads.values(), all_labellings);
+}
 
 // The isomorphism between two surfaces of the same code that takes labelling
 // la of a to labelling lb of b: indexed by a's vertex ids (up to the largest),

@@ -58,7 +58,7 @@ struct Composition_options {
 // The pair that gave the mesh, and the hexes of each stage.
 struct Composition_step {
   std::size_t chord = 0;
-  std::size_t p = 0, q = 0;  // base point quads
+  Quad_index p{}, q{};  // base point quads
   Point_type type = Point_type::identical;
   bool triple_circuit = true;  // the base points of a triple-circuit, or another pair of the chord's points
   std::size_t chord_length = 0;

@@ -57,6 +57,6 @@ Construction construct_hexes(const Quad_surface& surface, Templates templates = 
 
 // The assembly with the pillowed template in the cells of the quads flagged
 // (one flag per quad), the bare one elsewhere; not certified.
-Construction construct_hexes(const Quad_surface& surface, const std::vector<std::uint8_t>& pillowed_cells);
+Construction construct_hexes(const Quad_surface& surface, const Quad_map<std::uint8_t>& pillowed_cells);
 
 }  // namespace hexcomb::construct

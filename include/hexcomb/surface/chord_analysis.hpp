@@ -55,7 +55,7 @@ struct Chord_analysis {
 };
 
 // window: a quad, or the default_window_quad; corner: where infinity lies in it.
-Chord_analysis analyze_chords(const Quad_surface& surface, std::optional<std::size_t> window = std::nullopt,
+Chord_analysis analyze_chords(const Quad_surface& surface, std::optional<Quad_index> window = std::nullopt,
                               int corner = 0, const Chord_analysis_options& options = {});
 
 // Circuits, triple-circuits and decompositions of a closed curve, within the limits.

@@ -18,7 +18,7 @@ namespace hexcomb {
 
 struct Chord_collapse {
   Vertex_map<Vertex_id> rep;        // per vertex: the smallest id of its glued class
-  std::vector<std::size_t> kept;    // the quads off the strip, in order
+  std::vector<Quad_index> kept;     // the quads off the strip, in order
   std::vector<Quad> quads;          // the same quads on representatives
   std::vector<std::int8_t> side;    // per kept quad: its side of the loop (a two-colouring)
 };

@@ -44,7 +44,7 @@ struct Chord_step {
 struct Chord_crossing {
   std::size_t first = 0;
   std::size_t second = 0;
-  std::vector<std::size_t> quads;
+  std::vector<Quad_index> quads;
 };
 
 class Chords {
@@ -53,6 +53,7 @@ class Chords {
 
   std::size_t size() const { return start_.size() - 1; }
   std::size_t quad_count() const { return segment_.size() / 2; }
+  Handle_range<Quad_index> quad_indices() const { return hexcomb::quad_indices(quad_count()); }
 
   // The entry darts of chord c in traversal order: darts(c)[k] is the dart at
   // the left end of the side through which the chord enters its k-th quad;
@@ -62,36 +63,38 @@ class Chords {
   }
   // Quads crossed, with multiplicity.
   std::size_t length(std::size_t c) const { return start_[c + 1] - start_[c]; }
-  std::size_t quad(std::size_t c, std::size_t k) const { return Quad_surface::quad_of(darts(c)[k]); }
+  Quad_index quad(std::size_t c, std::size_t k) const { return Quad_surface::quad_of(darts(c)[k]); }
   // The edge (Quad_surface::edge_labels numbering) through which step k enters.
   std::uint32_t entry_edge(std::size_t c, std::size_t k) const { return entry_edge_[start_[c] + k]; }
   // The side of quad(c, k) through which step k enters (0..3).
   int entry_side(std::size_t c, std::size_t k) const { return Quad_surface::side_of(darts(c)[k]); }
 
   // The segment holding side s of quad q: 2q + (s mod 2).
-  static std::size_t segment(std::size_t q, int side) { return 2 * q + static_cast<std::size_t>(side & 1); }
+  static std::size_t segment(Quad_index q, int side) { return 2 * q.index() + static_cast<std::size_t>(side & 1); }
   // Which chord crosses segment `seg`, and at which step.
   Chord_step at_segment(std::size_t seg) const { return segment_[seg]; }
   // The chord crossing the side of dart d.
   std::size_t chord_of(Dart d) const { return segment_[segment(Quad_surface::quad_of(d), Quad_surface::side_of(d))].chord; }
   // The chords through sides {0,2} and {1,3} of quad q.
-  std::array<std::size_t, 2> chords_of_quad(std::size_t q) const {
-    return {segment_[2 * q].chord, segment_[2 * q + 1].chord};
+  std::array<std::size_t, 2> chords_of_quad(Quad_index q) const {
+    return {segment_[segment(q, 0)].chord, segment_[segment(q, 1)].chord};
   }
-  bool is_self_intersection(std::size_t q) const { return segment_[2 * q].chord == segment_[2 * q + 1].chord; }
+  bool is_self_intersection(Quad_index q) const {
+    return segment_[segment(q, 0)].chord == segment_[segment(q, 1)].chord;
+  }
 
   // The change of the crossing chord's winding order along a path that goes
   // over side `side` of quad q from corner `from_corner` to the other end of
   // that side: +1 when from_corner is on the chord's right, -1 when on its left
   // (points on the left of an oriented curve have the larger order).
-  int crossing_sign(std::size_t q, int side, int from_corner) const;
+  int crossing_sign(Quad_index q, int side, int from_corner) const;
 
   // The quads chord c crosses twice, in the order of their first visit.
-  std::vector<std::size_t> self_intersections(std::size_t c) const;
+  std::vector<Quad_index> self_intersections(std::size_t c) const;
   // The two steps of chord c in quad q (q a self-intersection of c), in order.
-  std::array<std::size_t, 2> steps_in(std::size_t q) const;
+  std::array<std::size_t, 2> steps_in(Quad_index q) const;
   // The quads where chords a != b cross, in increasing order.
-  std::vector<std::size_t> crossings(std::size_t a, std::size_t b) const;
+  std::vector<Quad_index> crossings(std::size_t a, std::size_t b) const;
   // Every pair of distinct chords that cross, with their quads; pairs in
   // lexicographic order.  O(F log F).
   std::vector<Chord_crossing> pairwise_crossings() const;

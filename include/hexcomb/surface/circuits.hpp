@@ -36,17 +36,17 @@ namespace hexcomb {
 // A closed curve to decompose: a chord, or two chords connected into one
 // (connected_cycle.hpp).
 struct Closed_curve {
-  std::vector<std::size_t> quads;           // cyclic sequence of visits
-  std::map<std::size_t, int> minimum_order;  // per self-intersecting point (quad visited twice)
+  std::vector<Quad_index> quads;            // cyclic sequence of visits
+  std::map<Quad_index, int> minimum_order;  // per self-intersecting point (quad visited twice)
 };
 
 // Chord c as a closed curve, its steps as positions, minimum orders from the window.
 Closed_curve chord_curve(const Chords& chords, const Window_orders& window, std::size_t c);
 
 struct Circuit {
-  std::size_t base = 0;             // quad of the base point
+  Quad_index base{};                // quad of the base point
   std::vector<std::size_t> visits;  // positions in the curve, from one visit of the base to the other, both included
-  std::vector<std::size_t> crossings;  // self-intersecting points the circuit visits once
+  std::vector<Quad_index> crossings;  // self-intersecting points the circuit visits once
 };
 
 // Every circuit of the curve: for each self-intersecting point, each of its
@@ -54,14 +54,14 @@ struct Circuit {
 std::vector<Circuit> circuits(const Closed_curve& curve);
 
 struct Triple_circuit {
-  std::size_t p = 0, q = 0;  // base points (quads)
+  Quad_index p{}, q{};       // base points (quads)
   Circuit left, right;       // at p and at q
   std::vector<std::size_t> middle;  // positions of M: from p to q and from q back to p, each once
   bool middle_is_circuit = false;   // M visits no quad twice
   Point_type type = Point_type::identical;
   bool orientable() const { return type == Point_type::identical; }
   // Self-intersecting points with their two visits in different circuits.
-  std::vector<std::size_t> crossings;
+  std::vector<Quad_index> crossings;
 };
 
 // The triple-circuits of the whole curve (the first step of a decomposition).
@@ -69,7 +69,7 @@ std::vector<Triple_circuit> triple_circuits(const Closed_curve& curve);
 
 struct Decomposition {
   std::vector<Triple_circuit> triples;   // in order; each on the middle left by the previous one
-  std::vector<std::size_t> unpaired;     // self-intersecting points never used as base points
+  std::vector<Quad_index> unpaired;      // self-intersecting points never used as base points
   std::size_t orientable_count() const;
 };
 

@@ -18,7 +18,7 @@
 namespace hexcomb {
 
 struct Diagonal {
-  std::size_t quad = 0;
+  Quad_index quad{};
   int corner = 0;  // 0 or 1: corners corner and corner + 2 are glued
 };
 

@@ -24,7 +24,7 @@ namespace hexcomb {
 
 struct Self_intersection_point {
   std::size_t chord = 0;
-  std::size_t quad = 0;
+  Quad_index quad{};
   std::array<std::size_t, 2> steps{};  // the two visits, in traversal order
   std::array<int, 4> orders{};         // of the regions at corners 0..3 of the quad
   int minimum_order = 0;

@@ -1,6 +1,7 @@
 // A list of quads by vertex id, as read from a file, before any topology.
 #pragma once
 
+#include "hexcomb/surface/quad_index.hpp"
 #include "hexcomb/surface/vertex_id.hpp"
 
 #include <array>
@@ -24,18 +25,18 @@ struct Quad_soup {
   std::string name;                 // mesh name (file stem or corpus header)
   std::string source;               // file it came from, for messages
   std::size_t vertex_count = 0;     // vertex ids are 0..vertex_count-1
-  std::vector<Quad> quads;
+  Quad_map<Quad> quads;
   Vertex_map<Point> points;            // empty, or one per vertex
-  std::vector<std::size_t> quad_line;  // source line of each quad (0 = unknown)
+  Quad_map<std::size_t> quad_line;     // source line of each quad (0 = unknown)
   // The id a user knows each vertex by, used in messages: the hex mesh's
   // vertex id for an extracted boundary, the node tag of an MSH file.
   // Empty: vertex v is known as v.
   Vertex_map<std::size_t> vertex_labels;
 
   bool has_points() const { return !points.empty(); }
-  std::size_t label(Vertex_id v) const { return vertex_labels.contains(v) ? vertex_labels[v] : v.index(); }
+  std::size_t label(Vertex_id v) const { return label_of(vertex_labels, v); }
   // "file:line" of quad q when known, else "file".
-  std::string where(std::size_t q) const;
+  std::string where(Quad_index q) const;
 };
 
 // The soup with only the vertices its quads use, renumbered 0, 1, ... in

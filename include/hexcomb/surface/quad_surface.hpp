@@ -24,17 +24,18 @@ class Quad_surface {
   // sphere, an even count or 3-connectivity: see hexability().
   static Quad_surface from_soup(const Quad_soup& soup);
   // Same, from quads alone (vertex count = 1 + largest id).
-  static Quad_surface from_quads(std::vector<Quad> quads, std::string name = {});
+  static Quad_surface from_quads(Quad_map<Quad> quads, std::string name = {});
 
   const Gmap<2>& map() const { return map_; }
   const std::string& name() const { return name_; }
-  const std::vector<Quad>& quads() const { return quads_; }
+  const Quad_map<Quad>& quads() const { return quads_; }
   const Vertex_map<Point>& points() const { return points_; }
   bool has_points() const { return !points_.empty(); }
   // The id a user knows vertex v by (see Quad_soup::vertex_labels).
-  std::size_t label(Vertex_id v) const { return labels_.contains(v) ? labels_[v] : v.index(); }
+  std::size_t label(Vertex_id v) const { return label_of(labels_, v); }
 
   std::size_t quad_count() const { return quads_.size(); }
+  Handle_range<Quad_index> quad_indices() const { return quads_.keys(); }
   std::size_t vertex_count() const { return vertex_count_; }
   Handle_range<Vertex_id> vertices() const { return hexcomb::vertices(vertex_count_); }
   std::size_t edge_count() const { return 2 * quads_.size(); }  // closed quad surface: 4F = 2E
@@ -46,10 +47,10 @@ class Quad_surface {
   long genus() const { return (2 - euler_characteristic()) / 2; }
 
   // Dart navigation in the canonical numbering.
-  static Dart dart(std::size_t q, int k) {
-    return Dart(static_cast<std::uint32_t>(8 * q + static_cast<std::size_t>(k)));
+  static Dart dart(Quad_index q, int k) {
+    return Dart(static_cast<std::uint32_t>(8 * q.index() + static_cast<std::size_t>(k)));
   }
-  static std::size_t quad_of(Dart d) { return d.index() / 8; }
+  static Quad_index quad_of(Dart d) { return Quad_index(d.index() / 8); }
   // k of dart(q, k).
   static int local_dart(Dart d) { return static_cast<int>(d.index() % 8); }
   static int corner_of(Dart d) { return (local_dart(d) + 1) / 2 % 4; }
@@ -63,7 +64,7 @@ class Quad_surface {
   const Vertex_map<std::uint32_t>& degrees() const { return degree_; }
   std::uint32_t degree(Vertex_id v) const { return degree_[v]; }
   // The quads around v in cyclic order (one vertex orbit of the G-map).
-  std::vector<std::size_t> quads_around(Vertex_id v) const;
+  std::vector<Quad_index> quads_around(Vertex_id v) const;
   // One dart at each vertex (any dart whose vertex(d) == v).
   Dart dart_at(Vertex_id v) const { return vertex_dart_[v]; }
 
@@ -74,7 +75,7 @@ class Quad_surface {
   Quad_surface() = default;
   Gmap<2> map_;
   std::string name_;
-  std::vector<Quad> quads_;
+  Quad_map<Quad> quads_;
   Vertex_map<Point> points_;
   Vertex_map<std::size_t> labels_;
   std::size_t vertex_count_ = 0;

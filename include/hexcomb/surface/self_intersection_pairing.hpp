@@ -42,7 +42,7 @@ struct Point_pair {
     crossing,        // two crossings of the same two pieces
   };
   Kind kind = Kind::triple_circuit;
-  std::size_t p = 0, q = 0;                 // quads
+  Quad_index p{}, q{};
   Point_type type = Point_type::identical;  // from the minimum orders of p and q
   // The pieces the curve joining p and q lies between: for a crossing pair
   // the two pieces, otherwise the piece the pair's points were on.
@@ -53,7 +53,7 @@ const char* to_string(Point_pair::Kind kind);
 
 struct Self_intersection_pairing {
   std::vector<Point_pair> pairs;
-  std::optional<std::size_t> unpaired;  // the one point left when the count is odd
+  std::optional<Quad_index> unpaired;  // the one point left when the count is odd
   // Per position of the curve, the piece that visit belongs to: 0 is what is
   // left at the end; loops cut off are numbered from 1 in the order cut.
   std::vector<std::size_t> piece;

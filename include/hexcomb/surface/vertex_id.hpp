@@ -37,6 +37,12 @@ constexpr Vertex_id shifted(Vertex_id first, std::size_t k) {
   return Vertex_id(static_cast<std::uint32_t>(first.index() + k));
 }
 
+// The number a user knows v by: its label when the table has one (a file's
+// node tag, a mesh's vertex id), else v's own number.
+inline std::size_t label_of(const Vertex_map<std::size_t>& labels, Vertex_id v) {
+  return labels.contains(v) ? labels[v] : v.index();
+}
+
 // The pair (a, b) as one 64-bit key, for hash maps of directed edges.
 constexpr std::uint64_t directed_key(Vertex_id a, Vertex_id b) { return (std::uint64_t{a.index()} << 32) | b.index(); }
 // The same key for (a, b) and (b, a): undirected edges, quad diagonals.

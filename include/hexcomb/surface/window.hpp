@@ -48,15 +48,15 @@ void for_each_edge_at(const Quad_surface& s, Vertex_id v, F&& f) {
 
 // A deterministic window: the first quad that is no chord's self-intersection
 // (a picture whose outer face is a plain crossing reads best), else quad 0.
-std::size_t default_window_quad(const Chords& chords);
+Quad_index default_window_quad(const Chords& chords);
 
 class Window_orders {
  public:
   // Throws Surface_error (not_a_sphere) when the surface is not a sphere, and
   // std::out_of_range for a window quad or corner out of range.
-  Window_orders(const Quad_surface& surface, const Chords& chords, std::size_t window_quad, int infinity_corner = 0);
+  Window_orders(const Quad_surface& surface, const Chords& chords, Quad_index window_quad, int infinity_corner = 0);
 
-  std::size_t window_quad() const { return window_; }
+  Quad_index window_quad() const { return window_; }
   int infinity_corner() const { return corner_; }
   // The vertex whose region contains the point at infinity (order 0 for every chord).
   Vertex_id infinity_vertex() const { return infinity_; }
@@ -69,7 +69,7 @@ class Window_orders {
   Vertex_map<int> region_orders(const Quad_surface& surface, const Chords& chords, std::size_t c) const;
 
  private:
-  std::size_t window_ = 0;
+  Quad_index window_{};
   int corner_ = 0;
   Vertex_id infinity_{0};
   std::vector<std::size_t> start_;  // step index offsets, as in Chords
