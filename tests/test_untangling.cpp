@@ -83,6 +83,32 @@ TEST_CASE("untangling closes lenses of the long self-crossing chords of gmsh sur
   }
 }
 
+TEST_CASE("up to fewest_quads_max_quads, untangling keeps the wedge flips it makes after its last closed lens") {
+  // A wedge flip removes two crossings of two strands and two quads, each
+  // of which the core would cost some 64 hexes.  Of the states with the
+  // fewest self-crossings the one with the fewest quads is kept: on box_q1k
+  // (1,080 quads) 384 quads are left, where the first such state, kept
+  // above the threshold, leaves 402; 36 self-crossings either way.
+  const Quad_soup input = io::read_surface(test::corpus("gmsh/box_q1k.txt"));
+  const Untangling u = untangle_chords(input);
+  CHECK(u.self_crossings_before == 324);
+  CHECK(u.self_crossings_after == 36);
+  CHECK(u.wedge_flips == 348);
+  CHECK(u.left.quads.size() == 384);
+  const Quad_surface left = Quad_surface::from_soup(u.left);
+  CHECK(hexability_problems(left).empty());
+  CHECK(self_crossings(left) == 36);
+  CHECK(untangled_and_constructed(input, u).valid());
+
+  Untangling_options first;
+  first.fewest_quads_max_quads = input.quads.size() - 1;
+  const Untangling v = untangle_chords(input, {}, first);
+  CHECK(v.self_crossings_after == 36);
+  CHECK(v.left.quads.size() == 402);
+  CHECK(v.hexes.size() < u.hexes.size());
+  CHECK(untangled_and_constructed(input, v).valid());
+}
+
 TEST_CASE("untangling a chord with more than 50 self-crossings on a random sphere") {
   // Random spheres of a few hundred quads have chords that cross
   // themselves dozens of times.

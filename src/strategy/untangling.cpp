@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
 
 namespace hexcomb {
 
@@ -968,7 +969,14 @@ Untangling Untangler::run() {
   walk_chords(cavity_, sides_, w);
   mark_crossings(w);
   r.self_crossings_before = w.self_crossings;
-  std::size_t best = w.self_crossings, best_flips = 0, stalled = 0;
+  // The best state: the fewest self-crossings so far and, on surfaces of up
+  // to fewest_quads_max_quads, of those the fewest quads (the second member
+  // stays 0 above it).
+  const bool fewest_quads = cavity_.face_count() <= options_.fewest_quads_max_quads;
+  using State = std::pair<std::size_t, std::size_t>;
+  const auto state = [&] { return State{w.self_crossings, fewest_quads ? cavity_.face_count() : 0}; };
+  State best = state();
+  std::size_t best_flips = 0, stalled = 0;
   // Rounds: one flip in each lens whose arcs are still there, then the
   // chords again.  A lens whose quads are all alive has the same arcs as
   // when it was found: flips elsewhere took none of its quads, and corner
@@ -1028,16 +1036,16 @@ Untangling Untangler::run() {
       mark_crossings(w);
       queued = false;
     }
-    if (w.self_crossings < best) {
-      best = w.self_crossings;
+    if (const auto now = state(); now < best) {
+      if (now.first < best.first) stalled = 0;
+      best = now;
       best_flips = flips_.size();
-      stalled = 0;
     }
   }
-  // The flips after the fewest self-crossings (a merge of two odd chords
-  // whose lenses then did not close) are taken back.
+  // The flips after the best state (a merge of two odd chords whose lenses
+  // then did not close, corner flips that led to no wedge) are taken back.
   while (flips_.size() > best_flips) undo();
-  r.self_crossings_after = best;
+  r.self_crossings_after = best.first;
   for (const Move& f : flips_) {
     const Move_type t = f.type;
     std::size_t& n = t == Move_type::corner ? r.corner_flips : t == Move_type::wedge ? r.wedge_flips : r.strip_flips;

@@ -64,6 +64,15 @@ struct Untangling_options {
   std::size_t search_lenses = 4;
   int search_depth = 2;
   std::size_t search_nodes = 20'000;
+  // Up to this many quads, of the states with the fewest self-crossings the
+  // one with the fewest quads is kept (a wedge flip after the last lens
+  // closed removes two crossings of other strands and two quads, which the
+  // core would cost); above, the first of them.  Over 64 random spheres of
+  // 200 to 6,400 quads and the ten q100/q1k gmsh surfaces this keeps fewer
+  // hexes on 26 inputs and more on 7 (-0.5% in all, -6.8% on the gmsh ones);
+  // on sphere_10k, whose second untangling (5,104 quads) it sends elsewhere,
+  // it costs 8% (notes/issue-16.md).
+  std::size_t fewest_quads_max_quads = 3200;
 };
 
 struct Untangling {
