@@ -70,8 +70,8 @@ struct Untangling_options {
   // core would cost); above, the first of them.  Over 64 random spheres of
   // 200 to 6,400 quads and the ten q100/q1k gmsh surfaces this keeps fewer
   // hexes on 26 inputs and more on 7 (-0.5% in all, -6.8% on the gmsh ones);
-  // on sphere_10k, whose second untangling (5,104 quads) it sends elsewhere,
-  // it costs 8% (notes/issue-16.md).
+  // on sphere_10k, whose second untangling (5,104 quads) then stops on a
+  // larger core, it costs 8% (notes/issue-16.md).
   std::size_t fewest_quads_max_quads = 3200;
 };
 
