@@ -34,7 +34,7 @@ inline Quad_surface pyramid() {
 // edges (compact ids, smaller first) where the disk meets the boundary.
 struct Without_8_chord {
   Quad_surface surface;
-  std::vector<Quad_index> pyramid_quad;                  // per quad of surface
+  Quad_map<Quad_index> pyramid_quad;                     // per quad of surface
   std::vector<std::pair<Vertex_id, Vertex_id>> loop;     // sorted
 };
 inline Without_8_chord pyramid_without_8_chord() {
@@ -58,7 +58,7 @@ inline Without_8_chord pyramid_without_8_chord() {
   }
   std::sort(loop.begin(), loop.end());
   loop.erase(std::unique(loop.begin(), loop.end()), loop.end());
-  return {Quad_surface::from_soup(small.soup), col->kept, loop};
+  return {Quad_surface::from_soup(small.soup), Quad_map<Quad_index>(col->kept), loop};
 }
 
 // The border for the 8-chord's disk in a complex bounded by the smaller

@@ -27,11 +27,12 @@
 #include "hexcomb/io/hex_io.hpp"
 #include "hexcomb/io/input_error.hpp"
 #include "hexcomb/io/line_reader.hpp"
+#include "hexcomb/kernel/handle_format.hpp"
 #include "hexcomb/strategy/spanning_surfaces.hpp"
 #include "hexcomb/surface/chords.hpp"
+#include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/complex_columns.hpp"
 #include "hexcomb/volume/hex_chords.hpp"
-#include "hexcomb/volume/certificate.hpp"
 #include "hexcomb/volume/sheet_inflation.hpp"
 #include "hexcomb/volume/sheets.hpp"
 

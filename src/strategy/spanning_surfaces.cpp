@@ -107,12 +107,12 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
   struct Target {
     Hex_complex complex;
     Inner_surface inner;
-    std::vector<std::array<std::size_t, 2>> bare;
+    std::vector<std::array<Quad_index, 2>> bare;
   };
   std::vector<Target> targets;
   const Hex_complex base = collar(surface);
-  std::function<void(const Hex_complex&, std::size_t, std::vector<std::array<std::size_t, 2>>&)> add_bare =
-      [&](const Hex_complex& c, std::size_t first, std::vector<std::array<std::size_t, 2>>& bare) {
+  std::function<void(const Hex_complex&, std::size_t, std::vector<std::array<Quad_index, 2>>&)> add_bare =
+      [&](const Hex_complex& c, std::size_t first, std::vector<std::array<Quad_index, 2>>& bare) {
         if (bare.size() == k) {
           if (auto inner = inner_surface(c, f)) targets.push_back({c, std::move(*inner), bare});
           return;
@@ -125,13 +125,13 @@ std::optional<Spanning_result> spanning_surfaces(const Quad_surface& surface, co
                   !g.glue(Hex_complex::dart(collar_hex(quad_at(p)), 8 * inner_face),
                           Hex_complex::dart(collar_hex(quad_at(q)), 8 * inner_face + j)))
                 continue;
-              bare.push_back({p, q});
+              bare.push_back({quad_at(p), quad_at(q)});
               add_bare(g, p + 1, bare);
               bare.pop_back();
             }
       };
   {
-    std::vector<std::array<std::size_t, 2>> bare;
+    std::vector<std::array<Quad_index, 2>> bare;
     add_bare(base, 0, bare);
   }
 

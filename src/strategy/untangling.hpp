@@ -69,9 +69,10 @@ struct Untangling_options {
   // closed removes two crossings of other strands and two quads, which the
   // core would cost); above, the first of them.  Over 64 random spheres of
   // 200 to 6,400 quads and the ten q100/q1k gmsh surfaces this keeps fewer
-  // hexes on 26 inputs and more on 7 (-0.5% in all, -6.8% on the gmsh ones);
-  // on sphere_10k, whose second untangling (5,104 quads) then stops on a
-  // larger core, it costs 8% (notes/issue-16.md).
+  // hexes on 26 inputs and more on 7 (-0.5% in all, -6.8% on the gmsh ones).
+  // Without the bound sphere_10k's second untangling (5,104 quads) stops on
+  // a larger core and the mesh gets 8% more hexes; the bound is below it
+  // (notes/issue-16.md).
   std::size_t fewest_quads_max_quads = 3200;
 };
 

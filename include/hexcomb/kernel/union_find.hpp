@@ -1,8 +1,8 @@
-// Disjoint sets over the indices 0..n-1 (union-find), the one copy every
-// layer uses: vertex classes of a collapse, fans of corners, sheets of
-// (hex, direction), connected pieces.
+// Disjoint sets over the elements 0..n-1, indices or handles (union-find),
+// the one copy every layer uses: vertex classes of a collapse, fans of
+// corners, sheets of (hex, direction), connected pieces.
 //
-// The representative of a class is always its smallest index.  Collapses
+// The representative of a class is always its smallest element.  Collapses
 // return their vertex representatives (Chord_collapse::rep,
 // Collapsed_sheet::representative) and sheet_labels numbers classes through
 // them, so they must not depend on the order of the unions.  Linking by index

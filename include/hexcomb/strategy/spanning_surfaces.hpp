@@ -46,7 +46,7 @@ struct Spanning_surface {
   bool orientable = true;
   long euler_characteristic = 0;
   std::size_t self_intersection_columns = 0;  // hex chords along which it meets itself
-  std::vector<std::array<std::size_t, 2>> bare_curves;  // the two quads each one joins
+  std::vector<std::array<Quad_index, 2>> bare_curves;  // the two quads each one joins
 };
 
 struct Spanning_result {
