@@ -36,7 +36,11 @@ const Surface_insertion* find_kind(const Mesh_result& r, Surface_insertion::Kind
 
 TEST_CASE("the elimination shrinks box_q100's core before the construction meshes what is left") {
   const Quad_surface s = Quad_surface::from_soup(io::read_surface(test::corpus("gmsh/box_q100.txt")));
-  const Mesh_result r = mesh_surface(s, unclocked());
+  // Without the quad reduction (test_quad_reduction.cpp), which leaves a
+  // core the search meshes and so no elimination.
+  Mesh_options o = unclocked();
+  o.reduce_quads = false;
+  const Mesh_result r = mesh_surface(s, o);
   CHECK(r.certificate.valid());
   CHECK(r.strategy == "construct");
   CHECK(source_of(r) == "shell, arrangement and construct");

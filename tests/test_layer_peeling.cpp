@@ -180,7 +180,8 @@ TEST_CASE("auto peels what it can off a gmsh surface and constructs only the cor
   // Untangling then closes lenses of the long chords (test_untangling.cpp),
   // and the construction meshes the core inside that shell.  The
   // elimination is left out (its clock would make the path depend on the
-  // machine).
+  // machine), and so is the quad reduction (test_quad_reduction.cpp), which
+  // would leave a core the search meshes.
   const Quad_surface s = Quad_surface::from_soup(io::read_surface(test::corpus("gmsh/box_q100.txt")));
   const Layer_peeling p = peel_layers(s);
   CHECK_FALSE(p.reached_cube());
@@ -189,6 +190,7 @@ TEST_CASE("auto peels what it can off a gmsh surface and constructs only the cor
   Mesh_options o;
   o.place_vertices = false;
   o.automatic_arrangement_max_quads = 0;
+  o.reduce_quads = false;
   const Mesh_result r = mesh_surface(s, o);
   CHECK(r.certificate.valid());
   CHECK(r.strategy == "construct");

@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include "corpus_path.hpp"
+#include "glued_stage_mesh.hpp"
 
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/mesher/mesher.hpp"
@@ -37,27 +38,6 @@ std::size_t longest_self_crossing_chord(const Quad_surface& s) {
   return most;
 }
 
-// The untangling's hexes, a pillow on the surface they leave (one hex per
-// quad, on a copy of it) and the construction's mesh of the copy, certified
-// against the input.
-Certificate untangled_and_constructed(const Quad_soup& input, const Untangling& u) {
-  const Quad_surface left = Quad_surface::from_soup(u.left);
-  const construct::Construction c = construct::construct_hexes(left);
-  std::vector<Hex> hexes = u.hexes;
-  // Copy vertex v of the left surface is u.vertex_count + v; the
-  // construction's own vertices come after the copies.
-  const auto copy = [&](Vertex_id v) { return shifted(v, u.vertex_count); };
-  for (const Quad& q : u.left.quads)
-    hexes.push_back({copy(q[0]), copy(q[1]), copy(q[2]), copy(q[3]), u.left_ids[q[0]], u.left_ids[q[1]],
-                     u.left_ids[q[2]], u.left_ids[q[3]]});
-  for (Hex h : c.hexes) {
-    for (Vertex_id& v : h) v = copy(v);
-    hexes.push_back(h);
-  }
-  const Hex_mesh mesh = Hex_mesh::from_hexes(std::move(hexes), u.vertex_count + c.vertex_count);
-  return certify(mesh, &input);
-}
-
 void check_untangling(const Quad_soup& input) {
   const Quad_surface s = Quad_surface::from_soup(input);
   const Untangling u = untangle_chords(input);
@@ -69,7 +49,7 @@ void check_untangling(const Quad_soup& input) {
   CHECK(u.self_crossings_after < u.self_crossings_before);
   // Corner and strip flips keep the quad count; wedge flips remove two.
   CHECK(left.quad_count() + 2 * u.wedge_flips == s.quad_count());
-  const Certificate cert = untangled_and_constructed(input, u);
+  const Certificate cert = test::stage_and_constructed(input, u);
   CHECK(cert.valid());
 }
 
@@ -98,7 +78,7 @@ TEST_CASE("up to fewest_quads_max_quads, untangling keeps the wedge flips it mak
   const Quad_surface left = Quad_surface::from_soup(u.left);
   CHECK(hexability_problems(left).empty());
   CHECK(self_crossings(left) == 36);
-  CHECK(untangled_and_constructed(input, u).valid());
+  CHECK(test::stage_and_constructed(input, u).valid());
 
   Untangling_options first;
   first.fewest_quads_max_quads = input.quads.size() - 1;
@@ -106,7 +86,7 @@ TEST_CASE("up to fewest_quads_max_quads, untangling keeps the wedge flips it mak
   CHECK(v.self_crossings_after == 36);
   CHECK(v.left.quads.size() == 402);
   CHECK(v.hexes.size() < u.hexes.size());
-  CHECK(untangled_and_constructed(input, v).valid());
+  CHECK(test::stage_and_constructed(input, v).valid());
 }
 
 TEST_CASE("untangling a chord with more than 50 self-crossings on a random sphere") {
@@ -158,9 +138,12 @@ TEST_CASE("a surface whose chords are all simple is left as it is") {
 }
 
 TEST_CASE("auto meshes a gmsh surface inside a shell of layers and untangling flips") {
+  // The shell of peeling and untangling alone: with the quad reduction
+  // (test_quad_reduction.cpp) the search meshes the core instead.
   Mesh_options o;
   o.place_vertices = false;
   o.automatic_arrangement_max_quads = 0;
+  o.reduce_quads = false;
   for (const char* name : {"cylinder_q100", "lshape_q100"}) {
     CAPTURE(name);
     const Quad_surface s = Quad_surface::from_soup(io::read_surface(test::corpus(std::string("gmsh/") + name + ".txt")));

@@ -62,7 +62,7 @@ std::string provenance_text(const Mesh_result& r, const std::string& known_meshe
   if (local != r.insertions.end()) {
     // The parts around the innermost mesh, outside in: how many and their hexes.
     std::vector<std::string> parts;
-    for (auto kind : {Kind::peel, Kind::untangle, Kind::pillow, Kind::layer}) {
+    for (auto kind : {Kind::peel, Kind::untangle, Kind::reduce, Kind::pillow, Kind::layer}) {
       std::size_t count = 0, hexes = 0, removed = 0;
       for (const Surface_insertion& i : r.insertions)
         if (i.kind == kind || (kind == Kind::layer && (i.kind == Kind::cut || i.kind == Kind::column))) {
@@ -75,6 +75,8 @@ std::string provenance_text(const Mesh_result& r, const std::string& known_meshe
         parts.push_back(fmt::format("{} peeled layers ({} hexes)", count, hexes));
       else if (kind == Kind::untangle)
         parts.push_back(fmt::format("untangling flips ({} hexes, {} self-crossings of chords removed)", hexes, removed));
+      else if (kind == Kind::reduce)
+        parts.push_back(fmt::format("hexes that take quads off ({} hexes)", hexes));
       else if (kind == Kind::pillow)
         parts.push_back(fmt::format("a pillow ({} hexes)", hexes));
       else

@@ -4,6 +4,7 @@
 
 #include "../strategy/cavity.hpp"
 #include "../strategy/layer_peeling.hpp"
+#include "../strategy/quad_reduction.hpp"
 #include "../strategy/untangling.hpp"
 #include "hexcomb/geometry/embedding.hpp"
 #include "hexcomb/strategy/arrangement.hpp"
@@ -15,7 +16,7 @@
 
 #include <chrono>
 #include <optional>
-#include <unordered_set>
+#include <unordered_map>
 
 namespace hexcomb {
 
@@ -60,10 +61,30 @@ struct Level_hexes {
   std::vector<Surface_insertion> insertions;
 };
 
+// Coordinates for a certified mesh's interior vertices (the certificate is
+// combinatorial, so they cannot change it).
+void place(const Quad_surface& surface, const Mesh_options& options, Mesh_result& r) {
+  if (surface.has_points()) {
+    // Interior vertices start at the centroid of the boundary; they stay
+    // there when the mesh is too large to place.
+    Vertex_map<Point> points = surface.points();
+    Point c{0, 0, 0};
+    for (const Point& p : points)
+      for (int k = 0; k < 3; ++k)
+        c[static_cast<std::size_t>(k)] += p[static_cast<std::size_t>(k)] / static_cast<double>(points.size());
+    points.resize(r.mesh.vertex_count(), c);
+    r.mesh.set_points(std::move(points));
+  }
+  if (r.mesh.hex_count() <= options.max_placement_hexes) {
+    if (options.progress) options.progress(fmt::format("{}: certified, placing interior vertices", surface.name()));
+    r.placement = geometry::place_interior_vertices(r.mesh, options.placement);
+  }
+}
+
 // Certifies hexes against the input surface; never lets an invalid mesh out
 // (a mesh the strategy itself certified against the surface is not certified
-// twice: on a million hexes that is seconds).  Then places the interior vertices when asked (the certificate is
-// combinatorial, so coordinates cannot change it).
+// twice: on a million hexes that is seconds).  Then places the interior
+// vertices when asked.
 Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& strategy, const Mesh_options& options,
                       Clock::time_point start) {
   Quad_soup boundary;
@@ -94,27 +115,10 @@ Mesh_result certified(const Quad_surface& surface, Hexes h, const std::string& s
                 0,
                 {},
                 std::move(h.insertions)};
-  if (options.place_vertices) {
-    if (surface.has_points()) {
-      // Interior vertices start at the centroid of the boundary; they stay
-      // there when the mesh is too large to place.
-      Vertex_map<Point> points = surface.points();
-      Point c{0, 0, 0};
-      for (const Point& p : points)
-        for (int k = 0; k < 3; ++k)
-          c[static_cast<std::size_t>(k)] += p[static_cast<std::size_t>(k)] / static_cast<double>(points.size());
-      points.resize(r.mesh.vertex_count(), c);
-      r.mesh.set_points(std::move(points));
-    }
-    if (r.mesh.hex_count() <= options.max_placement_hexes) {
-      if (options.progress) options.progress(fmt::format("{}: certified, placing interior vertices", surface.name()));
-      r.placement = geometry::place_interior_vertices(r.mesh, options.placement);
-    }
-  }
+  if (options.place_vertices) place(surface, options, r);
   r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return r;
 }
-
 // The search, or a limit Mesh_failure with how far it got.
 Hexes run_search(const Quad_surface& surface, const Search_options& options) {
   Search_result s = search_hexes(surface, options);
@@ -279,6 +283,23 @@ Shell with_pillow(const Shell& shell) {
   return out;
 }
 
+// The reduction's options on what a shell leaves: small surfaces, which the
+// search meshes next when they get small enough, get longer sequences.
+Reduction_options reduction_options(const Shell& shell, const Mesh_options& options) {
+  Reduction_options ro;
+  ro.depth = options.reduce_depth + (shell.left.quads.size() <= options.reduce_deeper_max_quads ? 1 : 0);
+  return ro;
+}
+
+// The record of a reduction on what a shell leaves.
+Surface_insertion reduction_record(const Shell& shell, const Quad_reduction& q) {
+  Surface_insertion rec;
+  rec.kind = Surface_insertion::Kind::reduce;
+  rec.quads = shell.left.quads.size();
+  rec.layer_hexes = q.hexes.size();
+  return rec;
+}
+
 // What a shell is worth when the construction meshes what it leaves (about
 // 64 hexes a quad, construct.hpp): the measure by which a stage on a pillow
 // is kept or not.
@@ -302,27 +323,28 @@ std::optional<Quad_surface> hexable(const Quad_soup& soup) {
   return std::nullopt;
 }
 
-// The search inside auto's core (the elimination's direct mesher, and the
-// first try at its dead ends) on small hexable surfaces, within a node
-// budget so that the result is the same on every machine.  Collapse orders
-// reach the same surface many times, in both elimination runs; a surface
-// isomorphic to one the search did not mesh (by canonical form) is not
-// searched again.
+// The search inside auto's core (the core's own mesher, the elimination's
+// direct one, and the first try at its dead ends) on small hexable
+// surfaces, within a node budget so that the result is the same on every
+// machine.  Collapse orders reach the same surface many times, in both
+// elimination runs; a surface isomorphic to one the search did not mesh (by
+// canonical form) is not searched again with as many nodes or fewer.
 class Core_search {
  public:
   explicit Core_search(const Mesh_options& options) : options_(options) {}
 
-  std::optional<Dead_end_mesh> operator()(const Quad_surface& s) {
+  std::optional<Dead_end_mesh> operator()(const Quad_surface& s) { return (*this)(s, options_.dead_end_search_nodes); }
+  std::optional<Dead_end_mesh> operator()(const Quad_surface& s, std::uint64_t nodes) {
     if (s.quad_count() > options_.dead_end_search_max_quads || !hexability_problems(s).empty()) return std::nullopt;
     std::u16string code = canonical_form(s.quads(), false).code;
-    if (unsolved_.contains(code)) return std::nullopt;
+    if (const auto it = unsolved_.find(code); it != unsolved_.end() && it->second >= nodes) return std::nullopt;
     Search_options so = options_.search;
-    so.node_limit = options_.dead_end_search_nodes;
+    so.node_limit = nodes;
     so.progress = {};
     so.known_meshes = nullptr;  // a stored part is the grown database's, as the record says
     Search_result r = search_hexes(s, so);
     if (r.status != Search_result::Status::solved) {
-      unsolved_.insert(std::move(code));
+      unsolved_[std::move(code)] = nodes;
       return std::nullopt;
     }
     return Dead_end_mesh{std::move(r.hexes), r.vertex_count, Surface_insertion::Kind::search, r.stored_hexes};
@@ -330,7 +352,7 @@ class Core_search {
 
  private:
   const Mesh_options& options_;
-  std::unordered_set<std::u16string> unsolved_;
+  std::unordered_map<std::u16string, std::uint64_t> unsolved_;  // the nodes each was tried with
 };
 
 // A dead end of the elimination inside auto: the search where it meshes
@@ -349,12 +371,20 @@ Dead_end_mesh dead_end_mesh(const Quad_surface& s, Core_search& search, construc
 // elimination of the arrangement down to its dead ends, meshed there by
 // dead_end_mesh (the core's chords are what peeling and untangling left, so
 // the elimination goes on where they stopped), and the core's own dead-end
-// mesh.  Both are valid meshes of the core; the whole can still fail where
-// the core's mesh meets the shell.
-std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_options& options) {
+// mesh (that alone without eliminate).  The search with `nodes` comes
+// first.  Both are valid meshes of the core;
+// the whole can still fail where the core's mesh meets the shell.
+std::vector<Level_hexes> core_meshes(const Quad_surface& core, Core_search& search, std::uint64_t nodes, bool eliminate,
+                                     const Mesh_options& options) {
   std::vector<Level_hexes> out;
-  Core_search search(options);
-  if (core.quad_count() <= options.automatic_arrangement_max_quads) {
+  // A core the search meshes needs nothing else: the elimination's layers
+  // and dead ends would only add to it.
+  if (std::optional<Dead_end_mesh> m = search(core, nodes)) {
+    const Surface_insertion rec = m->record(core.quad_count());
+    out.push_back({std::move(m->hexes), m->vertex_count, {rec}});
+    return out;
+  }
+  if (eliminate && core.quad_count() <= options.automatic_arrangement_max_quads) {
     Arrangement_options a = options.arrangement;
     a.peel = false;
     a.compose = false;
@@ -378,6 +408,81 @@ std::vector<Level_hexes> core_meshes(const Quad_surface& core, const Mesh_option
   return out;
 }
 
+// The whole mesh of the input from one state of auto's shell (insertions
+// outermost first) and a mesh of the core it leaves (core_meshes), certified
+// but not placed; nothing when the core is not a hexable sphere or no whole
+// certifies.  After untangling flips or quad reduction, the core's mesh is
+// tried on the shell as it is and inside a pillow (one hex per core quad, on
+// a copy of the core), which keeps it away from vertices the shell's hexes
+// hold that the core's surface does not join; every variant fewest hexes
+// first, and the first whole that certifies is kept.
+std::optional<Mesh_result> around_core(const Quad_surface& surface, Shell shell, bool reached_cube, Core_search& search,
+                                       std::uint64_t nodes, bool eliminate, const Mesh_options& options,
+                                       Clock::time_point start) {
+  const bool flipped = std::any_of(shell.insertions.begin(), shell.insertions.end(), [](const Surface_insertion& i) {
+    return i.kind == Surface_insertion::Kind::untangle || i.kind == Surface_insertion::Kind::reduce;
+  });
+  std::optional<Shell> pillowed;
+  if (!reached_cube && flipped) {
+    pillowed = with_pillow(shell);
+    std::reverse(pillowed->insertions.begin(), pillowed->insertions.end());
+  }
+  std::reverse(shell.insertions.begin(), shell.insertions.end());
+  auto result = [&](Hexes h, const std::string& strategy) -> std::optional<Mesh_result> {
+    try {
+      return certified(surface, std::move(h), strategy, options, start);
+    } catch (const Mesh_failure& f) {
+      if (f.kind() != Mesh_failure::Kind::failed_check) throw;
+      if (options.progress) options.progress(f.what());
+    }
+    return std::nullopt;
+  };
+  // Layers and flips down to the cube, no construction: the arrangement's
+  // interior surfaces, laid from the boundary.
+  if (reached_cube)
+    return result({shell.hexes, shell.vertex_count, 0, shell.insertions, Mesh_store::none, 0, {}}, "arrangement");
+  const std::optional<Quad_surface> core = hexable(shell.left);
+  if (!core) return std::nullopt;
+  if (options.progress)
+    options.progress(fmt::format("{}: the {}-quad core inside a shell of {} hexes", surface.name(), core->quad_count(),
+                                 shell.hexes.size()));
+  std::vector<Level_hexes> inners = core_meshes(*core, search, nodes, eliminate, options);
+  struct Variant {
+    const Level_hexes* inner;
+    const Shell* shell;
+    std::size_t hexes;
+  };
+  std::vector<Variant> variants;
+  for (const Level_hexes& inner : inners) {
+    variants.push_back({&inner, &shell, shell.hexes.size() + inner.hexes.size()});
+    if (pillowed) variants.push_back({&inner, &*pillowed, pillowed->hexes.size() + inner.hexes.size()});
+  }
+  std::stable_sort(variants.begin(), variants.end(),
+                   [](const Variant& a, const Variant& b) { return a.hexes < b.hexes; });
+  for (const Variant& v : variants) {
+    const Level_hexes& inner = *v.inner;
+    // With no shell, the core's construction is the whole surface's, which
+    // the caller runs and reports as that.
+    if (shell.insertions.empty() && inner.insertions.size() == 1 &&
+        inner.insertions.front().kind == Surface_insertion::Kind::construct)
+      continue;
+    // The core's own vertices are the shell's innermost ones; its interior
+    // vertices come after every vertex of the shell.
+    Shell whole = *v.shell;
+    whole.add_hexes(inner.hexes, inner.vertex_count);
+    std::vector<Surface_insertion> insertions = inner.insertions;
+    insertions.insert(insertions.end(), v.shell->insertions.begin(), v.shell->insertions.end());
+    const bool constructed_part = std::any_of(insertions.begin(), insertions.end(), [](const Surface_insertion& i) {
+      return i.kind == Surface_insertion::Kind::construct;
+    });
+    if (std::optional<Mesh_result> r =
+            result({std::move(whole.hexes), whole.vertex_count, 0, std::move(insertions), Mesh_store::none, 0, {}},
+                   constructed_part ? "construct" : "arrangement"))
+      return r;
+  }
+  return std::nullopt;
+}
+
 // auto's last step before the whole-surface construction: a shell of
 // peeled layers (simple chords' disks under their thin sides) and untangling
 // flips (lenses of self-crossing chords closed by hexes on the boundary),
@@ -392,6 +497,7 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   Untangling_options uo;
   uo.stall_rounds = options.untangle_stall_rounds;
   bool reached_cube = false;
+  std::vector<Shell> small_states;  // the states that leave a core the search may mesh, in order
   for (bool changed = true; changed && !reached_cube;) {
     changed = false;
     const Quad_surface now = Quad_surface::from_soup(shell.left);
@@ -447,77 +553,78 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
       shell.add(u);
       changed = true;
     }
+    // Where neither peeling nor untangling goes on, hexes that take quads
+    // off the core (quad_reduction.hpp): each is worth the construction's
+    // hexes on a quad.  Where the shell's hexes stop them, as for
+    // untangling, over a pillow.
+    if (!changed && options.reduce_quads) {
+      const Reduction_options ro = reduction_options(shell, options);
+      const auto reduced = [](const Quad_reduction& x) { return x.quads_after < x.quads_before; };
+      Quad_reduction q = reduce_quads(shell.left, shell.inner_hexes(), ro);
+      if (!reduced(q) && options.shell_pillows && !shell.hexes.empty() &&
+          shell.insertions.back().kind != Surface_insertion::Kind::pillow) {
+        Shell on_pillow = with_pillow(shell);
+        Quad_reduction v = reduce_quads(on_pillow.left, on_pillow.inner_hexes(), ro);
+        if (reduced(v) && estimate(on_pillow, v) < estimate(shell)) {
+          shell = std::move(on_pillow);
+          q = std::move(v);
+        }
+      }
+      if (reduced(q)) {
+        shell.insertions.push_back(reduction_record(shell, q));
+        shell.add(q);
+        changed = true;
+      }
+    }
+    if (changed && shell.left.quads.size() <= options.dead_end_search_max_quads) small_states.push_back(shell);
     if (options.progress && changed)
       options.progress(fmt::format("{}: shell of {} hexes, {} quads left", surface.name(), shell.hexes.size(),
                                    shell.left.quads.size()));
   }
-  // After untangling flips, the core's mesh is tried on the shell as it is
-  // and inside a pillow (one hex per core quad, on a copy of the core), which
-  // keeps it away from vertices the flips' hexes hold that the core's
-  // surface does not join; every variant fewest hexes first, and the first
-  // whole that certifies is kept.
-  const bool flipped = std::any_of(shell.insertions.begin(), shell.insertions.end(), [](const Surface_insertion& i) {
-    return i.kind == Surface_insertion::Kind::untangle;
-  });
-  std::optional<Shell> pillowed;
-  if (!reached_cube && flipped) {
-    pillowed = with_pillow(shell);
-    std::reverse(pillowed->insertions.begin(), pillowed->insertions.end());
-  }
-  std::reverse(shell.insertions.begin(), shell.insertions.end());
-  auto result = [&](Hexes h, const std::string& strategy) -> std::optional<Mesh_result> {
-    try {
-      return certified(surface, std::move(h), strategy, options, start);
-    } catch (const Mesh_failure& f) {
-      if (f.kind() != Mesh_failure::Kind::failed_check) throw;
-      if (options.progress) options.progress(f.what());
+  Core_search search(options);
+  Mesh_options unplaced = options;
+  unplaced.place_vertices = false;
+  std::optional<Mesh_result> best =
+      around_core(surface, shell, reached_cube, search, options.core_search_nodes, false, unplaced, start);
+  // Whether a core is small enough for the search to mesh depends on every
+  // stage before it, and what a stage keeps is judged by the construction's
+  // hexes a quad: a later stage can leave a core the search does not mesh
+  // where an earlier one's it does.  So where the last core gets the
+  // construction, the earlier small ones are tried too, latest first, by the
+  // search alone, and the fewest hexes kept; the elimination on the last
+  // core comes after them, as it takes longest.
+  const auto by_construction = [](const Mesh_result& r) {
+    return std::any_of(r.insertions.begin(), r.insertions.end(),
+                       [](const Surface_insertion& i) { return i.kind == Surface_insertion::Kind::construct; });
+  };
+  const auto keep = [&](std::optional<Mesh_result> r) {
+    if (r && (!best || r->mesh.hex_count() < best->mesh.hex_count())) best = std::move(r);
+  };
+  for (auto it = small_states.rbegin(); it != small_states.rend() && (!best || by_construction(*best)); ++it) {
+    std::vector<Shell> tries;
+    if (it->hexes.size() != shell.hexes.size()) tries.push_back(*it);  // else the last state, tried above
+    // The reduction the other way round (quad_reduction.hpp) leaves another
+    // small core from the same state.
+    if (options.reduce_quads) {
+      Reduction_options ro = reduction_options(*it, options);
+      ro.fewest_first = true;
+      Quad_reduction q = reduce_quads(it->left, it->inner_hexes(), ro);
+      if (q.quads_after < q.quads_before) {
+        tries.push_back(*it);
+        tries.back().insertions.push_back(reduction_record(tries.back(), q));
+        tries.back().add(q);
+      }
     }
-    return std::nullopt;
-  };
-  // Layers and flips down to the cube, no construction: the arrangement's
-  // interior surfaces, laid from the boundary.
-  if (reached_cube)
-    return result({shell.hexes, shell.vertex_count, 0, shell.insertions, Mesh_store::none, 0, {}}, "arrangement");
-  const std::optional<Quad_surface> core = hexable(shell.left);
-  if (!core) return std::nullopt;
-  if (options.progress)
-    options.progress(fmt::format("{}: the {}-quad core inside a shell of {} hexes", surface.name(), core->quad_count(),
-                                 shell.hexes.size()));
-  std::vector<Level_hexes> inners = core_meshes(*core, options);
-  struct Variant {
-    const Level_hexes* inner;
-    const Shell* shell;
-    std::size_t hexes;
-  };
-  std::vector<Variant> variants;
-  for (const Level_hexes& inner : inners) {
-    variants.push_back({&inner, &shell, shell.hexes.size() + inner.hexes.size()});
-    if (pillowed) variants.push_back({&inner, &*pillowed, pillowed->hexes.size() + inner.hexes.size()});
+    for (const Shell& t : tries)
+      keep(around_core(surface, t, false, search, options.dead_end_search_nodes, false, unplaced, start));
   }
-  std::stable_sort(variants.begin(), variants.end(),
-                   [](const Variant& a, const Variant& b) { return a.hexes < b.hexes; });
-  for (const Variant& v : variants) {
-    const Level_hexes& inner = *v.inner;
-    // With no shell, the core's construction is the whole surface's, which
-    // the caller runs and reports as that.
-    if (shell.insertions.empty() && inner.insertions.size() == 1 &&
-        inner.insertions.front().kind == Surface_insertion::Kind::construct)
-      continue;
-    // The core's own vertices are the shell's innermost ones; its interior
-    // vertices come after every vertex of the shell.
-    Shell whole = *v.shell;
-    whole.add_hexes(inner.hexes, inner.vertex_count);
-    std::vector<Surface_insertion> insertions = inner.insertions;
-    insertions.insert(insertions.end(), v.shell->insertions.begin(), v.shell->insertions.end());
-    const bool constructed_part = std::any_of(insertions.begin(), insertions.end(), [](const Surface_insertion& i) {
-      return i.kind == Surface_insertion::Kind::construct;
-    });
-    if (std::optional<Mesh_result> r =
-            result({std::move(whole.hexes), whole.vertex_count, 0, std::move(insertions), Mesh_store::none, 0, {}},
-                   constructed_part ? "construct" : "arrangement"))
-      return r;
+  if (!reached_cube && (!best || by_construction(*best)))
+    keep(around_core(surface, shell, false, search, options.core_search_nodes, true, unplaced, start));
+  if (best && options.place_vertices) {
+    place(surface, options, *best);
+    best->seconds = std::chrono::duration<double>(Clock::now() - start).count();
   }
-  return std::nullopt;
+  return best;
 }
 
 }  // namespace
@@ -531,7 +638,7 @@ std::string source_of(const Mesh_result& r) {
   };
   if (any({Kind::search, Kind::construct}) || (r.strategy == "construct" && !r.insertions.empty())) {
     std::vector<std::string> parts;
-    if (any({Kind::untangle, Kind::pillow}))
+    if (any({Kind::untangle, Kind::reduce, Kind::pillow}))
       parts.push_back("shell");
     else if (any({Kind::peel}))
       parts.push_back("peeled layers");

@@ -363,6 +363,7 @@ const char* to_string(Surface_insertion::Kind kind) {
     case Surface_insertion::Kind::column: return "column";
     case Surface_insertion::Kind::peel: return "peel";
     case Surface_insertion::Kind::untangle: return "untangle";
+    case Surface_insertion::Kind::reduce: return "reduce";
     case Surface_insertion::Kind::pillow: return "pillow";
     case Surface_insertion::Kind::search: return "search";
     case Surface_insertion::Kind::construct: return "construct";

@@ -1,6 +1,7 @@
 #include "untangling.hpp"
 
 #include "cavity.hpp"
+#include "glued_stage.hpp"
 
 #include <algorithm>
 #include <array>
@@ -431,10 +432,11 @@ Vertex_id shared_corner(const Quad& q, int s, int t) {
 
 class Untangler {
  public:
-  Untangler(const Quad_soup& surface, const std::vector<Hex>& placed, std::size_t vertex_count,
-            const Untangling_options& options)
+  Untangler(const Quad_soup& surface, const std::vector<Hex>& placed, const Untangling_options& options)
       : options_(options),
-        cavity_(surface.quads.values(), vertex_count, placed),
+        surface_(surface),
+        vertex_count_(cavity_vertex_count(surface, placed)),
+        cavity_(surface.quads.values(), vertex_count_, placed),
         sides_(cavity_),
         placed_(placed.size()) {}
 
@@ -492,6 +494,8 @@ class Untangler {
   bool search_from(std::vector<Vertex_id> near, int depth, std::size_t target, std::size_t& nodes, Walks& labels);
 
   Untangling_options options_;
+  const Quad_soup& surface_;
+  std::size_t vertex_count_;  // the cavity's first new id
   Cavity cavity_;
   Face_sides sides_;
   std::size_t placed_;
@@ -509,7 +513,7 @@ class Untangler {
   // Applies m when it meets every quad left on the surface in a cell of
   // both, beyond the cavity's own checks; see meets_surface_in_cells.
   bool apply(const Move& m) {
-    if (!meets_surface_in_cells(m)) return false;
+    if (!meets_surface_in_cells(cavity_, m)) return false;
     const auto slots = static_cast<std::uint32_t>(cavity_.face_slots());
     cavity_.apply(m);
     for (auto f = slots; f < cavity_.face_slots(); ++f) sides_.link(cavity_, f);
@@ -517,7 +521,6 @@ class Untangler {
     failed_.forget_at(near(cavity_.hexes().back()));
     return true;
   }
-  bool meets_surface_in_cells(const Move& m) const;
   void undo() {
     const Hex h = cavity_.hexes().back();
     const Move m = flips_.back();
@@ -527,37 +530,6 @@ class Untangler {
     failed_.forget_at(near(h));
   }
 };
-
-// The cavity checks a new hex against the hexes placed before it and its new
-// faces against the faces there; a quad that stays on the surface is checked
-// only when a hex is glued onto it later.  The search does glue one onto
-// every quad; here the surface left goes to a pillow and a construction
-// that know nothing of these hexes, so a hex must meet each quad it does not
-// take in a vertex or an edge of both (not in two opposite corners of the
-// quad, or two corners that are not an edge of the hex): then the pillow's
-// hex on that quad meets it properly too.
-bool Untangler::meets_surface_in_cells(const Move& m) const {
-  for (Vertex_id v : m.hex) {
-    if (v >= Move::new_vertex) continue;
-    for (const Cavity::Edge_out& e : cavity_.edges_out(v)) {
-      if (m.glues(e.face)) continue;
-      const Quad& q = cavity_.face(e.face);
-      std::uint8_t in_hex = 0, in_quad = 0;
-      for (int a = 0; a < 8; ++a)
-        for (int b = 0; b < 4; ++b)
-          if (m.hex[static_cast<std::size_t>(a)] == q[static_cast<std::size_t>(b)]) {
-            in_hex = static_cast<std::uint8_t>(in_hex | (1u << a));
-            in_quad = static_cast<std::uint8_t>(in_quad | (1u << b));
-          }
-      if (!is_hex_cell_mask(in_hex)) return false;
-      // One corner, or two that are a side of the quad.
-      if (in_quad != 1 && in_quad != 2 && in_quad != 4 && in_quad != 8 && in_quad != 3 && in_quad != 6 &&
-          in_quad != 12 && in_quad != 9)
-        return false;
-    }
-  }
-  return true;
-}
 
 bool Untangler::arcs_alive(const Walks& w, const Lens_arcs& a) const {
   const auto& walk = w.chords[a.chord];
@@ -1051,15 +1023,7 @@ Untangling Untangler::run() {
     std::size_t& n = t == Move_type::corner ? r.corner_flips : t == Move_type::wedge ? r.wedge_flips : r.strip_flips;
     ++n;
   }
-  r.hexes = cavity_.hexes();
-  r.vertex_count = cavity_.vertex_count();
-  Quad_soup faces;
-  faces.vertex_count = cavity_.vertex_count();
-  faces.quads = Quad_map<Quad>(cavity_.alive_faces());
-  r.left = compacted(faces);
-  // The labels compacted() keeps are the cavity's ids.
-  for (std::size_t label : r.left.vertex_labels) r.left_ids.push_back(vertex_at(label));
-  r.left.vertex_labels.clear();
+  static_cast<Glued_stage&>(r) = glued_stage(cavity_, surface_, placed_, vertex_count_);
   return r;
 }
 
@@ -1067,23 +1031,7 @@ Untangling Untangler::run() {
 
 Untangling untangle_chords(const Quad_soup& surface, const std::vector<Hex>& placed,
                            const Untangling_options& options) {
-  std::size_t vertex_count = surface.vertex_count;
-  for (const Hex& h : placed)
-    for (Vertex_id v : h) vertex_count = std::max<std::size_t>(vertex_count, v.index() + 1);
-  Untangling r = Untangler(surface, placed, vertex_count, options).run();
-  // The placed hexes' own vertices never reach the surface: new vertices
-  // follow the surface's.
-  const std::size_t gap = vertex_count - surface.vertex_count;
-  auto renumber = [&](Vertex_id& v) {
-    if (v.index() >= vertex_count) v = vertex_at(v.index() - gap);
-  };
-  r.hexes.erase(r.hexes.begin(), r.hexes.begin() + static_cast<std::ptrdiff_t>(placed.size()));
-  for (Hex& h : r.hexes)
-    for (Vertex_id& v : h) renumber(v);
-  for (Vertex_id& v : r.left_ids) renumber(v);
-  r.vertex_count -= gap;
-  r.left.name = surface.name;
-  return r;
+  return Untangler(surface, placed, options).run();
 }
 
 }  // namespace hexcomb

@@ -31,6 +31,8 @@
 // mesh; the caller certifies the whole result once.
 #pragma once
 
+#include "glued_stage.hpp"
+
 #include "hexcomb/surface/quad_soup.hpp"
 #include "hexcomb/volume/hex_mesh.hpp"
 
@@ -76,9 +78,7 @@ struct Untangling_options {
   std::size_t fewest_quads_max_quads = 3200;
 };
 
-struct Untangling {
-  std::vector<Hex> hexes;  // input vertex ids first, new ones after
-  std::size_t vertex_count = 0;
+struct Untangling : Glued_stage {
   // One hex each.  Corner flips move crossings; wedge flips remove two
   // (they close lenses); strip flips reconnect strands (from the search, and
   // the merge of two chords of odd self-crossings into one).
@@ -87,10 +87,6 @@ struct Untangling {
   std::size_t strip_flips = 0;
   std::size_t self_crossings_before = 0;
   std::size_t self_crossings_after = 0;
-  // The surface the flips leave, on compact ids: vertex v of left is vertex
-  // left_ids[v] of hexes.
-  Quad_soup left;
-  Vertex_map<Vertex_id> left_ids;
 };
 
 // surface: a closed polyhedral quad sphere, oriented outward.  placed: hexes

@@ -54,6 +54,10 @@ struct Mesh_options {
   // layers as well.
   std::size_t dead_end_search_max_quads = 30;
   std::uint64_t dead_end_search_nodes = 20'000;
+  // automatic: the core itself, when it has at most dead_end_search_max_quads
+  // quads, is first given to the search with this many nodes; a core it
+  // meshes goes to no elimination.
+  std::uint64_t core_search_nodes = 50'000;
   std::size_t dead_end_max_hexes = 2'000'000;
   // automatic: on surfaces of more than 16,000 quads, untangling flips in
   // rounds (one flip in every lens, then the chords walked again) and stops
@@ -68,6 +72,14 @@ struct Mesh_options {
   // not run again as it is right after untangling.  False gives the shell
   // without them (figures in notes/issue-16.md).
   bool shell_pillows = true;
+  // automatic: where peeling and untangling stop, short sequences of hexes
+  // that take quads off the surface left (quad_reduction.hpp), before the
+  // core is meshed, each of at most reduce_depth hexes (one more on
+  // surfaces of at most reduce_deeper_max_quads quads).  False gives the
+  // shell without them.
+  bool reduce_quads = true;
+  int reduce_depth = 5;
+  std::size_t reduce_deeper_max_quads = 40;
   // The certified mesh gets coordinates for its interior vertices, and for
   // its boundary on the unit sphere when the surface has none
   // (geometry/embedding.hpp).

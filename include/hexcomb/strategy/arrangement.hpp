@@ -70,12 +70,13 @@ namespace hexcomb {
 // peeling, with no check until the whole mesh is certified; an untangle is
 // the hexes that close lenses of self-crossing chords from the boundary
 // (chord_self_intersections: the self-crossings they removed, layer_hexes:
-// their hexes); a pillow is one hex per quad of the surface, stacked on a
+// their hexes); a reduce is short sequences of hexes glued on the boundary
+// that take quads off it (layer_hexes: their hexes); a pillow is one hex per quad of the surface, stacked on a
 // copy of it (between untangling flips and a construction); search and
 // construct are no surface but the mesh of what is left inside the others
 // (layer_hexes: its hexes), found by the search or the linear construction.
 struct Surface_insertion {
-  enum class Kind { cut, layer, column, peel, untangle, pillow, search, construct };
+  enum class Kind { cut, layer, column, peel, untangle, reduce, pillow, search, construct };
   Kind kind = Kind::layer;
   std::size_t quads = 0;                     // quads of the surface it was inserted into
   std::size_t chord_length = 0;              // quads of the chord's strip, with multiplicity
