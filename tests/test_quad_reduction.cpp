@@ -10,6 +10,7 @@
 
 #include "hexcomb/io/surface_io.hpp"
 #include "hexcomb/mesher/mesher.hpp"
+#include "hexcomb/surface/chords.hpp"
 #include "hexcomb/surface/random_surface.hpp"
 #include "strategy/quad_reduction.hpp"
 #include "strategy/untangling.hpp"
@@ -113,4 +114,26 @@ TEST_CASE("auto takes quads off the core inside the shell, and the search meshes
   const double bound = 4 * std::pow(f / 6, 1.5) + 4 * f;
   CHECK(static_cast<double>(with.mesh.hex_count()) < bound);
   CHECK(static_cast<double>(without.mesh.hex_count()) > bound);
+}
+
+TEST_CASE("a random sphere whose longest chord crosses itself 50 times and more gets no construction") {
+  // The issue's case for real surfaces: a few hundred quads, one chord of
+  // at least 50 self-crossings.  Peeling, untangling and the reduction
+  // leave a core the search meshes; nothing of the mesh is constructed, so
+  // auto names it an arrangement (of the shell's surfaces).
+  const Quad_surface s = Quad_surface::from_soup(random_quad_sphere(200, 3));
+  const Chords c(s);
+  std::size_t most = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) most = std::max(most, c.self_intersections(k).size());
+  CHECK(most >= 50);
+  Mesh_options o;
+  o.place_vertices = false;
+  o.automatic_arrangement_max_quads = 0;
+  const Mesh_result r = mesh_surface(s, o);
+  CHECK(r.certificate.valid());
+  CHECK(r.strategy == "arrangement");
+  CHECK(std::none_of(r.insertions.begin(), r.insertions.end(),
+                     [](const Surface_insertion& i) { return i.kind == Surface_insertion::Kind::construct; }));
+  REQUIRE_FALSE(r.insertions.empty());
+  CHECK(r.insertions.front().kind == Surface_insertion::Kind::search);
 }

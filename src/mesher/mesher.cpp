@@ -283,11 +283,13 @@ Shell with_pillow(const Shell& shell) {
   return out;
 }
 
-// The reduction's options on what a shell leaves: small surfaces, which the
-// search meshes next when they get small enough, get longer sequences.
+// The reduction's options on what a shell leaves: smaller surfaces get
+// longer sequences (Mesh_options::reduce_depth).
 Reduction_options reduction_options(const Shell& shell, const Mesh_options& options) {
   Reduction_options ro;
-  ro.depth = options.reduce_depth + (shell.left.quads.size() <= options.reduce_deeper_max_quads ? 1 : 0);
+  const std::size_t quads = shell.left.quads.size();
+  ro.depth = options.reduce_depth + (quads <= options.reduce_deeper_max_quads ? 1 : 0) +
+             (quads <= options.reduce_deepest_max_quads ? 1 : 0);
   return ro;
 }
 
@@ -309,6 +311,27 @@ std::size_t estimate(const Shell& shell) { return shell.hexes.size() + core_hexe
 template <class Stage>
 std::size_t estimate(const Shell& shell, const Stage& stage) {
   return shell.hexes.size() + stage.hexes.size() + core_hexes_per_quad * stage.left.quads.size();
+}
+
+// A stage run on what the shell leaves (unless not here) and, where it does
+// nothing there and pillows are allowed, on a pillow over it: the shell's
+// hexes on that surface forbid hexes that would meet them badly, and a
+// pillow's meet the next stage only one under each quad.  The pillow joins
+// the shell when the stage does something on it and that lowers the
+// estimate.
+template <class Run, class Did>
+auto on_shell_or_pillow(Shell& shell, bool here, bool pillows, const Run& run, const Did& did) {
+  decltype(run(shell)) stage{};
+  if (here) stage = run(shell);
+  if (!did(stage) && pillows && !shell.hexes.empty()) {
+    Shell on_pillow = with_pillow(shell);
+    auto v = run(on_pillow);
+    if (did(v) && estimate(on_pillow, v) < estimate(shell)) {
+      shell = std::move(on_pillow);
+      stage = std::move(v);
+    }
+  }
+  return stage;
 }
 
 // The surface a stage leaves, when it is still a hexable sphere: peeling
@@ -497,7 +520,10 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   Untangling_options uo;
   uo.stall_rounds = options.untangle_stall_rounds;
   bool reached_cube = false;
-  std::vector<Shell> small_states;  // the states that leave a core the search may mesh, in order
+  // The last states that leave a core the search may mesh, in order; each
+  // costs up to two searches when the last core gets the construction.
+  constexpr std::size_t max_small_states = 4;
+  std::vector<Shell> small_states;
   for (bool changed = true; changed && !reached_cube;) {
     changed = false;
     const Quad_surface now = Quad_surface::from_soup(shell.left);
@@ -533,16 +559,9 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     const auto untangled = [](const Untangling& x) { return x.self_crossings_after < x.self_crossings_before; };
     const bool untangled_last =
         !shell.insertions.empty() && shell.insertions.back().kind == Surface_insertion::Kind::untangle;
-    Untangling u;
-    if (!untangled_last || !options.shell_pillows) u = untangle_chords(shell.left, shell.inner_hexes(), uo);
-    if (!untangled(u) && options.shell_pillows && !shell.hexes.empty()) {
-      Shell on_pillow = with_pillow(shell);
-      Untangling v = untangle_chords(on_pillow.left, on_pillow.inner_hexes(), uo);
-      if (untangled(v) && estimate(on_pillow, v) < estimate(shell)) {
-        shell = std::move(on_pillow);
-        u = std::move(v);
-      }
-    }
+    const Untangling u = on_shell_or_pillow(
+        shell, !untangled_last || !options.shell_pillows, options.shell_pillows,
+        [&](const Shell& on) { return untangle_chords(on.left, on.inner_hexes(), uo); }, untangled);
     if (untangled(u)) {
       Surface_insertion rec;
       rec.kind = Surface_insertion::Kind::untangle;
@@ -560,23 +579,21 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     if (!changed && options.reduce_quads) {
       const Reduction_options ro = reduction_options(shell, options);
       const auto reduced = [](const Quad_reduction& x) { return x.quads_after < x.quads_before; };
-      Quad_reduction q = reduce_quads(shell.left, shell.inner_hexes(), ro);
-      if (!reduced(q) && options.shell_pillows && !shell.hexes.empty() &&
-          shell.insertions.back().kind != Surface_insertion::Kind::pillow) {
-        Shell on_pillow = with_pillow(shell);
-        Quad_reduction v = reduce_quads(on_pillow.left, on_pillow.inner_hexes(), ro);
-        if (reduced(v) && estimate(on_pillow, v) < estimate(shell)) {
-          shell = std::move(on_pillow);
-          q = std::move(v);
-        }
-      }
+      const bool after_pillow =
+          !shell.insertions.empty() && shell.insertions.back().kind == Surface_insertion::Kind::pillow;
+      const Quad_reduction q = on_shell_or_pillow(
+          shell, true, options.shell_pillows && !after_pillow,
+          [&](const Shell& on) { return reduce_quads(on.left, on.inner_hexes(), ro); }, reduced);
       if (reduced(q)) {
         shell.insertions.push_back(reduction_record(shell, q));
         shell.add(q);
         changed = true;
       }
     }
-    if (changed && shell.left.quads.size() <= options.dead_end_search_max_quads) small_states.push_back(shell);
+    if (changed && shell.left.quads.size() <= options.dead_end_search_max_quads) {
+      small_states.push_back(shell);
+      if (small_states.size() > max_small_states) small_states.erase(small_states.begin());
+    }
     if (options.progress && changed)
       options.progress(fmt::format("{}: shell of {} hexes, {} quads left", surface.name(), shell.hexes.size(),
                                    shell.left.quads.size()));
@@ -586,13 +603,16 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   unplaced.place_vertices = false;
   std::optional<Mesh_result> best =
       around_core(surface, shell, reached_cube, search, options.core_search_nodes, false, unplaced, start);
-  // Whether a core is small enough for the search to mesh depends on every
-  // stage before it, and what a stage keeps is judged by the construction's
-  // hexes a quad: a later stage can leave a core the search does not mesh
-  // where an earlier one's it does.  So where the last core gets the
-  // construction, the earlier small ones are tried too, latest first, by the
-  // search alone, and the fewest hexes kept; the elimination on the last
-  // core comes after them, as it takes longest.
+  // What a stage keeps is judged by the construction's hexes a quad, but
+  // the search's meshes of small cores have about as many hexes whatever
+  // their size, and whether the search meshes a core at all depends on
+  // every stage before it: an earlier state's core can take fewer hexes, or
+  // be meshed where the last one gets the construction.  So the earlier
+  // small states are tried too, latest first, by the search alone, and the
+  // fewest hexes kept; where the construction is still the best, also
+  // each state with the reduction run the other way round
+  // (quad_reduction.hpp), which leaves another core.  The elimination on
+  // the last core comes after them, as it takes longest.
   const auto by_construction = [](const Mesh_result& r) {
     return std::any_of(r.insertions.begin(), r.insertions.end(),
                        [](const Surface_insertion& i) { return i.kind == Surface_insertion::Kind::construct; });
@@ -600,23 +620,18 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   const auto keep = [&](std::optional<Mesh_result> r) {
     if (r && (!best || r->mesh.hex_count() < best->mesh.hex_count())) best = std::move(r);
   };
-  for (auto it = small_states.rbegin(); it != small_states.rend() && (!best || by_construction(*best)); ++it) {
-    std::vector<Shell> tries;
-    if (it->hexes.size() != shell.hexes.size()) tries.push_back(*it);  // else the last state, tried above
-    // The reduction the other way round (quad_reduction.hpp) leaves another
-    // small core from the same state.
-    if (options.reduce_quads) {
-      Reduction_options ro = reduction_options(*it, options);
-      ro.fewest_first = true;
-      Quad_reduction q = reduce_quads(it->left, it->inner_hexes(), ro);
-      if (q.quads_after < q.quads_before) {
-        tries.push_back(*it);
-        tries.back().insertions.push_back(reduction_record(tries.back(), q));
-        tries.back().add(q);
-      }
-    }
-    for (const Shell& t : tries)
-      keep(around_core(surface, t, false, search, options.dead_end_search_nodes, false, unplaced, start));
+  for (auto it = small_states.rbegin(); it != small_states.rend(); ++it) {
+    if (it->hexes.size() != shell.hexes.size())  // else the last state, tried above
+      keep(around_core(surface, *it, false, search, options.dead_end_search_nodes, false, unplaced, start));
+    if (!options.reduce_quads || (best && !by_construction(*best))) continue;
+    Reduction_options ro = reduction_options(*it, options);
+    ro.fewest_first = true;
+    Quad_reduction q = reduce_quads(it->left, it->inner_hexes(), ro);
+    if (q.quads_after == q.quads_before) continue;
+    Shell other = *it;
+    other.insertions.push_back(reduction_record(other, q));
+    other.add(q);
+    keep(around_core(surface, other, false, search, options.dead_end_search_nodes, false, unplaced, start));
   }
   if (!reached_cube && (!best || by_construction(*best)))
     keep(around_core(surface, shell, false, search, options.core_search_nodes, true, unplaced, start));

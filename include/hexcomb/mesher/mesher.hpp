@@ -74,12 +74,16 @@ struct Mesh_options {
   bool shell_pillows = true;
   // automatic: where peeling and untangling stop, short sequences of hexes
   // that take quads off the surface left (quad_reduction.hpp), before the
-  // core is meshed, each of at most reduce_depth hexes (one more on
-  // surfaces of at most reduce_deeper_max_quads quads).  False gives the
-  // shell without them.
+  // core is meshed, each of at most reduce_depth hexes, one more on
+  // surfaces of at most reduce_deeper_max_quads quads and two more on at
+  // most reduce_deepest_max_quads.  Longer sequences reach further on small
+  // surfaces, where the search's reach is at stake; on a 2,632-quad
+  // surface depth 5 left 172 quads in 21 s, depth 4 168 in 8 s
+  // (notes/issue-16.md).  False gives the shell without them.
   bool reduce_quads = true;
-  int reduce_depth = 5;
-  std::size_t reduce_deeper_max_quads = 40;
+  int reduce_depth = 4;
+  std::size_t reduce_deeper_max_quads = 400;
+  std::size_t reduce_deepest_max_quads = 40;
   // The certified mesh gets coordinates for its interior vertices, and for
   // its boundary on the unit sphere when the surface has none
   // (geometry/embedding.hpp).
