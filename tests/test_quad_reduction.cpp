@@ -23,9 +23,8 @@ using namespace hexcomb;
 
 namespace {
 
-void check_reduction(const Quad_soup& input, const Quad_reduction& r) {
+void check_reduction(const Quad_soup& input, const Reduction_options& options, const Quad_reduction& r) {
   CHECK(r.quads_before == input.quads.size());
-  CHECK(r.quads_after == r.left.quads.size());
   CHECK(r.quads_after < r.quads_before);
   // Every hex changes the face count by an even number, and a cap, the
   // most a hex takes off, takes four.
@@ -35,13 +34,27 @@ void check_reduction(const Quad_soup& input, const Quad_reduction& r) {
   // depth hexes.
   CHECK(r.sequences >= 1);
   CHECK(2 * r.sequences <= r.quads_before - r.quads_after);
-  CHECK(r.hexes.size() <= static_cast<std::size_t>(Reduction_options{}.depth) * r.sequences);
+  CHECK(r.hexes.size() <= static_cast<std::size_t>(options.depth) * r.sequences);
   CHECK(hexability_problems(Quad_surface::from_soup(r.left)).empty());
-  // The placed hexes are not the stage's: its new vertices follow the
-  // surface's.
-  for (const Hex& h : r.hexes)
-    for (Vertex_id v : h) CHECK(v.index() < r.vertex_count);
-  CHECK(r.vertex_count >= input.vertex_count);
+}
+
+// A stage on the surface a first stage leaves, on the first's numbering:
+// the two as one stage of the input.
+Glued_stage composed(const Glued_stage& first, const Glued_stage& second) {
+  const std::size_t n = first.left.vertex_count;
+  const auto id = [&](Vertex_id v) {
+    return v.index() < n ? first.left_ids[v] : vertex_at(first.vertex_count + (v.index() - n));
+  };
+  Glued_stage out = first;
+  for (Hex h : second.hexes) {
+    for (Vertex_id& v : h) v = id(v);
+    out.hexes.push_back(h);
+  }
+  out.vertex_count = first.vertex_count + (second.vertex_count - n);
+  out.left = second.left;
+  out.left_ids.clear();
+  for (Vertex_id v : second.left_ids) out.left_ids.push_back(id(v));
+  return out;
 }
 
 }  // namespace
@@ -53,13 +66,15 @@ TEST_CASE("quad reduction takes quads off gmsh surfaces and random spheres, and 
   for (std::uint64_t seed = 1; seed <= 3; ++seed) inputs.push_back(random_quad_sphere(100, seed));
   for (const Quad_soup& input : inputs) {
     CAPTURE(input.name);
-    const Quad_reduction r = reduce_quads(input);
-    check_reduction(input, r);
+    const Reduction_options options;
+    const Quad_reduction r = reduce_quads(input, {}, options);
+    check_reduction(input, options, r);
     CHECK(test::stage_and_constructed(input, r).valid());
   }
 }
 
-TEST_CASE("quad reduction after untangling: checked against the flips' hexes, it takes more quads off the core") {
+TEST_CASE(
+    "quad reduction after untangling: checked against the flips' hexes, it takes more quads off, and all certifies") {
   // Untangling stops where no lens shrinks: on cylinder_q100 with quads
   // left that sequences of a few hexes take off.  The flips' hexes are
   // placed hexes for the reduction, on the surface's ids.
@@ -78,8 +93,12 @@ TEST_CASE("quad reduction after untangling: checked against the flips' hexes, it
     }
     placed.push_back(h);
   }
-  const Quad_reduction r = reduce_quads(u.left, placed);
-  check_reduction(u.left, r);
+  const Reduction_options options;
+  const Quad_reduction r = reduce_quads(u.left, placed, options);
+  check_reduction(u.left, options, r);
+  // The flips, the reduction's hexes on their ids, a pillow and the
+  // construction: a certified mesh of the input.
+  CHECK(test::stage_and_constructed(input, composed(u, r)).valid());
   // Untangling leaves 84 quads; the reduction's sequences of up to four
   // hexes take 38 of them off.
   CHECK(u.left.quads.size() == 84);

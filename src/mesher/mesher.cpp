@@ -152,7 +152,7 @@ Mesh_result constructed(const Quad_surface& surface, const Mesh_options& options
 // Hexes laid from the outside in on the input's vertex ids, and the surface
 // they leave: each stage meshes between the surface left so far and the one
 // it leaves, numbering that surface's vertices 0..n-1 and its own new ones
-// from n (Layer_peeling, Untangling, Pillow).
+// from n (Layer_peeling, Untangling, Quad_reduction, Pillow).
 struct Shell {
   static constexpr Vertex_id none = no_vertex;
   std::vector<Hex> hexes;
@@ -378,36 +378,41 @@ class Core_search {
   std::unordered_map<std::u16string, std::uint64_t> unsolved_;  // the nodes each was tried with
 };
 
-// A dead end of the elimination inside auto: the search where it meshes
-// it, else the fitted construction.  A surface that is not 3-connected (a
-// level in between) has no valid mesh to fit against; it gets the
-// construction with the `unchecked` templates, for the levels above to make
-// valid.
-Dead_end_mesh dead_end_mesh(const Quad_surface& s, Core_search& search, construct::Templates unchecked) {
-  if (std::optional<Dead_end_mesh> m = search(s)) return std::move(*m);
+// The fitted construction of a surface the search did not mesh.  A surface
+// that is not 3-connected (a level in between) has no valid mesh to fit
+// against; it gets the construction with the `unchecked` templates, for the
+// levels above to make valid.
+Dead_end_mesh construction_of(const Quad_surface& s, construct::Templates unchecked) {
   construct::Construction c =
       construct::construct_hexes(s, hexability_problems(s).empty() ? construct::Templates::fitted : unchecked);
   return Dead_end_mesh{std::move(c.hexes), c.vertex_count, Surface_insertion::Kind::construct, 0};
 }
 
-// Meshes of auto's core on its vertex ids, fewest hexes first: the
-// elimination of the arrangement down to its dead ends, meshed there by
-// dead_end_mesh (the core's chords are what peeling and untangling left, so
-// the elimination goes on where they stopped), and the core's own dead-end
-// mesh (that alone without eliminate).  The search with `nodes` comes
-// first.  Both are valid meshes of the core;
-// the whole can still fail where the core's mesh meets the shell.
+// A dead end of the elimination inside auto: the search where it meshes
+// it, else the construction.
+Dead_end_mesh dead_end_mesh(const Quad_surface& s, Core_search& search, construct::Templates unchecked) {
+  if (std::optional<Dead_end_mesh> m = search(s)) return std::move(*m);
+  return construction_of(s, unchecked);
+}
+
+// Meshes of auto's core on its vertex ids, fewest hexes first.  Without
+// eliminate: the search's (within `nodes`) where it meshes the core, and the
+// core's own construction.  With it: the elimination of the arrangement
+// down to its dead ends, meshed there by dead_end_mesh (the core's chords
+// are what peeling and untangling left, so the elimination goes on where
+// they stopped).  All are valid meshes of the core; the whole can still
+// fail where the core's mesh meets the shell.
 std::vector<Level_hexes> core_meshes(const Quad_surface& core, Core_search& search, std::uint64_t nodes, bool eliminate,
                                      const Mesh_options& options) {
   std::vector<Level_hexes> out;
-  // A core the search meshes needs nothing else: the elimination's layers
-  // and dead ends would only add to it.
-  if (std::optional<Dead_end_mesh> m = search(core, nodes)) {
-    const Surface_insertion rec = m->record(core.quad_count());
-    out.push_back({std::move(m->hexes), m->vertex_count, {rec}});
-    return out;
-  }
-  if (eliminate && core.quad_count() <= options.automatic_arrangement_max_quads) {
+  const auto add = [&](Dead_end_mesh m) {
+    const Surface_insertion rec = m.record(core.quad_count());
+    out.push_back({std::move(m.hexes), m.vertex_count, {rec}});
+  };
+  if (!eliminate) {
+    if (std::optional<Dead_end_mesh> m = search(core, nodes)) add(std::move(*m));
+    add(construction_of(core, construct::Templates::pillowed));
+  } else if (core.quad_count() <= options.automatic_arrangement_max_quads) {
     Arrangement_options a = options.arrangement;
     a.peel = false;
     a.compose = false;
@@ -423,9 +428,6 @@ std::vector<Level_hexes> core_meshes(const Quad_surface& core, Core_search& sear
       if (r.ok()) out.push_back({std::move(r.hexes), r.vertex_count, std::move(r.insertions)});
     }
   }
-  Dead_end_mesh own = dead_end_mesh(core, search, construct::Templates::pillowed);
-  const Surface_insertion rec = own.record(core.quad_count());
-  out.push_back({std::move(own.hexes), own.vertex_count, {rec}});
   std::stable_sort(out.begin(), out.end(),
                    [](const Level_hexes& a, const Level_hexes& b) { return a.hexes.size() < b.hexes.size(); });
   return out;
@@ -507,12 +509,14 @@ std::optional<Mesh_result> around_core(const Quad_surface& surface, Shell shell,
 }
 
 // auto's last step before the whole-surface construction: a shell of
-// peeled layers (simple chords' disks under their thin sides) and untangling
-// flips (lenses of self-crossing chords closed by hexes on the boundary),
-// each making room for the other, with a pillow in between where the
-// shell's own hexes stop the next stage, around a mesh of the core they
-// leave (core_meshes).  Nothing when the core is not a hexable sphere or
-// the whole does not certify.
+// peeled layers (simple chords' disks under their thin sides), untangling
+// flips (lenses of self-crossing chords closed by hexes on the boundary)
+// and, where both stop, quad reduction (hexes that take quads off), each
+// making room for the others, with a pillow in between where the shell's
+// own hexes stop the next stage, around a mesh of the core they leave
+// (around_core): of the last core and of the last small states' cores, the
+// fewest hexes.  Nothing when no core is a hexable sphere or no whole
+// certifies.
 std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_options& options, Clock::time_point start) {
   Shell shell(surface);
   Peeling_options po;
@@ -521,7 +525,8 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   uo.stall_rounds = options.untangle_stall_rounds;
   bool reached_cube = false;
   // The last states that leave a core the search may mesh, in order; each
-  // costs up to two searches when the last core gets the construction.
+  // costs a search, and a reduction and a second search where the last
+  // core gets the construction.
   constexpr std::size_t max_small_states = 4;
   std::vector<Shell> small_states;
   for (bool changed = true; changed && !reached_cube;) {
@@ -579,10 +584,8 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     if (!changed && options.reduce_quads) {
       const Reduction_options ro = reduction_options(shell, options);
       const auto reduced = [](const Quad_reduction& x) { return x.quads_after < x.quads_before; };
-      const bool after_pillow =
-          !shell.insertions.empty() && shell.insertions.back().kind == Surface_insertion::Kind::pillow;
       const Quad_reduction q = on_shell_or_pillow(
-          shell, true, options.shell_pillows && !after_pillow,
+          shell, true, options.shell_pillows,
           [&](const Shell& on) { return reduce_quads(on.left, on.inner_hexes(), ro); }, reduced);
       if (reduced(q)) {
         shell.insertions.push_back(reduction_record(shell, q));
@@ -633,10 +636,11 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     other.add(q);
     keep(around_core(surface, other, false, search, options.dead_end_search_nodes, false, unplaced, start));
   }
-  if (!reached_cube && (!best || by_construction(*best)))
+  if (!reached_cube && (!best || by_construction(*best)) &&
+      shell.left.quads.size() <= options.automatic_arrangement_max_quads)
     keep(around_core(surface, shell, false, search, options.core_search_nodes, true, unplaced, start));
-  if (best && options.place_vertices) {
-    place(surface, options, *best);
+  if (best) {
+    if (options.place_vertices) place(surface, options, *best);
     best->seconds = std::chrono::duration<double>(Clock::now() - start).count();
   }
   return best;

@@ -5,8 +5,9 @@
 // taken off the core is worth far more than the few hexes that take it.
 // Untangling glues hexes for fewer self-crossings and stops where no lens
 // shrinks; peeling takes whole layers.  Here the measure is the quads
-// alone: a sequence of up to `depth` hexes, each sharing a vertex with the
-// ones before it, whose glued faces outnumber the faces they add (a cap
+// alone: a sequence of up to `depth` hexes, each with its first glued face
+// at a vertex of the ones before it, whose glued faces outnumber the faces
+// they add (a cap
 // takes four quads off, a wedge two; a domino adds two that a cap beside
 // it can take off again, and so on).  Every hex passes the checks of the
 // hex-insertion search (cavity.hpp) and meets the quads it leaves in
