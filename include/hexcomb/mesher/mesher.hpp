@@ -55,9 +55,10 @@ struct Mesh_options {
   std::size_t dead_end_search_max_quads = 30;
   std::uint64_t dead_end_search_nodes = 20'000;
   // automatic: the core itself, when it has at most dead_end_search_max_quads
-  // quads, is first given to the search with this many nodes; a core it
+  // quads, is first given to the search with this many nodes (at 50,000
+  // lshape_q1k's 14-quad core was not meshed; notes/issue-16.md); a core it
   // meshes goes to no elimination.
-  std::uint64_t core_search_nodes = 50'000;
+  std::uint64_t core_search_nodes = 150'000;
   std::size_t dead_end_max_hexes = 2'000'000;
   // automatic: on surfaces of more than 16,000 quads, untangling flips in
   // rounds (one flip in every lens, then the chords walked again) and stops
