@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <unordered_map>
 
@@ -293,13 +294,14 @@ Reduction_options reduction_options(const Shell& shell, const Mesh_options& opti
   return ro;
 }
 
-// The record of a reduction on what a shell leaves.
-Surface_insertion reduction_record(const Shell& shell, const Quad_reduction& q) {
+// A reduction of what a shell leaves, with its record, added to the shell.
+void add_reduction(Shell& shell, const Quad_reduction& q) {
   Surface_insertion rec;
   rec.kind = Surface_insertion::Kind::reduce;
   rec.quads = shell.left.quads.size();
   rec.layer_hexes = q.hexes.size();
-  return rec;
+  shell.insertions.push_back(rec);
+  shell.add(q);
 }
 
 // What a shell is worth when the construction meshes what it leaves (about
@@ -395,54 +397,63 @@ Dead_end_mesh dead_end_mesh(const Quad_surface& s, Core_search& search, construc
   return construction_of(s, unchecked);
 }
 
-// Meshes of auto's core on its vertex ids, fewest hexes first.  Without
-// eliminate: the search's (within `nodes`) where it meshes the core, and the
-// core's own construction.  With it: the elimination of the arrangement
-// down to its dead ends, meshed there by dead_end_mesh (the core's chords
-// are what peeling and untangling left, so the elimination goes on where
-// they stopped).  All are valid meshes of the core; the whole can still
-// fail where the core's mesh meets the shell.
-std::vector<Level_hexes> core_meshes(const Quad_surface& core, Core_search& search, std::uint64_t nodes, bool eliminate,
-                                     const Mesh_options& options) {
+// Meshes of auto's core on its vertex ids, fewest hexes first (what
+// around_core tries inside a shell).  Each is a valid mesh of the core; the
+// whole can still fail where the core's mesh meets the shell.
+using Core_meshes = std::function<std::vector<Level_hexes>(const Quad_surface& core)>;
+
+void sort_fewest_hexes_first(std::vector<Level_hexes>& meshes) {
+  std::stable_sort(meshes.begin(), meshes.end(),
+                   [](const Level_hexes& a, const Level_hexes& b) { return a.hexes.size() < b.hexes.size(); });
+}
+
+// The search's mesh of the core (within `nodes`) where it meshes it, and the
+// core's own construction.
+std::vector<Level_hexes> searched_and_constructed(const Quad_surface& core, Core_search& search, std::uint64_t nodes) {
   std::vector<Level_hexes> out;
   const auto add = [&](Dead_end_mesh m) {
     const Surface_insertion rec = m.record(core.quad_count());
     out.push_back({std::move(m.hexes), m.vertex_count, {rec}});
   };
-  if (!eliminate) {
-    if (std::optional<Dead_end_mesh> m = search(core, nodes)) add(std::move(*m));
-    add(construction_of(core, construct::Templates::pillowed));
-  } else if (core.quad_count() <= options.automatic_arrangement_max_quads) {
-    Arrangement_options a = options.arrangement;
-    a.peel = false;
-    a.compose = false;
-    a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
-    a.max_hexes = std::max(a.max_hexes, options.dead_end_max_hexes);
-    a.direct = [&](const Quad_surface& s) { return search(s); };
-    // Dead ends that are not 3-connected get the bare templates (64 hexes a
-    // quad) in one run and the pillowed ones (80) in another: recovery above
-    // them mends either on some cores and not on others.
-    for (construct::Templates t : {construct::Templates::bare, construct::Templates::pillowed}) {
-      a.dead_end = [&](const Quad_surface& s) { return std::optional<Dead_end_mesh>(dead_end_mesh(s, search, t)); };
-      Arrangement_result r = arrange_surfaces(core, a);
-      if (r.ok()) out.push_back({std::move(r.hexes), r.vertex_count, std::move(r.insertions)});
-    }
+  if (std::optional<Dead_end_mesh> m = search(core, nodes)) add(std::move(*m));
+  add(construction_of(core, construct::Templates::pillowed));
+  sort_fewest_hexes_first(out);
+  return out;
+}
+
+// The elimination of the arrangement down to its dead ends, meshed there by
+// dead_end_mesh (the core's chords are what peeling and untangling left, so
+// the elimination goes on where they stopped).
+std::vector<Level_hexes> eliminated(const Quad_surface& core, Core_search& search, const Mesh_options& options) {
+  std::vector<Level_hexes> out;
+  Arrangement_options a = options.arrangement;
+  a.peel = false;
+  a.compose = false;
+  a.time_limit_seconds = std::min(a.time_limit_seconds, options.automatic_arrangement_seconds);
+  a.max_hexes = std::max(a.max_hexes, options.dead_end_max_hexes);
+  a.direct = [&](const Quad_surface& s) { return search(s); };
+  // Dead ends that are not 3-connected get the bare templates (64 hexes a
+  // quad) in one run and the pillowed ones (80) in another: recovery above
+  // them mends either on some cores and not on others.
+  for (construct::Templates t : {construct::Templates::bare, construct::Templates::pillowed}) {
+    a.dead_end = [&](const Quad_surface& s) { return std::optional<Dead_end_mesh>(dead_end_mesh(s, search, t)); };
+    Arrangement_result r = arrange_surfaces(core, a);
+    if (r.ok()) out.push_back({std::move(r.hexes), r.vertex_count, std::move(r.insertions)});
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Level_hexes& a, const Level_hexes& b) { return a.hexes.size() < b.hexes.size(); });
+  sort_fewest_hexes_first(out);
   return out;
 }
 
 // The whole mesh of the input from one state of auto's shell (insertions
-// outermost first) and a mesh of the core it leaves (core_meshes), certified
+// outermost first) and a mesh of the core it leaves (one of `meshes`), certified
 // but not placed; nothing when the core is not a hexable sphere or no whole
 // certifies.  After untangling flips or quad reduction, the core's mesh is
 // tried on the shell as it is and inside a pillow (one hex per core quad, on
 // a copy of the core), which keeps it away from vertices the shell's hexes
 // hold that the core's surface does not join; every variant fewest hexes
 // first, and the first whole that certifies is kept.
-std::optional<Mesh_result> around_core(const Quad_surface& surface, Shell shell, bool reached_cube, Core_search& search,
-                                       std::uint64_t nodes, bool eliminate, const Mesh_options& options,
+std::optional<Mesh_result> around_core(const Quad_surface& surface, Shell shell, bool reached_cube,
+                                       const Core_meshes& meshes, const Mesh_options& options,
                                        Clock::time_point start) {
   const bool flipped = std::any_of(shell.insertions.begin(), shell.insertions.end(), [](const Surface_insertion& i) {
     return i.kind == Surface_insertion::Kind::untangle || i.kind == Surface_insertion::Kind::reduce;
@@ -471,7 +482,7 @@ std::optional<Mesh_result> around_core(const Quad_surface& surface, Shell shell,
   if (options.progress)
     options.progress(fmt::format("{}: the {}-quad core inside a shell of {} hexes", surface.name(), core->quad_count(),
                                  shell.hexes.size()));
-  std::vector<Level_hexes> inners = core_meshes(*core, search, nodes, eliminate, options);
+  std::vector<Level_hexes> inners = meshes(*core);
   struct Variant {
     const Level_hexes* inner;
     const Shell* shell;
@@ -583,13 +594,12 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
     // untangling, over a pillow.
     if (!changed && options.reduce_quads) {
       const Reduction_options ro = reduction_options(shell, options);
-      const auto reduced = [](const Quad_reduction& x) { return x.quads_after < x.quads_before; };
       const Quad_reduction q = on_shell_or_pillow(
           shell, true, options.shell_pillows,
-          [&](const Shell& on) { return reduce_quads(on.left, on.inner_hexes(), ro); }, reduced);
-      if (reduced(q)) {
-        shell.insertions.push_back(reduction_record(shell, q));
-        shell.add(q);
+          [&](const Shell& on) { return reduce_quads(on.left, on.inner_hexes(), ro); },
+          [](const Quad_reduction& x) { return x.took_quads_off(); });
+      if (q.took_quads_off()) {
+        add_reduction(shell, q);
         changed = true;
       }
     }
@@ -602,10 +612,13 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
                                    shell.left.quads.size()));
   }
   Core_search search(options);
+  const auto searched = [&search](std::uint64_t nodes) -> Core_meshes {
+    return [&search, nodes](const Quad_surface& core) { return searched_and_constructed(core, search, nodes); };
+  };
   Mesh_options unplaced = options;
   unplaced.place_vertices = false;
   std::optional<Mesh_result> best =
-      around_core(surface, shell, reached_cube, search, options.core_search_nodes, false, unplaced, start);
+      around_core(surface, shell, reached_cube, searched(options.core_search_nodes), unplaced, start);
   // What a stage keeps is judged by the construction's hexes a quad, but
   // the search's meshes of small cores have about as many hexes whatever
   // their size, and whether the search meshes a core at all depends on
@@ -625,20 +638,21 @@ std::optional<Mesh_result> shelled(const Quad_surface& surface, const Mesh_optio
   };
   for (auto it = small_states.rbegin(); it != small_states.rend(); ++it) {
     if (it->hexes.size() != shell.hexes.size())  // else the last state, tried above
-      keep(around_core(surface, *it, false, search, options.dead_end_search_nodes, false, unplaced, start));
+      keep(around_core(surface, *it, false, searched(options.dead_end_search_nodes), unplaced, start));
     if (!options.reduce_quads || (best && !by_construction(*best))) continue;
     Reduction_options ro = reduction_options(*it, options);
     ro.fewest_first = true;
     Quad_reduction q = reduce_quads(it->left, it->inner_hexes(), ro);
-    if (q.quads_after == q.quads_before) continue;
+    if (!q.took_quads_off()) continue;
     Shell other = *it;
-    other.insertions.push_back(reduction_record(other, q));
-    other.add(q);
-    keep(around_core(surface, other, false, search, options.dead_end_search_nodes, false, unplaced, start));
+    add_reduction(other, q);
+    keep(around_core(surface, other, false, searched(options.dead_end_search_nodes), unplaced, start));
   }
   if (!reached_cube && (!best || by_construction(*best)) &&
       shell.left.quads.size() <= options.automatic_arrangement_max_quads)
-    keep(around_core(surface, shell, false, search, options.core_search_nodes, true, unplaced, start));
+    keep(around_core(
+        surface, shell, false, [&](const Quad_surface& core) { return eliminated(core, search, options); }, unplaced,
+        start));
   if (best) {
     if (options.place_vertices) place(surface, options, *best);
     best->seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -107,6 +107,10 @@ int glued_face_count(Move_type t) {
   return 0;
 }
 
+int first_face_rotations(Move_type t) {
+  return (t == Move_type::face || t == Move_type::cap || t == Move_type::close) ? 1 : 4;
+}
+
 const char* to_string(Move_type t) {
   switch (t) {
     case Move_type::face: return "face";
@@ -413,8 +417,7 @@ void Cavity::moves(std::vector<Move>& out, int max_face_delta) const {
     if (6 - 2 * glued_face_count(t) > max_face_delta) continue;
     const std::size_t first_of_type = out.size();
     rejected.clear();
-    // Rotating the first face about its centre is a symmetry of these patterns.
-    const int rotations = (t == Move_type::face || t == Move_type::cap || t == Move_type::close) ? 1 : 4;
+    const int rotations = first_face_rotations(t);
     for (std::uint32_t f = 0; f < faces_.size(); ++f) {
       if (!alive_[f]) continue;
       for (int r = 0; r < rotations; ++r) {

@@ -42,6 +42,10 @@ namespace hexcomb {
 enum class Move_type : std::uint8_t { face, domino, corner, strip, wedge, cap, close };
 // Number of cavity faces the hex is glued onto (1..6).
 int glued_face_count(Move_type t);
+// Rotations of the first glued face worth embedding the pattern with
+// (try_move's `rotation` below this): rotating that face about its centre
+// is a symmetry of the face, cap and close patterns, so one does there.
+int first_face_rotations(Move_type t);
 const char* to_string(Move_type t);
 
 struct Move {

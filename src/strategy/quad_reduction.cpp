@@ -86,9 +86,8 @@ void Reducer::moves_near(std::uint32_t seed, int delta, std::vector<Move>& out) 
     // After this hex, the others take at most best_face_delta each.
     if (delta + (6 - 2 * glued_face_count(t)) + best_face_delta * (left - 1) >= best_delta_) continue;
     const std::size_t first_of_type = out.size();
-    const int rotations = (t == Move_type::face || t == Move_type::cap) ? 1 : 4;
     for (std::uint32_t f : seeds)
-      for (int r = 0; r < rotations; ++r) {
+      for (int r = 0; r < first_face_rotations(t); ++r) {
         Move m;
         if (!cavity_.try_move(t, f, r, m) || !meets_surface_in_cells(cavity_, m)) continue;
         if (std::none_of(out.begin() + static_cast<std::ptrdiff_t>(first_of_type), out.end(),

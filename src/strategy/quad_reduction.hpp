@@ -50,6 +50,7 @@ struct Quad_reduction : Glued_stage {
   std::size_t quads_before = 0;
   std::size_t quads_after = 0;
   std::size_t sequences = 0;  // applied, each taking two quads off or more
+  bool took_quads_off() const { return quads_after < quads_before; }
 };
 
 // surface and placed as for untangle_chords (untangling.hpp): a closed
