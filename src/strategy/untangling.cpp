@@ -477,18 +477,20 @@ class Untangler {
   bool follow_flip(Walks& w, Lens_queue& queue);
   bool full() const { return cavity_.hexes().size() - placed_ >= options_.max_hexes; }
   bool search_near(const Walks& w, const std::vector<Lens_arcs>& candidates);
-  // The chord labels of the faces a flip glues, and where its new faces
-  // start, to take the flip back.
+  // The chord labels a flip changed, and where its new faces start, to
+  // take the flip back.
   struct Relabel {
-    std::array<std::array<std::uint32_t, 2>, 5> labels;
+    std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 2>>> labels;  // old faces, labels before
     std::uint32_t first_new = 0;
     std::size_t self_crossings = 0;
   };
-  // After corner or wedge flip m (the last applied), w's chord labels and
-  // self-crossings as a walk would count them: these flips reconnect no
-  // chord, so each new face takes the labels of the strands coming into
-  // it.  False, with w unchanged, for other flips.
-  bool relabel_after_flip(const Move& m, Walks& w, Relabel& saved) const;
+  // After flip m (the last applied), w's chord labels and self-crossings as
+  // a walk would count them; labels are compared, never looked up, so a
+  // changed chord takes a fresh one.  Corner and wedge flips reconnect no
+  // chord: each new face takes the labels of the strands coming into it.
+  // A strip flip joins or splits chords, and the chords through its new
+  // faces are walked again (the rest keep their labels).
+  void relabel_after_flip(const Move& m, Walks& w, Relabel& saved);
   static void restore_labels(const Move& m, Walks& w, const Relabel& saved);
   // labels: the chord labels of the faces as they are now.
   bool search_from(std::vector<Vertex_id> near, int depth, std::size_t target, std::size_t& nodes, Walks& labels);
@@ -505,8 +507,10 @@ class Untangler {
   Vertex_map<std::uint32_t> near_mark_;     // per vertex, for near()
   std::uint32_t near_round_ = 0;
   Failed_tries failed_;
-  Walks search_walk_;               // search_from's chord labels, apart from the round's
-  std::vector<Walks> strip_walks_;  // search_from's after strip flips, one per depth
+  Walks search_walk_;                         // search_from's chord labels, apart from the round's
+  std::uint32_t fresh_label_ = 0;             // search_from's next chord label
+  std::vector<std::uint32_t> relabel_stamp_;  // per face slot: relabel_round_ once saved in a relabel
+  std::uint32_t relabel_round_ = 0;
   Arc_stamps arc_stamps_;
   // The flips applied, in order (the cavity's history after the placed hexes).
   std::vector<Move> flips_;
@@ -819,43 +823,71 @@ bool Untangler::search_near(const Walks& w, const std::vector<Lens_arcs>& candid
   std::size_t nodes = 0;
   search_walk_.chord_of = w.chord_of;
   search_walk_.self_crossings = w.self_crossings;
+  fresh_label_ = static_cast<std::uint32_t>(w.chords.size());
   return search_from(near, options_.search_depth, w.self_crossings, nodes, search_walk_);
 }
 
-bool Untangler::relabel_after_flip(const Move& m, Walks& w, Relabel& saved) const {
-  if (m.type != Move_type::corner && m.type != Move_type::wedge) return false;
-  const std::size_t slots = cavity_.face_slots();
+void Untangler::relabel_after_flip(const Move& m, Walks& w, Relabel& saved) {
+  const auto slots = static_cast<std::uint32_t>(cavity_.face_slots());
   saved.first_new = first_new_face(cavity_, m);
+  saved.self_crossings = w.self_crossings;
+  saved.labels.clear();
+  w.chord_of.resize(slots, {none, none});
+  relabel_stamp_.resize(slots, 0);
+  if (++relabel_round_ == 0) {
+    std::fill(relabel_stamp_.begin(), relabel_stamp_.end(), 0);
+    relabel_round_ = 1;
+  }
+  const auto save = [&](std::uint32_t f) {
+    if (relabel_stamp_[f] == relabel_round_) return;
+    relabel_stamp_[f] = relabel_round_;
+    saved.labels.emplace_back(f, w.chord_of[f]);
+    if (w.is_self_crossing(f)) --w.self_crossings;
+  };
+  for (int i = 0; i < m.face_count; ++i) {
+    const std::uint32_t f = m.faces[static_cast<std::size_t>(i)];
+    save(f);
+    w.chord_of[f] = {none, none};
+  }
+  for (std::uint32_t g = saved.first_new; g < slots; ++g) w.chord_of[g] = {none, none};
+  // Inherited labels: the first old face along each strand from a new face.
+  bool inherited = m.type == Move_type::corner || m.type == Move_type::wedge;
   std::array<std::array<std::uint32_t, 2>, 3> labels{};
-  for (std::uint32_t g = saved.first_new; g < slots; ++g)
-    for (std::uint8_t parity = 0; parity < 2; ++parity) {
+  for (std::uint32_t g = saved.first_new; inherited && g < slots; ++g)
+    for (std::uint8_t parity = 0; parity < 2 && inherited; ++parity) {
       Passage p{g, parity};
-      for (int steps = 0; p.face >= saved.first_new; ++steps) {
-        if (steps == 4) return false;  // a chord on the new faces alone
+      for (int steps = 0; p.face >= saved.first_new && inherited; ++steps) {
+        inherited = steps < 4;  // else a chord on the new faces alone
         p = next_passage(sides_, p);
       }
       labels[g - saved.first_new][parity] = w.chord_of[p.face][p.entry % 2];
     }
-  saved.self_crossings = w.self_crossings;
-  w.chord_of.resize(slots, {none, none});
-  for (int i = 0; i < m.face_count; ++i) {
-    const std::uint32_t f = m.faces[static_cast<std::size_t>(i)];
-    saved.labels[static_cast<std::size_t>(i)] = w.chord_of[f];
-    if (w.is_self_crossing(f)) --w.self_crossings;
-    w.chord_of[f] = {none, none};
+  if (inherited) {
+    for (std::uint32_t g = saved.first_new; g < slots; ++g) w.chord_of[g] = labels[g - saved.first_new];
+  } else {
+    for (std::uint32_t g = saved.first_new; g < slots; ++g)
+      for (std::uint8_t parity = 0; parity < 2; ++parity) {
+        if (w.chord_of[g][parity] != none) continue;
+        const std::uint32_t id = fresh_label_++;
+        Passage p{g, parity};
+        do {
+          if (p.face < saved.first_new) save(p.face);
+          w.chord_of[p.face][p.entry % 2] = id;
+          p = next_passage(sides_, p);
+        } while (p.face != g || p.entry % 2 != parity);
+      }
   }
-  for (std::uint32_t g = saved.first_new; g < slots; ++g) {
-    w.chord_of[g] = labels[g - saved.first_new];
+  // The glued faces, saved first, are no longer on the surface.
+  for (std::size_t i = static_cast<std::size_t>(m.face_count); i < saved.labels.size(); ++i)
+    if (w.is_self_crossing(saved.labels[i].first)) ++w.self_crossings;
+  for (std::uint32_t g = saved.first_new; g < slots; ++g)
     if (w.is_self_crossing(g)) ++w.self_crossings;
-  }
-  return true;
 }
 
 void Untangler::restore_labels(const Move& m, Walks& w, const Relabel& saved) {
   for (std::size_t g = saved.first_new; g < saved.first_new + static_cast<std::size_t>(m.new_face_count()); ++g)
     w.chord_of[g] = {none, none};
-  for (int i = 0; i < m.face_count; ++i)
-    w.chord_of[m.faces[static_cast<std::size_t>(i)]] = saved.labels[static_cast<std::size_t>(i)];
+  for (const auto& [f, labels] : saved.labels) w.chord_of[f] = labels;
   w.self_crossings = saved.self_crossings;
 }
 
@@ -873,27 +905,19 @@ bool Untangler::search_from(std::vector<Vertex_id> near, int depth, std::size_t 
             moves.push_back(m);
         }
   }
+  Relabel saved;
   for (const Move& m : moves) {
     if (nodes++ >= options_.search_nodes) return false;
     if (!apply(m)) continue;
-    // Corner and wedge flips relabel the faces they change; a strip flip
-    // joins or splits chords, and the chords are walked again.
-    Relabel saved;
-    const bool relabeled = relabel_after_flip(m, labels, saved);
-    Walks* after = &labels;
-    if (!relabeled) {
-      if (strip_walks_.size() < static_cast<std::size_t>(depth)) strip_walks_.resize(static_cast<std::size_t>(depth));
-      after = &strip_walks_[static_cast<std::size_t>(depth - 1)];
-      walk_chords(cavity_, sides_, *after);
-    }
-    if (after->self_crossings < target) return true;
+    relabel_after_flip(m, labels, saved);
+    if (labels.self_crossings < target) return true;
     if (depth > 1) {
       std::vector<Vertex_id> next = near;
       next.insert(next.end(), cavity_.hexes().back().begin(), cavity_.hexes().back().end());
-      if (search_from(std::move(next), depth - 1, target, nodes, *after)) return true;
+      if (search_from(std::move(next), depth - 1, target, nodes, labels)) return true;
     }
     undo();
-    if (relabeled) restore_labels(m, labels, saved);
+    restore_labels(m, labels, saved);
   }
   return false;
 }
