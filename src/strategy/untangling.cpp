@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <set>
 #include <tuple>
@@ -307,24 +308,39 @@ class Lens_queue {
       for (std::size_t t = 0; t < w.chords[c].size(); ++t) add_from(w, c, t, found);
   }
   std::size_t max_arc() const { return max_arc_; }
-  // The first arcs' starts on chord c whose candidates can meet `steps`.
+  // The first arcs' starts on chord c whose candidates can meet `steps`:
+  // the self-crossings within max_arc steps before a step s, and before the
+  // other step of each such crossing.  The windows overlap heavily (one per
+  // crossing near s), so their ends are gathered first and each step of
+  // their union is read once.
   void starts_near(const Walks& w, std::uint32_t c, const std::vector<std::size_t>& steps,
                    std::vector<std::size_t>& out) const {
     const auto& walk = w.chords[c];
-    const std::size_t n = walk.size();
-    auto before = [&](std::size_t s, auto&& f) {
-      for (std::size_t d = 0; d <= max_arc_ && d < n; ++d) f((s + n - d) % n);
-    };
-    for (std::size_t s : steps)
-      before(s, [&](std::size_t b) {
-        if (!w.crossing[c][b]) return;
-        const std::uint32_t f = walk[b].face;
-        out.push_back(b);
-        const std::size_t o = w.step_of[f][0] == b ? w.step_of[f][1] : w.step_of[f][0];
-        before(o, [&](std::size_t t) {
-          if (w.crossing[c][t]) out.push_back(t);
-        });
-      });
+    const auto n = static_cast<std::ptrdiff_t>(walk.size());
+    const std::ptrdiff_t reach = std::min(static_cast<std::ptrdiff_t>(max_arc_), n - 1);
+    const std::vector<std::uint8_t>& crossing = w.crossing[c];
+    if (steps.empty()) return;
+    std::vector<std::ptrdiff_t> ends;
+    for (std::size_t s : steps) {
+      ends.push_back(static_cast<std::ptrdiff_t>(s));
+      for (std::ptrdiff_t d = 0, b = static_cast<std::ptrdiff_t>(s); d <= reach; ++d, b = b == 0 ? n - 1 : b - 1) {
+        if (!crossing[static_cast<std::size_t>(b)]) continue;
+        const std::array<std::uint32_t, 2>& at = w.step_of[walk[static_cast<std::size_t>(b)].face];
+        ends.push_back(static_cast<std::ptrdiff_t>(at[0]) == b ? at[1] : at[0]);
+      }
+    }
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    // Window e is steps e - reach .. e (cyclic); each one adds the steps
+    // after the previous end, the first after the last end less n.
+    std::ptrdiff_t previous = ends.back() - n;
+    for (std::ptrdiff_t e : ends) {
+      for (std::ptrdiff_t k = std::max(previous + 1, e - reach); k <= e; ++k) {
+        const auto t = static_cast<std::size_t>(k < 0 ? k + n : k);
+        if (crossing[t]) out.push_back(t);
+      }
+      previous = e;
+    }
   }
   // The candidates from these starts of chord c found again.
   void refresh(const Walks& w, std::uint32_t c, std::vector<std::size_t>& starts) {
