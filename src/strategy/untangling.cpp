@@ -67,6 +67,17 @@ Passage next_passage(const Face_sides& sides, Passage p) {
   return {s / 4, static_cast<std::uint8_t>(s % 4)};
 }
 
+// Calls visit on each passage of the chord through start, start first, once
+// around.
+template <class Visit>
+void for_each_passage(const Face_sides& sides, Passage start, Visit&& visit) {
+  Passage p = start;
+  do {
+    visit(p);
+    p = next_passage(sides, p);
+  } while (p.face != start.face || p.entry % 2 != start.entry % 2);
+}
+
 // The chords of the cavity's faces as they are now.
 struct Walks {
   std::vector<std::vector<Passage>> chords;
@@ -100,13 +111,11 @@ void walk_chords(const Cavity& c, const Face_sides& sides, Walks& w) {
       if (id == w.chords.size()) w.chords.emplace_back();
       std::vector<Passage>& walk = w.chords[id];
       walk.clear();
-      Passage p{f, parity};
-      do {
+      for_each_passage(sides, {f, parity}, [&](Passage p) {
         w.chord_of[p.face][p.entry % 2] = id;
         w.step_of[p.face][p.entry % 2] = static_cast<std::uint32_t>(walk.size());
         walk.push_back(p);
-        p = next_passage(sides, p);
-      } while (p.face != f || p.entry % 2 != parity);
+      });
     }
   w.chords.resize(count);
   for (std::uint32_t f : alive)
@@ -315,11 +324,11 @@ class Lens_queue {
   // their union is read once.
   void starts_near(const Walks& w, std::uint32_t c, const std::vector<std::size_t>& steps,
                    std::vector<std::size_t>& out) const {
+    if (steps.empty()) return;
     const auto& walk = w.chords[c];
     const auto n = static_cast<std::ptrdiff_t>(walk.size());
     const std::ptrdiff_t reach = std::min(static_cast<std::ptrdiff_t>(max_arc_), n - 1);
     const std::vector<std::uint8_t>& crossing = w.crossing[c];
-    if (steps.empty()) return;
     std::vector<std::ptrdiff_t> ends;
     for (std::size_t s : steps) {
       ends.push_back(static_cast<std::ptrdiff_t>(s));
@@ -866,18 +875,23 @@ void Untangler::relabel_after_flip(const Move& m, Walks& w, Relabel& saved) {
     w.chord_of[f] = {none, none};
   }
   for (std::uint32_t g = saved.first_new; g < slots; ++g) w.chord_of[g] = {none, none};
-  // Inherited labels: the first old face along each strand from a new face.
+  // Inherited labels: those of the first old face along each strand from a
+  // new face; false for a chord on the new faces alone.
+  const auto inherit = [&](Passage p, std::uint32_t& label) {
+    for (int steps = 0; steps < 4; ++steps) {
+      p = next_passage(sides_, p);
+      if (p.face < saved.first_new) {
+        label = w.chord_of[p.face][p.entry % 2];
+        return true;
+      }
+    }
+    return false;
+  };
   bool inherited = m.type == Move_type::corner || m.type == Move_type::wedge;
   std::array<std::array<std::uint32_t, 2>, 3> labels{};
   for (std::uint32_t g = saved.first_new; inherited && g < slots; ++g)
-    for (std::uint8_t parity = 0; parity < 2 && inherited; ++parity) {
-      Passage p{g, parity};
-      for (int steps = 0; p.face >= saved.first_new && inherited; ++steps) {
-        inherited = steps < 4;  // else a chord on the new faces alone
-        p = next_passage(sides_, p);
-      }
-      labels[g - saved.first_new][parity] = w.chord_of[p.face][p.entry % 2];
-    }
+    for (std::uint8_t parity = 0; parity < 2 && inherited; ++parity)
+      inherited = inherit({g, parity}, labels[g - saved.first_new][parity]);
   if (inherited) {
     for (std::uint32_t g = saved.first_new; g < slots; ++g) w.chord_of[g] = labels[g - saved.first_new];
   } else {
@@ -885,12 +899,10 @@ void Untangler::relabel_after_flip(const Move& m, Walks& w, Relabel& saved) {
       for (std::uint8_t parity = 0; parity < 2; ++parity) {
         if (w.chord_of[g][parity] != none) continue;
         const std::uint32_t id = fresh_label_++;
-        Passage p{g, parity};
-        do {
+        for_each_passage(sides_, {g, parity}, [&](Passage p) {
           if (p.face < saved.first_new) save(p.face);
           w.chord_of[p.face][p.entry % 2] = id;
-          p = next_passage(sides_, p);
-        } while (p.face != g || p.entry % 2 != parity);
+        });
       }
   }
   // The glued faces, saved first, are no longer on the surface.
